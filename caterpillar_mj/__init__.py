@@ -1,0 +1,23 @@
+"""caterpillar-mj: MuJoCo model of caterpillar crawling built from Assur tensegrity triads.
+
+Public API (see README.md):
+    load_config, build_xml, build_model, Simulation, Trajectory, crawl, CrawlResult.
+"""
+
+from .builder import build_model, build_spec, build_xml
+from .config import Config, ConfigError, load_config
+from .simulation import Simulation, SimulationError, State, Trajectory
+from .terrain import Terrain, TerrainError, parse_terrain
+
+__all__ = ["Config", "ConfigError", "CrawlResult", "Simulation", "SimulationError", "State",
+           "Terrain", "TerrainError", "Trajectory", "build_model", "build_spec", "build_xml",
+           "crawl", "load_config", "parse_terrain"]
+__version__ = "0.1.0"
+
+
+def __getattr__(name):  # lazy: the crawl pulls in the high level and metrics
+    if name in ("crawl", "CrawlResult"):
+        from . import crawl as _crawl_module
+
+        return getattr(_crawl_module, name)
+    raise AttributeError(name)

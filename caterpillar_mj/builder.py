@@ -1,0 +1,299 @@
+"""Config + terrain -> ``mujoco.MjSpec`` -> MJCF text / ``MjModel``. Pure and deterministic.
+
+Kinematic tree (no loops, spec section 1): a planar root on ``bar_0`` (slide x,
+slide z, hinge y, all in world axes); every ``bar_i`` is a child of ``bar_{i-1}``
+through three joints, ``strut_i_hinge_posterior`` (at the posterior bar's
+midpoint), ``strut_i_slide`` (along the strut) and ``strut_i_hinge_anterior``
+(at the anterior bar's midpoint). Each leg is a slide along its bar's axis.
+Cables are spatial tendons between bar ends; ``shear_i`` is the fixed tendon
+``beta_i = (q_posterior - q_anterior) / 2`` on which the internal torque acts.
+
+Actuators, by backend:
+  * ``callback`` (reference): ``motor`` actuators whose ``ctrl`` the Python
+    impedance law writes at every physics step.
+  * ``native``: ``general`` actuators with ``filterexact`` dynamics whose gain and
+    bias express the same law; Python only writes commands (see ``control.native``).
+Element damping C is a tendon / joint damping in both backends, so that the
+``implicitfast`` integrator treats it implicitly (explicit damping of 0.5 N s/m
+on ~0.1 g bodies is unstable at a 0.5 ms step).
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+import numpy as np
+
+from . import names
+from .config import Config, default_config
+from .terrain import Terrain, parse_terrain
+
+_VISUAL_GROUP = 1
+_COLLIDE_TERRAIN = 1          # conaffinity bit of the terrain
+_RGBA_BAR = (0.55, 0.42, 0.25, 1.0)
+_RGBA_CABLE = (0.85, 0.15, 0.15, 1.0)
+_RGBA_STRUT = (0.15, 0.35, 0.85, 1.0)
+_RGBA_FOOT = (0.1, 0.6, 0.1, 1.0)
+_RGBA_TERRAIN = (0.72, 0.72, 0.68, 1.0)
+
+
+def _pitch_quat(pitch: float) -> list[float]:
+    return [math.cos(pitch / 2), 0.0, math.sin(pitch / 2), 0.0]
+
+
+def _pitch_matrix(pitch: float) -> np.ndarray:
+    c, s = math.cos(pitch), math.sin(pitch)
+    return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+
+
+def bar_masses_kg(config: Config) -> float:
+    """Mass of one bar body (kg): N segments of ``segment_mass_kg`` shared by N+1 bars, less a leg."""
+    n = config.geometry.n_segments
+    return n * config.masses.segment_mass_kg / (n + 1) - config.masses.leg_mass_kg
+
+
+def initial_root_pose(config: Config, terrain: Terrain) -> tuple[np.ndarray, float]:
+    """World position (x, z) of bar_0's midpoint and its pitch (rad) with the feet on the surface."""
+    g = config.geometry
+    point, tangent, normal = terrain.frame_at(terrain.start_s_m)
+    pos = point + normal * (g.leg_length_m + g.bar_length_m / 2)
+    pitch = -math.atan2(tangent[1], tangent[0])
+    return pos, pitch
+
+
+def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
+               robot_only: bool = False) -> mujoco.MjSpec:
+    """Build the model as an ``MjSpec``.
+
+    Args:
+        config: model parameters (defaults from ``models/caterpillar.yaml``).
+        terrain: terrain string or :class:`Terrain`.
+        robot_only: leave out terrain geoms, lights and options' scene parts
+            (used for ``models/caterpillar.xml``).
+    """
+    config = config or default_config()
+    terrain = parse_terrain(terrain)
+    g, cab, st = config.geometry, config.cable, config.strut
+    n, b, s0 = g.n_segments, g.bar_length_m, g.strut_length_m
+
+    spec = mujoco.MjSpec()
+    spec.modelname = "caterpillar" if robot_only else f"caterpillar_{terrain.name}"
+    spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+    spec.compiler.autolimits = True
+    _options(spec, config)
+
+    solref = [config.sim.contact_timeconst_s, 1.0]
+    solimp = [0.95, 0.99, config.sim.contact_width_m, 0.5, 2.0]
+
+    # Defaults by role.
+    main = spec.default
+    main.geom.contype = 0
+    main.geom.conaffinity = 0
+    main.geom.solref = solref
+    main.geom.solimp = solimp
+    main.joint.solref_limit = solref
+    main.joint.solimp_limit = solimp
+    main.equality.solref = solref
+    main.equality.solimp = solimp
+    main.tendon.width = 0.12e-3
+    main.site.size = [0.1e-3, 0.1e-3, 0.1e-3]
+    main.site.group = 3
+    visual = spec.add_default("visual", main)
+    visual.geom.group = _VISUAL_GROUP
+    foot = spec.add_default("foot", main)
+    foot.geom.contype = _COLLIDE_TERRAIN
+    foot.geom.conaffinity = 0
+    foot.geom.condim = 3
+    foot.geom.friction = [config.legs.friction, 0.005, 0.0001]
+    foot.geom.rgba = list(_RGBA_FOOT)
+
+    root_pos, root_pitch = initial_root_pose(config, terrain)
+    rot = _pitch_matrix(root_pitch)
+    world = spec.worldbody
+    if not robot_only:
+        _terrain_geoms(spec, terrain)
+        world.add_light(name="sun", pos=[float(root_pos[0]), 0.0, 0.2], dir=[0, 0, -1],
+                        type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False,
+                        diffuse=[0.8, 0.8, 0.8])
+
+    m_bar = bar_masses_kg(config)
+    i_bar = m_bar * (b ** 2 / 12 + g.bar_radius_m ** 2 / 4)
+    i_axial = m_bar * g.bar_radius_m ** 2 / 2
+
+    parent = world
+    for j in range(n + 1):
+        if j == 0:
+            body = parent.add_body(name=names.bar(0), pos=[root_pos[0], 0.0, root_pos[1]],
+                                   quat=_pitch_quat(root_pitch))
+            # Root joints in world axes, whatever the initial pitch.
+            for name, axis, kind in ((names.ROOT_JOINTS[0], [1, 0, 0], "slide"),
+                                     (names.ROOT_JOINTS[1], [0, 0, 1], "slide"),
+                                     (names.ROOT_JOINTS[2], [0, 1, 0], "hinge")):
+                body.add_joint(name=name, type=_joint_type(kind), axis=list(rot.T @ axis))
+        else:
+            body = parent.add_body(name=names.bar(j), pos=[s0, 0.0, 0.0])
+            body.add_joint(name=names.strut_hinge_posterior(j), type=_joint_type("hinge"),
+                           pos=[-s0, 0, 0], axis=[0, 1, 0])
+            body.add_joint(name=names.strut_slide(j), type=_joint_type("slide"), axis=[1, 0, 0],
+                           damping=st.damping_n_s_m, range=[-0.8 * s0, 1.0 * s0],
+                           armature=1e-5)
+            body.add_joint(name=names.strut_hinge_anterior(j), type=_joint_type("hinge"),
+                           axis=[0, 1, 0])
+        body.mass = m_bar
+        body.ipos = [0, 0, 0]
+        body.inertia = [i_bar, i_bar, i_axial]
+        body.explicitinertial = True
+        body.add_geom(default=visual, name=f"{names.bar(j)}_geom",
+                      type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, -b / 2, 0, 0, b / 2],
+                      size=[g.bar_radius_m, 0, 0], rgba=list(_RGBA_BAR))
+        for end, z in (("top", b / 2), ("mid", 0.0), ("bottom", -b / 2)):
+            body.add_site(name=names.bar_site(j, end), pos=[0, 0, z])
+        _add_leg(spec, body, j, config, foot, visual)
+        parent = body
+
+    # Mocap anchors for the grips (moved to the touch point at lock time).
+    for j in range(n + 1):
+        anchor = world.add_body(name=names.grip_anchor(j), mocap=True, pos=[0, 0, -1.0])
+        anchor.add_site(name=names.grip_anchor(j))
+        spec.add_equality(name=names.grip(j), type=mujoco.mjtEq.mjEQ_CONNECT,
+                          objtype=mujoco.mjtObj.mjOBJ_SITE, name1=names.foot(j),
+                          name2=names.grip_anchor(j), active=False)
+
+    for i in range(1, n + 1):
+        for side in names.CABLE_SIDES:
+            t = spec.add_tendon(name=names.cable(i, side), damping=cab.damping_n_s_m,
+                                rgba=list(_RGBA_CABLE))
+            t.wrap_site(names.bar_site(i - 1, side))
+            t.wrap_site(names.bar_site(i, side))
+        t = spec.add_tendon(name=names.strut_tendon(i), rgba=list(_RGBA_STRUT), width=0.2e-3)
+        t.wrap_site(names.bar_site(i - 1, "mid"))
+        t.wrap_site(names.bar_site(i, "mid"))
+        t = spec.add_tendon(name=names.shear(i), rgba=[0, 0, 0, 0])
+        t.wrap_joint(names.strut_hinge_posterior(i), 0.5)
+        t.wrap_joint(names.strut_hinge_anterior(i), -0.5)
+
+    _actuators(spec, config)
+    _sensors(spec, config, terrain, robot_only)
+    _cameras(spec, rot, root_pos)
+    return spec
+
+
+def _joint_type(kind: str):
+    return {"hinge": mujoco.mjtJoint.mjJNT_HINGE, "slide": mujoco.mjtJoint.mjJNT_SLIDE}[kind]
+
+
+def _options(spec: mujoco.MjSpec, config: Config) -> None:
+    sim = config.sim
+    spec.option.timestep = sim.timestep_s
+    spec.option.integrator = {
+        "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+        "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+        "Euler": mujoco.mjtIntegrator.mjINT_EULER,
+        "RK4": mujoco.mjtIntegrator.mjINT_RK4,
+    }[sim.integrator]
+    spec.option.gravity = [0.0, 0.0, -sim.gravity_m_s2]
+    spec.stat.extent = 0.05
+    spec.stat.meansize = 1e-3
+    spec.visual.global_.offwidth = 1280
+    spec.visual.global_.offheight = 960
+    spec.visual.map.znear = 0.001
+    spec.visual.quality.shadowsize = 0
+
+
+def _add_leg(spec, bar_body, j: int, config: Config, foot_default, visual_default) -> None:
+    g, legs = config.geometry, config.legs
+    h, rf = g.leg_length_m, g.foot_radius_m
+    leg = bar_body.add_body(name=names.leg(j), pos=[0, 0, -g.bar_length_m / 2])
+    leg.mass = config.masses.leg_mass_kg
+    leg.ipos = [0, 0, -h / 2]
+    i_leg = config.masses.leg_mass_kg * h ** 2 / 12 + 1e-14
+    leg.inertia = [i_leg, i_leg, 1e-14]
+    leg.explicitinertial = True
+    leg.add_joint(name=names.leg_lift(j), type=_joint_type("slide"), axis=[0, 0, 1],
+                  range=[0.0, 1.2 * legs.stroke_m], damping=0.0)
+    leg.add_geom(default=visual_default, name=f"{names.leg(j)}_geom",
+                 type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, 0, -(h - rf)],
+                 size=[0.6 * rf, 0, 0], rgba=[0.35, 0.3, 0.2, 1])
+    leg.add_geom(default=foot_default, name=names.foot(j), type=mujoco.mjtGeom.mjGEOM_SPHERE,
+                 pos=[0, 0, -(h - rf)], size=[rf, 0, 0])
+    leg.add_site(name=names.foot(j), pos=[0, 0, -h])
+
+
+def _terrain_geoms(spec: mujoco.MjSpec, terrain: Terrain) -> None:
+    world = spec.worldbody
+    common = dict(contype=0, conaffinity=_COLLIDE_TERRAIN, condim=3, rgba=list(_RGBA_TERRAIN))
+    if terrain.infinite_plane:
+        world.add_geom(name=names.terrain_geom(0), type=mujoco.mjtGeom.mjGEOM_PLANE,
+                       size=[0, 0, 0.01], **common)
+        return
+    for k, (centre, angle, half) in enumerate(terrain.box_geoms()):
+        world.add_geom(name=names.terrain_geom(k), type=mujoco.mjtGeom.mjGEOM_BOX,
+                       pos=[centre[0], 0.0, centre[1]], quat=_pitch_quat(-angle),
+                       size=[half, 0.01, terrain.thickness_m / 2], **common)
+
+
+def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
+    n, legs = config.geometry.n_segments, config.legs
+    fmax = config.cable.max_tension_n
+    for i in range(1, n + 1):
+        for side in names.CABLE_SIDES:
+            spec.add_actuator(name=names.cable(i, side), target=names.cable(i, side),
+                              trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[-fmax, 0.0])
+    for i in range(1, n + 1):
+        spec.add_actuator(name=names.strut_slide(i), target=names.strut_slide(i),
+                          trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                          ctrlrange=[0.0, 10.0 * config.strut.force_n])
+    for i in range(1, n + 1):
+        spec.add_actuator(name=names.shear(i), target=names.shear(i),
+                          trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrllimited=False)
+    for j in range(n + 1):
+        act = spec.add_actuator(name=names.leg_lift(j), target=names.leg_lift(j),
+                                trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                                ctrlrange=[-0.5 * legs.stroke_m, 1.2 * legs.stroke_m])
+        act.set_to_position(kp=legs.kp_n_m, kv=legs.kv_n_s_m)
+
+
+def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: bool) -> None:
+    n = config.geometry.n_segments
+    S = mujoco.mjtSensor
+    for i in range(1, n + 1):
+        for element in (names.cable(i, "top"), names.cable(i, "bottom"), names.strut_tendon(i)):
+            spec.add_sensor(name=names.length_sensor(element), type=S.mjSENS_TENDONPOS,
+                            objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=element)
+            spec.add_sensor(name=names.velocity_sensor(element), type=S.mjSENS_TENDONVEL,
+                            objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=element)
+    for j in range(n + 1):
+        # `contact` is computed at the position stage (current inside the control callback);
+        # `touch` would show the previous step there (MUJOCO_NOTES.md). Terrain geoms all
+        # belong to the world body.
+        spec.add_sensor(name=names.foot_touch(j), type=S.mjSENS_CONTACT,
+                        objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=names.foot(j),
+                        reftype=mujoco.mjtObj.mjOBJ_BODY, refname="world",
+                        intprm=[1, 0, 1])
+
+
+def _cameras(spec: mujoco.MjSpec, rot: np.ndarray, root_pos: np.ndarray) -> None:
+    bar0 = spec.body(names.bar(0))
+    # Side view from -y, looking at +y, z up; expressed in bar_0's (possibly pitched) frame.
+    x_world, y_world = np.array([1.0, 0, 0]), np.array([0, 0, 1.0])
+    offset_world = np.array([0.02, -0.09, 0.004])
+    bar0.add_camera(name=names.TRACKING_CAMERA, mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+                    pos=list(rot.T @ offset_world),
+                    xyaxes=list(rot.T @ x_world) + list(rot.T @ y_world), fovy=30.0)
+    spec.worldbody.add_camera(name=names.SIDE_CAMERA, pos=[root_pos[0] + 0.03, -0.16, root_pos[1] + 0.005],
+                              xyaxes=[1, 0, 0, 0, 0, 1], fovy=30.0)
+
+
+def build_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
+              robot_only: bool = False) -> str:
+    """MJCF text of the model (byte-identical for the same inputs)."""
+    return build_spec(config, terrain, robot_only).to_xml()
+
+
+def build_model(config: Config | None = None, terrain: "str | Terrain" = "flat") -> mujoco.MjModel:
+    """Compiled ``MjModel`` of the caterpillar on ``terrain``."""
+    from .control import callback  # compilation must not run under a Python callback
+
+    with callback.suspended():
+        return build_spec(config, terrain).compile()

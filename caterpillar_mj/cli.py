@@ -1,0 +1,214 @@
+"""The ``caterpillar-mj`` command.
+
+Exit codes: 0 success, 2 bad input (one-line message, no traceback), 1 simulation
+failure (e.g. divergence). Each subcommand's work lives in the module that owns it;
+this file only parses arguments and maps errors to exit codes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import pathlib
+import sys
+from typing import Sequence
+
+
+class UsageError(ValueError):
+    """Bad command-line input (exit code 2)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # one line, exit 2
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not value > 0 or value != value or value == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a positive finite number, got {text!r}")
+    return value
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be a positive integer, got {text!r}")
+    return value
+
+
+def _nonneg_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {text!r}")
+    return value
+
+
+def _config_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--config", type=pathlib.Path, help="YAML file merged over models/caterpillar.yaml")
+    p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                   help="dotted override, e.g. strut.force_n=0.1 (repeatable)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="caterpillar-mj", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("generate", help="write models/*.xml from the config")
+    _config_args(p)
+    p.add_argument("--out", type=pathlib.Path, default=None, help="output folder (default: models/)")
+
+    p = sub.add_parser("crawl", help="simulate a crawl and print its metrics beside the thesis")
+    _config_args(p)
+    p.add_argument("--terrain", default="flat", help="flat, incline:angle_deg=30, vertical, curved, upside_down")
+    p.add_argument("--duration", type=_positive_float, default=30.0, help="simulated seconds")
+    p.add_argument("--seed", type=_nonneg_int, default=0)
+    p.add_argument("--json", type=pathlib.Path, help="write the metrics as JSON")
+    p.add_argument("--video", type=pathlib.Path, help="render the crawl to an .mp4")
+    p.add_argument("--plots", type=pathlib.Path, help="write figures (PNG) to this folder")
+    p.add_argument("--trajectory", type=pathlib.Path, help="save the recorded trajectory (.npz)")
+    p.add_argument("--progress", action="store_true", help="show a progress bar")
+
+    p = sub.add_parser("segment", help="one-segment experiments of thesis chapter 6 / section 8.3")
+    _config_args(p)
+    p.add_argument("experiment", choices=["equilibrium", "axial", "bending-torque", "bending-force",
+                                          "tetanic"])
+    p.add_argument("--json", type=pathlib.Path, help="write measured vs predicted as JSON")
+
+    p = sub.add_parser("render", help="render a crawl (or a saved trajectory) to a video")
+    _config_args(p)
+    p.add_argument("--terrain", default="flat")
+    p.add_argument("--duration", type=_positive_float, default=10.0)
+    p.add_argument("--seed", type=_nonneg_int, default=0)
+    p.add_argument("--trajectory", type=pathlib.Path, help="replay this .npz instead of simulating")
+    p.add_argument("--out", type=pathlib.Path, required=True, help="output .mp4")
+    p.add_argument("--width", type=_positive_int, default=640)
+    p.add_argument("--height", type=_positive_int, default=480)
+    p.add_argument("--fps", type=_positive_int, default=30)
+    p.add_argument("--camera", default="track", help="track (default) or side")
+
+    p = sub.add_parser("sweep", help="run a YAML sweep of terrains, overrides and seeds")
+    p.add_argument("spec", type=pathlib.Path)
+    p.add_argument("--out", type=pathlib.Path, required=True)
+    p.add_argument("--workers", type=_positive_int, default=1)
+    p.add_argument("--backend", choices=["local", "dask"], default="local")
+    p.add_argument("--scheduler", help="address of an existing Dask scheduler")
+
+    p = sub.add_parser("bench", help="benchmarks, as ratios measured in one run")
+    p.add_argument("--json", type=pathlib.Path)
+    p.add_argument("--quick", action="store_true", help="fewer repeats")
+    return parser
+
+
+def _load_config(args):
+    from .config import load_config
+
+    return load_config(args.config, args.overrides)
+
+
+def cmd_generate(args) -> int:
+    from .models_io import write_models
+
+    written = write_models(_load_config(args), args.out)
+    for path in written:
+        print(path)
+    return 0
+
+
+def cmd_crawl(args) -> int:
+    from .crawl import crawl, format_table, write_json
+
+    config = _load_config(args)
+    for target in (args.json, args.video, args.trajectory):
+        _check_writable(target)
+    result = crawl(args.terrain, args.duration, config=config, seed=args.seed, progress=args.progress)
+    print(format_table(result))
+    if args.json:
+        write_json(result, args.json)
+    if args.trajectory:
+        result.trajectory.save(args.trajectory)
+    if args.plots:
+        from .plots import write_plots
+
+        for path in write_plots(result, args.plots):
+            print(f"wrote {path}")
+    if args.video:
+        from .render import render_trajectory_to_file
+
+        render_trajectory_to_file(result.trajectory, args.video)
+        print(f"wrote {args.video}")
+    if result.trajectory.failed:
+        print(f"caterpillar-mj: simulation failed: {result.trajectory.error}", file=sys.stderr)
+        return 1
+    return 0
+
+
+def cmd_segment(args) -> int:
+    from .experiments import cli_segment
+
+    return cli_segment(args, _load_config(args))
+
+
+def cmd_render(args) -> int:
+    from .render import cli_render
+
+    return cli_render(args, _load_config(args))
+
+
+def cmd_sweep(args) -> int:
+    from .sweep import cli_sweep
+
+    return cli_sweep(args)
+
+
+def cmd_bench(args) -> int:
+    from .bench import cli_bench
+
+    return cli_bench(args)
+
+
+def _check_writable(path: pathlib.Path | None) -> None:
+    if path is None:
+        return
+    parent = path.resolve().parent
+    if not parent.is_dir():
+        raise UsageError(f"cannot write {path}: folder {parent} does not exist")
+    import os
+
+    if not os.access(parent, os.W_OK):
+        raise UsageError(f"cannot write {path}: folder {parent} is not writable")
+
+
+COMMANDS = {"generate": cmd_generate, "crawl": cmd_crawl, "segment": cmd_segment,
+            "render": cmd_render, "sweep": cmd_sweep, "bench": cmd_bench}
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    from .simulation import SimulationError
+
+    try:
+        return COMMANDS[args.command](args)
+    except SimulationError as exc:
+        print(f"caterpillar-mj {args.command}: simulation failed: {exc}", file=sys.stderr)
+        return 1
+    except (ValueError, OSError) as exc:  # ConfigError, TerrainError, UsageError, ...
+        message = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        print(f"caterpillar-mj {args.command}: error: {message}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("caterpillar-mj: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,323 @@
+"""Validated, frozen model parameters in SI units.
+
+The defaults live in ``models/caterpillar.yaml`` (each value commented with its
+source). :func:`load_config` reads that file, deep-merges an optional user
+file over it, applies dotted overrides such as ``strut.force_n=0.1`` and
+returns a frozen :class:`Config`. Every bad value raises :class:`ConfigError`
+(a ``ValueError``) naming the dotted field, the value and the allowed range.
+
+Only this module reads YAML.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import pathlib
+from typing import Any, Mapping, Sequence
+
+import yaml
+
+DEFAULTS_PATH = pathlib.Path(__file__).resolve().parent.parent / "models" / "caterpillar.yaml"
+
+
+class ConfigError(ValueError):
+    """A configuration value is missing, unknown, of the wrong type or out of range."""
+
+    def __init__(self, field: str, message: str):
+        self.field = field
+        super().__init__(f"{field}: {message}" if field else message)
+
+
+def _f(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False,
+       choices: Sequence[str] | None = None, kind: type = float):
+    """A dataclass field with its validation range stored as metadata."""
+    return dataclasses.field(metadata={"lo": lo, "hi": hi, "lo_open": lo_open,
+                                       "choices": tuple(choices) if choices else None,
+                                       "kind": kind})
+
+
+def _pos(kind: type = float):
+    return _f(0.0, None, lo_open=True, kind=kind)
+
+
+def _unit(kind: type = float):
+    return _f(0.0, 1.0, kind=kind)
+
+
+class _Section:
+    """Validation shared by every section: types and ranges from field metadata."""
+
+    def __post_init__(self):
+        section = _SECTION_NAMES.get(type(self), type(self).__name__)
+        for f in dataclasses.fields(self):
+            meta, value, name = f.metadata, getattr(self, f.name), f"{section}.{f.name}"
+            kind = meta.get("kind", float)
+            if kind is float:
+                if isinstance(value, bool) or not isinstance(value, (int, float)):
+                    raise ConfigError(name, f"expected a number, got {value!r}")
+                value = float(value)
+                object.__setattr__(self, f.name, value)
+                if not math.isfinite(value):
+                    raise ConfigError(name, f"must be finite, got {value!r}")
+            elif kind is int:
+                if isinstance(value, bool) or not isinstance(value, int):
+                    raise ConfigError(name, f"expected an integer, got {value!r}")
+            elif kind is bool:
+                if not isinstance(value, bool):
+                    raise ConfigError(name, f"expected true or false, got {value!r}")
+                continue
+            elif kind is str:
+                if not isinstance(value, str):
+                    raise ConfigError(name, f"expected a string, got {value!r}")
+                if meta["choices"] and value not in meta["choices"]:
+                    raise ConfigError(name, f"{value!r} is not one of {', '.join(meta['choices'])}")
+                continue
+            lo, hi = meta["lo"], meta["hi"]
+            bad_lo = lo is not None and (value <= lo if meta["lo_open"] else value < lo)
+            bad_hi = hi is not None and value > hi
+            if bad_lo or bad_hi:
+                left = "(" if meta["lo_open"] else "["
+                lo_s = "-inf" if lo is None else f"{lo:g}"
+                hi_s = "inf)" if hi is None else f"{hi:g}]"
+                raise ConfigError(name, f"{value!r} is outside the allowed range {left}{lo_s}, {hi_s}")
+
+
+@dataclasses.dataclass(frozen=True)
+class Geometry(_Section):
+    """Segment geometry (thesis 5.1, 8.1). Lengths in metres."""
+    n_segments: int = _f(1, 64, kind=int)
+    bar_length_m: float = _pos()          # b, bar (antecosta) height
+    bar_radius_m: float = _pos()          # visual/inertial radius of a bar
+    strut_length_m: float = _pos()        # initial strut length s (stance length)
+    leg_length_m: float = _pos()          # h, bar bottom to foot bottom when lowered
+    foot_radius_m: float = _pos()
+
+
+@dataclasses.dataclass(frozen=True)
+class Masses(_Section):
+    """Masses in kilograms (thesis 8.1: 0.18 g per segment)."""
+    segment_mass_kg: float = _pos()       # body mass per segment; the N+1 bars share N of them
+    leg_mass_kg: float = _pos()           # each leg body (part of its bar's share)
+
+
+@dataclasses.dataclass(frozen=True)
+class Cable(_Section):
+    """Impedance cable (thesis 7.2.2, spec section 2). F = -Fs0/2 + K (L0 - L) - C v, tension only."""
+    stiffness_relaxed_n_m: float = _pos()     # K at filtered command 0
+    stiffness_shrunk_n_m: float = _pos()      # K at filtered command 1
+    rest_length_relaxed_m: float = _pos()     # L0 at filtered command 0
+    rest_length_shrunk_m: float = _pos()      # L0 at filtered command 1
+    damping_n_s_m: float = _f(0.0, None)      # C
+    filter_tau_s: float = _pos()              # low-pass time constant of the command
+    max_tension_n: float = _pos()             # actuator force limit (safety clamp)
+
+    def __post_init__(self):
+        super().__post_init__()
+        if self.rest_length_shrunk_m >= self.rest_length_relaxed_m:
+            raise ConfigError("cable.rest_length_shrunk_m",
+                              f"{self.rest_length_shrunk_m!r} must be below cable.rest_length_relaxed_m "
+                              f"({self.rest_length_relaxed_m!r})")
+
+
+@dataclasses.dataclass(frozen=True)
+class Strut(_Section):
+    """Hydrostatic strut (thesis 7.2.1): constant compression F_s0 minus damping."""
+    force_n: float = _pos()                   # F_s0, compression
+    damping_n_s_m: float = _f(0.0, None)      # C
+
+
+@dataclasses.dataclass(frozen=True)
+class ShearTorque(_Section):
+    """Area-conserving internal torque M = -K_M * beta (thesis 6.2.3)."""
+    stiffness_n_m_rad: float = _f(0.0, None)  # K_M (0 disables area conservation)
+
+
+@dataclasses.dataclass(frozen=True)
+class Legs(_Section):
+    """Prolegs (thesis 5.1.2, 7.2.3)."""
+    stroke_m: float = _pos()                  # lift height
+    move_time_s: float = _pos()               # duration of the cubic lift/lower path
+    kp_n_m: float = _pos()                    # position servo stiffness
+    kv_n_s_m: float = _f(0.0, None)           # position servo damping
+    friction: float = _pos()                  # sliding friction coefficient of a foot
+
+
+@dataclasses.dataclass(frozen=True)
+class Cpg(_Section):
+    """Level-1 step table parameters (thesis 7.3.1, spec section 8). Commands in [0, 1]."""
+    shrink_command: float = _unit()           # command during the first part of a shrink
+    hold_command: float = _unit()             # command that holds a segment shrunk
+    shrink_time_s: float = _pos()             # how long shrink_command is applied
+    relax_command: float = _unit()            # command that extends a segment
+    stance_command: float = _unit()           # initial resting command of every cable
+    lift_delay_s: float = _f(0.0, None)       # delay between the lifts of step 1
+    lower_delay_step1_s: float = _f(0.0, None)  # when L0 is lowered in step 1
+    lower_delay_s: float = _f(0.0, None)      # when the trailing leg is lowered in steps 2-9
+    lower_delay_step7_s: float = _f(0.0, None)
+    watchdog_s: float = _pos()                # a step longer than this is reported
+
+
+@dataclasses.dataclass(frozen=True)
+class Ganglia(_Section):
+    """Level-2 segment ganglia (thesis 7.3.2)."""
+    enabled: bool = _f(kind=bool)
+    stance_angle_deg: float = _f(0.0, 180.0, lo_open=True)  # alpha' for the single-segment case
+
+
+@dataclasses.dataclass(frozen=True)
+class SimParams(_Section):
+    """Simulation settings."""
+    timestep_s: float = _f(0.0, 0.01, lo_open=True)
+    control_period_s: float = _f(0.0, 0.1, lo_open=True)
+    settle_time_s: float = _f(0.0, None)     # metrics ignore this initial span
+    integrator: str = _f(choices=("implicitfast", "implicit", "Euler", "RK4"), kind=str)
+    contact_timeconst_s: float = _pos()       # solref time constant of contacts and constraints
+    contact_width_m: float = _pos()           # solimp transition width
+    gravity_m_s2: float = _f(0.0, 100.0)
+    record_period_s: float = _pos()           # trajectory sampling period
+
+
+@dataclasses.dataclass(frozen=True)
+class Controller(_Section):
+    """Low-level controller backend."""
+    backend: str = _f(choices=("callback", "native"), kind=str)
+
+
+_SECTIONS: dict[str, type] = {
+    "geometry": Geometry, "masses": Masses, "cable": Cable, "strut": Strut,
+    "shear": ShearTorque, "legs": Legs, "cpg": Cpg, "ganglia": Ganglia,
+    "sim": SimParams, "controller": Controller,
+}
+_SECTION_NAMES = {cls: name for name, cls in _SECTIONS.items()}
+
+
+@dataclasses.dataclass(frozen=True)
+class Config:
+    """The whole model: one frozen section per subsystem."""
+    geometry: Geometry
+    masses: Masses
+    cable: Cable
+    strut: Strut
+    shear: ShearTorque
+    legs: Legs
+    cpg: Cpg
+    ganglia: Ganglia
+    sim: SimParams
+    controller: Controller
+
+    def __post_init__(self):
+        if self.sim.control_period_s < self.sim.timestep_s:
+            raise ConfigError("sim.control_period_s", f"{self.sim.control_period_s!r} must be >= "
+                              f"sim.timestep_s ({self.sim.timestep_s!r})")
+
+    def to_dict(self) -> dict[str, dict[str, Any]]:
+        """Plain nested dict (for JSON output and hashing)."""
+        return {name: dataclasses.asdict(getattr(self, name)) for name in _SECTIONS}
+
+    def replace(self, **dotted: Any) -> "Config":
+        """A copy with dotted keys replaced, e.g. ``cfg.replace(**{"strut.force_n": 0.1})``."""
+        return from_dict(_merge(self.to_dict(), _dotted_to_nested(dotted)))
+
+
+def _read_yaml(path: pathlib.Path) -> dict:
+    try:
+        text = pathlib.Path(path).read_text()
+    except FileNotFoundError:
+        raise ConfigError("config", f"file not found: {path}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError("config", f"cannot read {path}: {exc}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" (line {mark.line + 1})" if mark is not None else ""
+        raise ConfigError("config", f"invalid YAML in {path}{where}") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError("config", f"{path} must hold a mapping of sections, got {type(data).__name__}")
+    return data
+
+
+def _merge(base: dict, top: Mapping) -> dict:
+    out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
+    for key, value in top.items():
+        if key not in _SECTIONS:
+            raise ConfigError(str(key), f"unknown section; allowed: {', '.join(_SECTIONS)}")
+        if not isinstance(value, Mapping):
+            raise ConfigError(str(key), f"expected a mapping of keys, got {value!r}")
+        section = dict(out.get(key, {}))
+        known = {f.name for f in dataclasses.fields(_SECTIONS[key])}
+        for sub, v in value.items():
+            if sub not in known:
+                raise ConfigError(f"{key}.{sub}", f"unknown key; allowed: {', '.join(sorted(known))}")
+            section[sub] = v
+        out[key] = section
+    return out
+
+
+def _parse_scalar(text: str) -> Any:
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError:
+        return text
+
+
+def _dotted_to_nested(overrides: Mapping[str, Any] | Sequence[str] | None) -> dict:
+    nested: dict[str, dict] = {}
+    if overrides is None:
+        return nested
+    items: list[tuple[str, Any]] = []
+    if isinstance(overrides, Mapping):
+        items = list(overrides.items())
+    else:
+        for item in overrides:
+            if not isinstance(item, str) or "=" not in item:
+                raise ConfigError("override", f"expected KEY=VALUE, got {item!r}")
+            key, value = item.split("=", 1)
+            items.append((key.strip(), _parse_scalar(value.strip())))
+    for key, value in items:
+        parts = key.split(".")
+        if len(parts) != 2 or not all(parts):
+            raise ConfigError(key, "override keys are SECTION.KEY, e.g. strut.force_n")
+        nested.setdefault(parts[0], {})[parts[1]] = value
+    return nested
+
+
+def from_dict(data: Mapping[str, Mapping[str, Any]]) -> Config:
+    """Build a :class:`Config` from a complete nested dict, validating every field."""
+    sections = {}
+    for name, cls in _SECTIONS.items():
+        values = dict(data.get(name, {}))
+        missing = [f.name for f in dataclasses.fields(cls) if f.name not in values]
+        if missing:
+            raise ConfigError(f"{name}.{missing[0]}", "missing value")
+        sections[name] = cls(**values)
+    return Config(**sections)
+
+
+def load_config(path: str | pathlib.Path | None = None,
+                overrides: Mapping[str, Any] | Sequence[str] | None = None) -> Config:
+    """Load the default config, merge an optional user YAML file and dotted overrides.
+
+    Args:
+        path: a YAML file with any subset of the sections of ``models/caterpillar.yaml``.
+        overrides: ``{"strut.force_n": 0.1}`` or ``["strut.force_n=0.1", ...]``.
+
+    Returns:
+        A validated, frozen :class:`Config`.
+
+    Raises:
+        ConfigError: naming the field, the value and the allowed range.
+    """
+    data = _merge({}, _read_yaml(DEFAULTS_PATH))
+    if path is not None:
+        data = _merge(data, _read_yaml(pathlib.Path(path)))
+    data = _merge(data, _dotted_to_nested(overrides))
+    return from_dict(data)
+
+
+def default_config() -> Config:
+    """The defaults of ``models/caterpillar.yaml``."""
+    return load_config()

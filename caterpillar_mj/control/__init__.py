@@ -1,0 +1,1 @@
+"""Controllers: low level (impedance law, legs, grip) and high level (CPG, ganglia)."""

@@ -1,0 +1,86 @@
+"""Every MJCF name of the model, in one place.
+
+Index 0 is posterior (tail); +x of bar_0 points anterior; every hinge turns about +y.
+Segment ``i`` (1..N) joins ``bar_{i-1}`` to ``bar_i``; leg ``j`` (0..N) hangs from ``bar_j``.
+"""
+
+from __future__ import annotations
+
+ROOT_JOINTS = ("root_x", "root_z", "root_pitch")
+CABLE_SIDES = ("top", "bottom")   # thesis C_i1 (top) and C_i2 (bottom)
+TERRAIN_PREFIX = "terrain"
+TRACKING_CAMERA = "track"
+SIDE_CAMERA = "side"
+
+
+def bar(j: int) -> str:
+    return f"bar_{j}"
+
+
+def bar_site(j: int, end: str) -> str:
+    """Site at the ``top``, ``bottom`` or ``mid`` point of bar j."""
+    return f"bar_{j}_{end}"
+
+
+def strut_hinge_posterior(i: int) -> str:
+    return f"strut_{i}_hinge_posterior"
+
+
+def strut_slide(i: int) -> str:
+    return f"strut_{i}_slide"
+
+
+def strut_hinge_anterior(i: int) -> str:
+    return f"strut_{i}_hinge_anterior"
+
+
+def strut_tendon(i: int) -> str:
+    """Visual spatial tendon along strut i (bar midpoints)."""
+    return f"strut_{i}"
+
+
+def cable(i: int, side: str) -> str:
+    return f"cable_{i}_{side}"
+
+
+def shear(i: int) -> str:
+    """Fixed tendon beta_i = (q_posterior - q_anterior) / 2 carrying the internal torque."""
+    return f"shear_{i}"
+
+
+def leg(j: int) -> str:
+    return f"leg_{j}"
+
+
+def leg_lift(j: int) -> str:
+    return f"leg_{j}_lift"
+
+
+def foot(j: int) -> str:
+    """Foot geom and foot site share this name."""
+    return f"foot_{j}"
+
+
+def foot_touch(j: int) -> str:
+    return f"foot_{j}_touch"
+
+
+def grip(j: int) -> str:
+    return f"grip_{j}"
+
+
+def grip_anchor(j: int) -> str:
+    """Mocap body (and its site) that pins foot j where it touched the terrain."""
+    return f"grip_{j}_anchor"
+
+
+def length_sensor(element: str) -> str:
+    return f"{element}_length"
+
+
+def velocity_sensor(element: str) -> str:
+    return f"{element}_velocity"
+
+
+def terrain_geom(k: int) -> str:
+    return f"{TERRAIN_PREFIX}_{k}"

@@ -1,0 +1,169 @@
+"""Named read-only views over ``MjModel`` / ``MjData``.
+
+All ids are resolved once, from the names in :mod:`names`, into index arrays
+(:class:`ModelIndex`). Nothing outside this module indexes ``qpos``, ``ctrl``,
+``sensordata`` or ``ten_length`` by position.
+
+Cable arrays have shape (2N,), ordered ``cable_1_top, cable_1_bottom, cable_2_top, ...``;
+segment arrays have shape (N,); leg / bar arrays have shape (N+1,).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import mujoco
+import numpy as np
+
+from . import names
+
+
+def _id(model: mujoco.MjModel, kind: mujoco.mjtObj, name: str) -> int:
+    i = mujoco.mj_name2id(model, kind, name)
+    if i < 0:
+        raise KeyError(f"model has no {kind.name[6:].lower()} named {name!r}")
+    return i
+
+
+@dataclasses.dataclass(frozen=True)
+class ModelIndex:
+    """Index arrays of every element of the caterpillar in one compiled model."""
+    n_segments: int
+    cable_tendon: np.ndarray       # (2N,)
+    strut_tendon: np.ndarray       # (N,)
+    shear_tendon: np.ndarray       # (N,)
+    slide_qpos: np.ndarray         # (N,)
+    slide_dof: np.ndarray          # (N,)
+    hinge_post_qpos: np.ndarray    # (N,)
+    hinge_ant_qpos: np.ndarray     # (N,)
+    leg_qpos: np.ndarray           # (N+1,)
+    cable_act: np.ndarray          # (2N,)
+    strut_act: np.ndarray          # (N,)
+    shear_act: np.ndarray          # (N,)
+    leg_act: np.ndarray            # (N+1,)
+    touch_adr: np.ndarray          # (N+1,) sensordata address of foot_j_touch
+    foot_site: np.ndarray          # (N+1,)
+    grip_eq: np.ndarray            # (N+1,)
+    grip_mocap: np.ndarray         # (N+1,)
+    bar_body: np.ndarray           # (N+1,)
+    bar_top_site: np.ndarray       # (N+1,)
+    bar_bottom_site: np.ndarray    # (N+1,)
+    bar_mid_site: np.ndarray       # (N+1,)
+    root_qpos: np.ndarray          # (3,) x, z, pitch
+    root_dof: np.ndarray           # (3,)
+
+    @classmethod
+    def from_model(cls, model: mujoco.MjModel) -> "ModelIndex":
+        O = mujoco.mjtObj
+        n = 0
+        while mujoco.mj_name2id(model, O.mjOBJ_BODY, names.bar(n + 1)) >= 0:
+            n += 1
+        seg, legs = range(1, n + 1), range(n + 1)
+        jnt = lambda nm: _id(model, O.mjOBJ_JOINT, nm)
+        ten = lambda nm: _id(model, O.mjOBJ_TENDON, nm)
+        act = lambda nm: _id(model, O.mjOBJ_ACTUATOR, nm)
+        site = lambda nm: _id(model, O.mjOBJ_SITE, nm)
+        cables = [names.cable(i, s) for i in seg for s in names.CABLE_SIDES]
+        arr = lambda xs: np.array(list(xs), dtype=np.int64)
+        return cls(
+            n_segments=n,
+            cable_tendon=arr(ten(c) for c in cables),
+            strut_tendon=arr(ten(names.strut_tendon(i)) for i in seg),
+            shear_tendon=arr(ten(names.shear(i)) for i in seg),
+            slide_qpos=arr(model.jnt_qposadr[jnt(names.strut_slide(i))] for i in seg),
+            slide_dof=arr(model.jnt_dofadr[jnt(names.strut_slide(i))] for i in seg),
+            hinge_post_qpos=arr(model.jnt_qposadr[jnt(names.strut_hinge_posterior(i))] for i in seg),
+            hinge_ant_qpos=arr(model.jnt_qposadr[jnt(names.strut_hinge_anterior(i))] for i in seg),
+            leg_qpos=arr(model.jnt_qposadr[jnt(names.leg_lift(j))] for j in legs),
+            cable_act=arr(act(c) for c in cables),
+            strut_act=arr(act(names.strut_slide(i)) for i in seg),
+            shear_act=arr(act(names.shear(i)) for i in seg),
+            leg_act=arr(act(names.leg_lift(j)) for j in legs),
+            touch_adr=arr(model.sensor_adr[_id(model, O.mjOBJ_SENSOR, names.foot_touch(j))]
+                          for j in legs),
+            foot_site=arr(site(names.foot(j)) for j in legs),
+            grip_eq=arr(_id(model, O.mjOBJ_EQUALITY, names.grip(j)) for j in legs),
+            grip_mocap=arr(model.body_mocapid[_id(model, O.mjOBJ_BODY, names.grip_anchor(j))]
+                           for j in legs),
+            bar_body=arr(_id(model, O.mjOBJ_BODY, names.bar(j)) for j in legs),
+            bar_top_site=arr(site(names.bar_site(j, "top")) for j in legs),
+            bar_bottom_site=arr(site(names.bar_site(j, "bottom")) for j in legs),
+            bar_mid_site=arr(site(names.bar_site(j, "mid")) for j in legs),
+            root_qpos=arr(model.jnt_qposadr[jnt(nm)] for nm in names.ROOT_JOINTS),
+            root_dof=arr(model.jnt_dofadr[jnt(nm)] for nm in names.ROOT_JOINTS),
+        )
+
+
+# --- reads (all return fresh arrays) ------------------------------------------------------
+
+def cable_lengths_m(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    return data.ten_length[ix.cable_tendon]
+
+
+def cable_velocities_m_s(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    return data.ten_velocity[ix.cable_tendon]
+
+
+def strut_lengths_m(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    return data.ten_length[ix.strut_tendon]
+
+
+def strut_velocities_m_s(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    return data.qvel[ix.slide_dof]
+
+
+def bending_angles_rad(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """theta_i = q_posterior + q_anterior (> 0: top cable longer)."""
+    return data.qpos[ix.hinge_post_qpos] + data.qpos[ix.hinge_ant_qpos]
+
+
+def shear_angles_rad(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """beta_i = (q_posterior - q_anterior) / 2 (0 for a trapezoid)."""
+    return data.ten_length[ix.shear_tendon]
+
+
+def foot_contacts(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """True where foot j touches the terrain (``contact`` sensor, position stage)."""
+    return data.sensordata[ix.touch_adr] > 0
+
+
+def grips_active(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    return data.eq_active[ix.grip_eq].astype(bool)
+
+
+def foot_positions_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """(N+1, 2) foot contact points in world x-z (m)."""
+    return data.site_xpos[ix.foot_site][:, [0, 2]]
+
+
+def bar_ends_xz(ix: ModelIndex, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+    """(top, bottom) bar end points, each (N+1, 2) in world x-z (m)."""
+    return data.site_xpos[ix.bar_top_site][:, [0, 2]], data.site_xpos[ix.bar_bottom_site][:, [0, 2]]
+
+
+def bar_mid_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    return data.site_xpos[ix.bar_mid_site][:, [0, 2]]
+
+
+def bar_pitch_rad(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """Pitch of every bar about +y (rad), from its world rotation."""
+    xmat = data.xmat[ix.bar_body].reshape(-1, 3, 3)
+    return np.arctan2(xmat[:, 0, 2], xmat[:, 0, 0])
+
+
+def segment_areas_m2(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """Area of each segment's bar-end quadrilateral (shoelace formula), (N,) in m^2."""
+    top, bot = bar_ends_xz(ix, data)
+    return quad_areas_m2(top, bot)
+
+
+def quad_areas_m2(top: np.ndarray, bot: np.ndarray) -> np.ndarray:
+    """Shoelace areas of quads (bot_{i-1}, bot_i, top_i, top_{i-1}); top/bot (..., N+1, 2)."""
+    quad = np.stack([bot[..., :-1, :], bot[..., 1:, :], top[..., 1:, :], top[..., :-1, :]], -2)
+    x, z = quad[..., 0], quad[..., 1]
+    return 0.5 * np.abs((x * np.roll(z, -1, -1) - np.roll(x, -1, -1) * z).sum(-1))
+
+
+def centre_of_mass_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """Centre of mass of the whole caterpillar (subtree of bar_0), world x-z (m)."""
+    return data.subtree_com[ix.bar_body[0]][[0, 2]].copy()

@@ -1,0 +1,351 @@
+"""Simulation: owns the model, the data and the controllers; steps and records.
+
+Per physics step MuJoCo calls the low level (impedance law) through the
+dispatcher of :mod:`control.callback`. Every control period the simulation
+advances the leg/grip state machines, hands touchdown events to the high level
+and passes its commands down. Recording samples a :class:`Trajectory`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import pathlib
+from typing import Any, Protocol, Sequence
+
+import mujoco
+import numpy as np
+
+from . import physics
+from .builder import build_model
+from .config import Config, default_config
+from .control import callback, impedance
+from .control.lowlevel import LowLevelController
+from .terrain import Terrain, parse_terrain
+
+
+class SimulationError(RuntimeError):
+    """The simulation diverged or reached a physically absurd state."""
+
+    def __init__(self, message: str, time_s: float, segment: int | None = None, cause: str = ""):
+        self.time_s, self.segment, self.cause = time_s, segment, cause
+        where = f", segment H{segment}" if segment is not None else ""
+        super().__init__(f"t = {time_s:.4f} s{where}: {message}")
+
+
+@dataclasses.dataclass
+class State:
+    """A snapshot of the caterpillar (SI units). Cable arrays (2N,), segment arrays (N,), legs (N+1,)."""
+    time_s: float
+    cable_length_m: np.ndarray
+    cable_velocity_m_s: np.ndarray
+    cable_tension_n: np.ndarray
+    cable_command: np.ndarray
+    cable_filtered_command: np.ndarray
+    strut_length_m: np.ndarray
+    strut_force_n: np.ndarray
+    bending_rad: np.ndarray
+    shear_rad: np.ndarray
+    internal_torque_n_m: np.ndarray
+    grip_state: np.ndarray
+    leg_lift_command: np.ndarray
+    foot_contact: np.ndarray
+    foot_xz_m: np.ndarray
+    bar_mid_xz_m: np.ndarray
+    bar_pitch_rad: np.ndarray
+    com_xz_m: np.ndarray
+    area_m2: float
+
+
+class HighLevel(Protocol):
+    """What the simulation expects of a high-level controller."""
+
+    def reset(self, state: State) -> tuple[np.ndarray, np.ndarray]: ...
+
+    def update(self, state: State, touchdowns: Sequence[int],
+               liftoffs: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+        """Return (cable commands (2N,) in [0, 1], leg lift commands (N+1,) bool)."""
+
+
+_RECORDED = ("cable_length_m", "cable_tension_n", "cable_command", "strut_length_m",
+             "strut_force_n", "bending_rad", "shear_rad", "grip_state", "leg_lift_command",
+             "foot_contact", "foot_xz_m", "com_xz_m", "area_m2")
+
+
+@dataclasses.dataclass
+class Trajectory:
+    """Recorded arrays, one row per sample (``sim.record_period_s``).
+
+    ``qpos`` and ``mocap_pos`` / ``eq_active`` allow an exact kinematic replay
+    (rendering). ``events`` lists (time_s, kind, leg) with kind ``touchdown`` or
+    ``liftoff``; ``cpg_step`` / ``stride`` come from the high level (-1 without one).
+    """
+    time_s: np.ndarray
+    qpos: np.ndarray
+    mocap_pos: np.ndarray
+    eq_active: np.ndarray
+    cable_length_m: np.ndarray
+    cable_tension_n: np.ndarray
+    cable_command: np.ndarray
+    strut_length_m: np.ndarray
+    strut_force_n: np.ndarray
+    bending_rad: np.ndarray
+    shear_rad: np.ndarray
+    grip_state: np.ndarray
+    leg_lift_command: np.ndarray
+    foot_contact: np.ndarray
+    foot_xz_m: np.ndarray
+    com_xz_m: np.ndarray
+    area_m2: np.ndarray
+    cpg_step: np.ndarray
+    stride: np.ndarray
+    events: list[tuple[float, str, int]]
+    terrain: str
+    config: dict[str, Any]
+    seed: int
+    failed: bool = False
+    error: str = ""
+
+    @property
+    def n_segments(self) -> int:
+        return self.strut_length_m.shape[1]
+
+    def save(self, path: str | pathlib.Path) -> None:
+        """Write an ``.npz`` file atomically (temporary file, then rename)."""
+        import json
+        import os
+        import tempfile
+
+        path = pathlib.Path(path)
+        arrays = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
+                  if isinstance(getattr(self, f.name), np.ndarray)}
+        meta = {"events": self.events, "terrain": self.terrain, "config": self.config,
+                "seed": self.seed, "failed": self.failed, "error": self.error}
+        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz.tmp")
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                np.savez_compressed(fh, meta=np.array(json.dumps(meta)), **arrays)
+            os.replace(tmp, path)
+        except BaseException:
+            pathlib.Path(tmp).unlink(missing_ok=True)
+            raise
+
+    @classmethod
+    def load(cls, path: str | pathlib.Path) -> "Trajectory":
+        import json
+
+        with np.load(path, allow_pickle=False) as z:
+            meta = json.loads(str(z["meta"]))
+            arrays = {k: z[k] for k in z.files if k != "meta"}
+        meta["events"] = [tuple(e) for e in meta["events"]]
+        return cls(**arrays, **meta)
+
+
+class Simulation:
+    """One caterpillar on one terrain.
+
+    Args:
+        config: parameters (defaults from ``models/caterpillar.yaml``).
+        terrain: terrain string or :class:`Terrain`.
+        seed: random seed (initial-pose noise of ``initial_noise_m``).
+        high_level: ``"hierarchy"`` (CPG + ganglia, default), ``None`` (commands stay as set
+            with :meth:`set_cable_commands` / :meth:`set_leg_commands`) or a :class:`HighLevel`.
+        initial_noise_m: standard deviation of a random perturbation of the strut lengths (m).
+    """
+
+    def __init__(self, config: Config | None = None, terrain: "str | Terrain" = "flat",
+                 seed: int = 0, high_level: "str | HighLevel | None" = "hierarchy",
+                 initial_noise_m: float = 0.0):
+        self.config = config or default_config()
+        self.terrain = parse_terrain(terrain)
+        self.seed = int(seed)
+        self.initial_noise_m = float(initial_noise_m)
+        self.model = build_model(self.config, self.terrain)
+        self.data = mujoco.MjData(self.model)
+        self.index = physics.ModelIndex.from_model(self.model)
+        self.low = LowLevelController(self.config, self.index, self.terrain)
+        if high_level == "hierarchy":
+            from .control.hierarchy import HighLevelController
+            high_level = HighLevelController(self.config)
+        self.high = high_level
+        dt = self.config.sim.timestep_s
+        self.steps_per_control = max(1, int(round(self.config.sim.control_period_s / dt)))
+        self._closed = False
+        self.events: list[tuple[float, str, int]] = []
+        callback.register(self.data, self.low)
+        self.reset()
+
+    # --- lifecycle -----------------------------------------------------------------------
+    def reset(self, seed: int | None = None) -> State:
+        """Back to the initial pose (all feet locked, stance commands); returns the state."""
+        if seed is not None:
+            self.seed = int(seed)
+        mujoco.mj_resetData(self.model, self.data)
+        if self.initial_noise_m > 0:
+            rng = np.random.default_rng(self.seed)
+            self.data.qpos[self.index.slide_qpos] += rng.normal(
+                0.0, self.initial_noise_m, self.index.n_segments)
+        self.low.reset(self.data.time)
+        self._step_count = 0
+        self.events = []
+        with callback.suspended():
+            mujoco.mj_forward(self.model, self.data)
+        self.low.initial_grips(self.data)
+        state = self.state()
+        if self.high is not None:
+            cables, legs = self.high.reset(state)
+            self.low.set_cable_commands(cables, self.data.time)
+            self.low.set_leg_commands(legs, self.data.time)
+        return state
+
+    def close(self) -> None:
+        if not self._closed:
+            callback.unregister(self.data)
+            self._closed = True
+
+    def __enter__(self) -> "Simulation":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:
+            pass
+
+    # --- commands --------------------------------------------------------------------------
+    def set_cable_commands(self, commands) -> None:
+        """Cable commands in [0, 1], (2N,) ordered cable_1_top, cable_1_bottom, ..."""
+        self.low.set_cable_commands(commands, self.data.time)
+
+    def set_leg_commands(self, lift) -> None:
+        """Leg lift commands, (N+1,) booleans (True = lift)."""
+        self.low.set_leg_commands(lift, self.data.time)
+
+    # --- stepping --------------------------------------------------------------------------
+    @property
+    def time_s(self) -> float:
+        return float(self.data.time)
+
+    def step(self, n: int = 1) -> None:
+        """Advance ``n`` physics steps; the control period runs whenever it falls due."""
+        if self._closed:
+            raise RuntimeError("simulation is closed")
+        remaining = int(n)
+        while remaining > 0:
+            if self._step_count % self.steps_per_control == 0:
+                self._control_tick()
+            k = min(remaining, self.steps_per_control - self._step_count % self.steps_per_control)
+            with callback.active():
+                mujoco.mj_step(self.model, self.data, nstep=k)
+            self._step_count += k
+            remaining -= k
+            self._check()
+
+    def _control_tick(self) -> None:
+        touchdowns, liftoffs = self.low.update_legs(self.data)
+        t = self.time_s
+        self.events.extend((t, "touchdown", j) for j in touchdowns)
+        self.events.extend((t, "liftoff", j) for j in liftoffs)
+        if self.high is not None:
+            cables, legs = self.high.update(self.state(), touchdowns, liftoffs)
+            self.low.set_cable_commands(cables, t)
+            self.low.set_leg_commands(legs, t)
+
+    def _check(self) -> None:
+        d = self.data
+        if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number > 0:
+            raise SimulationError("MuJoCo reported bad accelerations (the simulation diverged)",
+                                  self.time_s, cause="bad_qacc")
+        if not np.all(np.isfinite(d.qpos)):
+            raise SimulationError("non-finite positions", self.time_s, cause="nan")
+        lengths = d.ten_length[self.index.cable_tendon]
+        limit = 3.0 * self.config.cable.rest_length_relaxed_m
+        if np.any(lengths > limit):
+            i = int(np.argmax(lengths)) // 2 + 1
+            raise SimulationError(f"cable length {lengths.max() * 1e3:.2f} mm exceeds 3 x the relaxed "
+                                  f"rest length", self.time_s, segment=i, cause="cable_overstretch")
+
+    # --- reading ---------------------------------------------------------------------------
+    def state(self) -> State:
+        ix, d, law = self.index, self.data, self.low.law
+        L = physics.cable_lengths_m(ix, d)
+        v = physics.cable_velocities_m_s(ix, d)
+        cf = self.low.filtered_commands(d.time)
+        beta = physics.shear_angles_rad(ix, d)
+        vs = physics.strut_velocities_m_s(ix, d)
+        return State(
+            time_s=float(d.time), cable_length_m=L, cable_velocity_m_s=v,
+            cable_tension_n=impedance.cable_tension_n(L, v, cf, law),
+            cable_command=self.low.command.copy(), cable_filtered_command=cf,
+            strut_length_m=physics.strut_lengths_m(ix, d),
+            strut_force_n=impedance.strut_force_n(vs, law),
+            bending_rad=physics.bending_angles_rad(ix, d), shear_rad=beta,
+            internal_torque_n_m=impedance.shear_torque_n_m(beta, law),
+            grip_state=self.low.grip_states, leg_lift_command=self.low.leg_lift.copy(),
+            foot_contact=physics.foot_contacts(ix, d), foot_xz_m=physics.foot_positions_xz(ix, d),
+            bar_mid_xz_m=physics.bar_mid_xz(ix, d), bar_pitch_rad=physics.bar_pitch_rad(ix, d),
+            com_xz_m=physics.centre_of_mass_xz(ix, d),
+            area_m2=float(physics.segment_areas_m2(ix, d).sum()),
+        )
+
+    def run(self, duration_s: float, progress: bool = False) -> Trajectory:
+        """Simulate ``duration_s`` more seconds, recording every ``sim.record_period_s``.
+
+        A :class:`SimulationError` stops the run; the partial trajectory is returned with
+        ``failed=True`` and ``error`` set (never as a success).
+        """
+        if not (isinstance(duration_s, (int, float)) and math.isfinite(duration_s) and duration_s > 0):
+            raise ValueError(f"duration_s: must be a positive number of seconds, got {duration_s!r}")
+        dt = self.config.sim.timestep_s
+        per_sample = max(1, int(round(self.config.sim.record_period_s / dt)))
+        n_samples = int(round(duration_s / dt)) // per_sample
+        rows: dict[str, list] = {k: [] for k in ("time_s", "qpos", "mocap_pos", "eq_active",
+                                                  "cpg_step", "stride") + _RECORDED}
+        bar = _progress(n_samples, progress, f"crawl {self.terrain.label}")
+        failed, error = False, ""
+        try:
+            self._record(rows)
+            for _ in range(n_samples):
+                self.step(per_sample)
+                self._record(rows)
+                bar.update(1)
+        except SimulationError as exc:
+            failed, error = True, str(exc)
+        finally:
+            bar.close()
+        arrays = {k: np.asarray(v) for k, v in rows.items()}
+        return Trajectory(**arrays, events=list(self.events), terrain=self.terrain.label,
+                          config=self.config.to_dict(), seed=self.seed, failed=failed, error=error)
+
+    def _record(self, rows: dict[str, list]) -> None:
+        s = self.state()
+        rows["time_s"].append(s.time_s)
+        rows["qpos"].append(self.data.qpos.copy())
+        rows["mocap_pos"].append(self.data.mocap_pos.copy())
+        rows["eq_active"].append(self.data.eq_active.copy())
+        for key in _RECORDED:
+            rows[key].append(getattr(s, key))
+        step, stride = (-1, -1)
+        if self.high is not None and hasattr(self.high, "phase"):
+            step, stride = self.high.phase()
+        rows["cpg_step"].append(step)
+        rows["stride"].append(stride)
+
+
+class _NoBar:
+    def update(self, n):
+        pass
+
+    def close(self):
+        pass
+
+
+def _progress(total: int, enabled: bool, desc: str):
+    if not enabled:
+        return _NoBar()
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="sample", leave=False)

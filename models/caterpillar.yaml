@@ -1,0 +1,57 @@
+# Default parameters of the caterpillar model (SI units: m, kg, s, N).
+# Source of each value: [S] thesis (Orki 2012), [R] derived in ../shared/physics_spec.md,
+# [P] proposal consistent with the thesis numbers, [T] tuned in this project.
+geometry:
+  n_segments: 8              # [S 5.1.3] eight abdominal segments
+  bar_length_m: 5.0e-3       # [S 8.1] body height 5 mm = bar length b
+  bar_radius_m: 0.25e-3      # [P] visual / inertial radius of a bar
+  strut_length_m: 4.45e-3    # [S Table 8.1] mean stance length
+  leg_length_m: 1.2e-3       # [P spec 10] h, bar bottom to foot bottom
+  foot_radius_m: 0.3e-3      # [P]
+masses:
+  segment_mass_kg: 0.18e-3   # [S 8.1] 0.18 g per segment; 9 bars share 8 x 0.18 g
+  leg_mass_kg: 5.0e-6        # [P] light leg, part of its bar's share
+cable:
+  stiffness_relaxed_n_m: 35.0   # [R spec 2] Kmin; Kmax/Kmin = 1.43 fits Table 8.2
+  stiffness_shrunk_n_m: 50.0    # [R spec 2] Kmax
+  rest_length_relaxed_m: 5.0e-3 # [P spec 10] L0 at c = 0
+  rest_length_shrunk_m: 2.2e-3  # [P spec 10] L0 at c = 1 (c = 0.2 gives 4.44 mm)
+  damping_n_s_m: 0.5            # [P spec 10] C; mechanical time constant 3C/2K ~ 15-20 ms << tau
+  filter_tau_s: 0.305           # [R spec 2] fits Table 8.2: 50 % at 0.26 s, 80 % at 0.56 s
+  max_tension_n: 0.5            # [P] safety clamp, ~6 x the resting tension
+strut:
+  force_n: 0.08              # [R spec 10] F_s0 = 80 mN (stage-1 root moment -> 13.8 % cable change)
+  damping_n_s_m: 0.5         # [S 7.2.2] same C as the cables
+shear:
+  stiffness_n_m_rad: 2.0e-4  # [P spec 10] K_M ~ 0.4 x K b^2 / 2
+legs:
+  stroke_m: 1.0e-3           # [P spec 10] lift height
+  move_time_s: 0.1           # [P spec 10] T_leg of the cubic path
+  kp_n_m: 2.0                # [P] leg servo: omega = sqrt(kp / m_leg) ~ 630 rad/s
+  kv_n_s_m: 5.0e-3           # [P] ~ critical damping of the leg servo
+  friction: 1.0              # [P] sliding friction of an unlocked foot
+cpg:
+  shrink_command: 1.0        # [P spec 8] SH: both cables at 1.0 ...
+  hold_command: 0.7          # [P spec 8] ... then held at 0.7 (L0(0.7) = 3.04 mm ~ 3.06 mm minimum)
+  shrink_time_s: 0.3         # [P spec 8 / Fig. 7.7]
+  relax_command: 0.0         # [P spec 8] RX: both cables to 0
+  stance_command: 0.2        # [P spec 10] resting command (L0 = 4.44 mm)
+  lift_delay_s: 0.05         # [P spec 8 / Fig. 7.7] L0, L1, L2 lift 0.05 s apart
+  lower_delay_step1_s: 0.25  # [P spec 8] L0 lowered at 0.25 s into step 1
+  lower_delay_s: 0.15        # [P spec 8] trailing leg lowered at 0.15 s in steps 2-9
+  lower_delay_step7_s: 0.20  # [P spec 8] L6 lowered at 0.20 s into step 7
+  watchdog_s: 3.0            # [P] a step longer than this is reported (thesis: no timeout)
+ganglia:
+  enabled: true              # [S 7.3.2]
+  stance_angle_deg: 90.0     # [S 7.3.2] single-segment target angle
+sim:
+  timestep_s: 5.0e-4         # [T] see README performance study
+  control_period_s: 2.5e-3   # [T] high level, grip and touchdown detection period
+  settle_time_s: 5.0         # [S 8.2.2] steady state after 5 s
+  integrator: implicitfast   # [T] implicit damping of tendons / joints
+  contact_timeconst_s: 1.0e-3  # [P MUJOCO_NOTES] ~2 x timestep for a mm-scale body
+  contact_width_m: 1.0e-5    # [P MUJOCO_NOTES] solimp transition width
+  gravity_m_s2: 9.81         # [S]
+  record_period_s: 0.01      # [P] trajectory sampling
+controller:
+  backend: callback          # callback (Python impedance law, reference) or native
