@@ -4,6 +4,7 @@ Public API (see README.md):
     load_config, build_xml, build_model, Simulation, Trajectory, crawl, CrawlResult.
 """
 
+from . import gl as _gl  # noqa: F401  (sets MUJOCO_GL before mujoco is imported)
 from .builder import build_model, build_spec, build_xml
 from .config import Config, ConfigError, load_config
 from .simulation import Simulation, SimulationError, State, Trajectory

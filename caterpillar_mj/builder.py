@@ -21,6 +21,7 @@ on ~0.1 g bodies is unstable at a 0.5 ms step).
 from __future__ import annotations
 
 import math
+from typing import Callable
 
 import mujoco
 import numpy as np
@@ -291,9 +292,18 @@ def build_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
     return build_spec(config, terrain, robot_only).to_xml()
 
 
-def build_model(config: Config | None = None, terrain: "str | Terrain" = "flat") -> mujoco.MjModel:
-    """Compiled ``MjModel`` of the caterpillar on ``terrain``."""
+def build_model(config: Config | None = None, terrain: "str | Terrain" = "flat",
+                spec_hook: "Callable[[mujoco.MjSpec], None] | None" = None) -> mujoco.MjModel:
+    """Compiled ``MjModel`` of the caterpillar on ``terrain``.
+
+    Args:
+        spec_hook: optional function that edits the ``MjSpec`` before compilation
+            (experiments use it, e.g. to hold the posterior bar by deleting the root joints).
+    """
     from .control import callback  # compilation must not run under a Python callback
 
+    spec = build_spec(config, terrain)
+    if spec_hook is not None:
+        spec_hook(spec)
     with callback.suspended():
-        return build_spec(config, terrain).compile()
+        return spec.compile()

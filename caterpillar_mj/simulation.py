@@ -11,7 +11,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import pathlib
-from typing import Any, Protocol, Sequence
+from typing import Any, Callable, Protocol, Sequence
 
 import mujoco
 import numpy as np
@@ -55,6 +55,30 @@ class State:
     bar_pitch_rad: np.ndarray
     com_xz_m: np.ndarray
     area_m2: float
+
+
+def read_state(index: physics.ModelIndex, data: mujoco.MjData, low: LowLevelController) -> State:
+    """Snapshot of the caterpillar in ``data`` (also used by the dm-control suite)."""
+    ix, d, law = index, data, low.law
+    L = physics.cable_lengths_m(ix, d)
+    v = physics.cable_velocities_m_s(ix, d)
+    cf = low.filtered_commands(d.time)
+    beta = physics.shear_angles_rad(ix, d)
+    vs = physics.strut_velocities_m_s(ix, d)
+    return State(
+        time_s=float(d.time), cable_length_m=L, cable_velocity_m_s=v,
+        cable_tension_n=impedance.cable_tension_n(L, v, cf, law),
+        cable_command=low.command.copy(), cable_filtered_command=cf,
+        strut_length_m=physics.strut_lengths_m(ix, d),
+        strut_force_n=impedance.strut_force_n(vs, law),
+        bending_rad=physics.bending_angles_rad(ix, d), shear_rad=beta,
+        internal_torque_n_m=impedance.shear_torque_n_m(beta, law),
+        grip_state=low.grip_states, leg_lift_command=low.leg_lift.copy(),
+        foot_contact=physics.foot_contacts(ix, d), foot_xz_m=physics.foot_positions_xz(ix, d),
+        bar_mid_xz_m=physics.bar_mid_xz(ix, d), bar_pitch_rad=physics.bar_pitch_rad(ix, d),
+        com_xz_m=physics.centre_of_mass_xz(ix, d),
+        area_m2=float(physics.segment_areas_m2(ix, d).sum()),
+    )
 
 
 class HighLevel(Protocol):
@@ -151,16 +175,18 @@ class Simulation:
         high_level: ``"hierarchy"`` (CPG + ganglia, default), ``None`` (commands stay as set
             with :meth:`set_cable_commands` / :meth:`set_leg_commands`) or a :class:`HighLevel`.
         initial_noise_m: standard deviation of a random perturbation of the strut lengths (m).
+        spec_hook: optional edit of the ``MjSpec`` before compilation (experiments).
     """
 
     def __init__(self, config: Config | None = None, terrain: "str | Terrain" = "flat",
                  seed: int = 0, high_level: "str | HighLevel | None" = "hierarchy",
-                 initial_noise_m: float = 0.0):
+                 initial_noise_m: float = 0.0,
+                 spec_hook: "Callable[[mujoco.MjSpec], None] | None" = None):
         self.config = config or default_config()
         self.terrain = parse_terrain(terrain)
         self.seed = int(seed)
         self.initial_noise_m = float(initial_noise_m)
-        self.model = build_model(self.config, self.terrain)
+        self.model = build_model(self.config, self.terrain, spec_hook)
         self.data = mujoco.MjData(self.model)
         self.index = physics.ModelIndex.from_model(self.model)
         self.low = LowLevelController(self.config, self.index, self.terrain)
@@ -270,26 +296,8 @@ class Simulation:
 
     # --- reading ---------------------------------------------------------------------------
     def state(self) -> State:
-        ix, d, law = self.index, self.data, self.low.law
-        L = physics.cable_lengths_m(ix, d)
-        v = physics.cable_velocities_m_s(ix, d)
-        cf = self.low.filtered_commands(d.time)
-        beta = physics.shear_angles_rad(ix, d)
-        vs = physics.strut_velocities_m_s(ix, d)
-        return State(
-            time_s=float(d.time), cable_length_m=L, cable_velocity_m_s=v,
-            cable_tension_n=impedance.cable_tension_n(L, v, cf, law),
-            cable_command=self.low.command.copy(), cable_filtered_command=cf,
-            strut_length_m=physics.strut_lengths_m(ix, d),
-            strut_force_n=impedance.strut_force_n(vs, law),
-            bending_rad=physics.bending_angles_rad(ix, d), shear_rad=beta,
-            internal_torque_n_m=impedance.shear_torque_n_m(beta, law),
-            grip_state=self.low.grip_states, leg_lift_command=self.low.leg_lift.copy(),
-            foot_contact=physics.foot_contacts(ix, d), foot_xz_m=physics.foot_positions_xz(ix, d),
-            bar_mid_xz_m=physics.bar_mid_xz(ix, d), bar_pitch_rad=physics.bar_pitch_rad(ix, d),
-            com_xz_m=physics.centre_of_mass_xz(ix, d),
-            area_m2=float(physics.segment_areas_m2(ix, d).sum()),
-        )
+        """A snapshot of the current state."""
+        return read_state(self.index, self.data, self.low)
 
     def run(self, duration_s: float, progress: bool = False) -> Trajectory:
         """Simulate ``duration_s`` more seconds, recording every ``sim.record_period_s``.
