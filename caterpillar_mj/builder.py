@@ -107,6 +107,10 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
     foot.geom.conaffinity = 0
     foot.geom.condim = 3
     foot.geom.friction = [config.legs.friction, 0.005, 0.0001]
+    # Inactive contacts within the grip reach are detected by the contact sensor but exert
+    # no force (margin 0, gap = reach).
+    foot.geom.margin = 0.0
+    foot.geom.gap = config.legs.grip_reach_m
     foot.geom.rgba = list(_RGBA_FOOT)
 
     root_pos, root_pitch = initial_root_pose(config, terrain)
@@ -212,7 +216,7 @@ def _add_leg(spec, bar_body, j: int, config: Config, foot_default, visual_defaul
     leg.inertia = [i_leg, i_leg, 1e-14]
     leg.explicitinertial = True
     leg.add_joint(name=names.leg_lift(j), type=_joint_type("slide"), axis=[0, 0, 1],
-                  range=[0.0, 1.2 * legs.stroke_m], damping=0.0)
+                  range=[0.0, 1.2 * legs.stroke_m], armature=legs.armature_kg)
     leg.add_geom(default=visual_default, name=f"{names.leg(j)}_geom",
                  type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, 0, -(h - rf)],
                  size=[0.6 * rf, 0, 0], rgba=[0.35, 0.3, 0.2, 1])

@@ -140,7 +140,9 @@ class Legs(_Section):
     move_time_s: float = _pos()               # duration of the cubic lift/lower path
     kp_n_m: float = _pos()                    # position servo stiffness
     kv_n_s_m: float = _f(0.0, None)           # position servo damping
+    armature_kg: float = _pos()               # reflected inertia of the lift slide
     friction: float = _pos()                  # sliding friction coefficient of a foot
+    grip_reach_m: float = _f(0.0, 1e-3)       # a lowering foot this close to the terrain locks
 
 
 @dataclasses.dataclass(frozen=True)

@@ -27,9 +27,14 @@ shear:
 legs:
   stroke_m: 1.0e-3           # [P spec 10] lift height
   move_time_s: 0.1           # [P spec 10] T_leg of the cubic path
-  kp_n_m: 2.0                # [P] leg servo: omega = sqrt(kp / m_leg) ~ 630 rad/s
-  kv_n_s_m: 5.0e-3           # [P] ~ critical damping of the leg servo
+  kp_n_m: 20.0               # [T] leg servo: omega = sqrt(kp / armature) ~ 140 rad/s
+  kv_n_s_m: 0.25             # [T] ~ 0.9 x critical damping of the leg servo
+  armature_kg: 1.0e-3        # [T] lift-slide inertia: makes the joint limit and foot contact
+                             #     stiff against the body weight (constraint stiffness scales
+                             #     with the effective mass; a 5 mg leg sank 0.6 mm)
   friction: 1.0              # [P] sliding friction of an unlocked foot
+  grip_reach_m: 1.0e-4       # [T] proleg hooks reach 0.1 mm: a lowering foot this close locks
+                             #     (foot geom gap: detected, no contact force until touching)
 cpg:
   shrink_command: 1.0        # [P spec 8] SH: both cables at 1.0 ...
   hold_command: 0.7          # [P spec 8] ... then held at 0.7 (L0(0.7) = 3.04 mm ~ 3.06 mm minimum)

@@ -1,0 +1,187 @@
+"""Level 1: the central pattern generator (thesis 7.3.1, spec section 8).
+
+A stride is 9 steps (N + 1 for N segments). Step k ends when its leg touches down
+(step 1: L0; step k: L(k-1)) and the next step begins at once: transitions are
+triggered by touchdown, never by a clock. Within a step, commands are timed from
+the step's start and cut short when the step ends. The next stride begins when
+L(N-2) touches down (L6 for 8 segments), so consecutive strides overlap.
+
+The step table is data: :func:`step_table` returns, per step, a tuple of
+:class:`Action` rows. The CPG emits a *level-1 command* per segment (the same for
+both cables; ``None`` while the segment is in stance) and a lift command per leg.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+from typing import Sequence
+
+import numpy as np
+
+from ..config import ConfigError, Cpg
+
+
+class Kind(enum.Enum):
+    LIFT = "lift"        # lift leg j
+    LOWER = "lower"      # lower leg j
+    SHRINK = "shrink"    # segment i: cables to shrink_command
+    HOLD = "hold"        # segment i: cables to hold_command
+    RELAX = "relax"      # segment i: cables to relax_command
+
+
+@dataclasses.dataclass(frozen=True)
+class Action:
+    """One timed command of a step: at ``time_s`` after the step starts, do ``kind`` on ``index``."""
+    time_s: float
+    kind: Kind
+    index: int
+
+
+def end_leg(step: int) -> int:
+    """The leg whose touchdown ends ``step`` (1-based): L0 for step 1, L(k-1) for step k."""
+    return max(step - 1, 0)
+
+
+def step_table(n_segments: int, p: Cpg) -> tuple[tuple[Action, ...], ...]:
+    """The stride as data: ``table[k - 1]`` lists the actions of step k (k = 1 .. N+1).
+
+    Stage 1 (step 1): lift L0, L1, L2 and shrink H1-H3, ``lift_delay_s`` apart; lower L0.
+    Stage 2 (steps 2 .. N-2): relax H(k-1), lift L(k+1), shrink H(k+2), hold H(k), H(k+1);
+    lower L(k-1). Stage 3 (steps N-1 .. N+1): the same rule without legs or segments past
+    the head; step N-1 relaxes later and lowers later (spec section 8).
+    """
+    n = n_segments
+    if n < 4:
+        raise ConfigError("geometry.n_segments",
+                          f"{n} is too few for the crawl: the CPG needs at least 4 segments")
+    d = p.lift_delay_s
+    a = Action
+    table: list[tuple[Action, ...]] = []
+    step1 = []
+    for m in range(3):
+        step1 += [a(m * d, Kind.LIFT, m), a(m * d, Kind.SHRINK, m + 1),
+                  a(m * d + p.shrink_time_s, Kind.HOLD, m + 1)]
+    step1.append(a(p.lower_delay_step1_s, Kind.LOWER, 0))
+    table.append(tuple(sorted(step1, key=lambda x: x.time_s)))
+    for k in range(2, n + 2):
+        relax_t, lower_t = (d, p.lower_delay_step7_s) if k == n - 1 else (0.0, p.lower_delay_s)
+        rows = [a(0.0, Kind.HOLD, i) for i in (k, k + 1) if i <= n]
+        if k + 1 <= n:
+            rows.append(a(0.0, Kind.LIFT, k + 1))
+        if k + 2 <= n:
+            rows += [a(0.0, Kind.SHRINK, k + 2), a(p.shrink_time_s, Kind.HOLD, k + 2)]
+        rows += [a(relax_t, Kind.RELAX, k - 1), a(lower_t, Kind.LOWER, k - 1)]
+        table.append(tuple(sorted(rows, key=lambda x: x.time_s)))
+    return tuple(table)
+
+
+@dataclasses.dataclass
+class _Stride:
+    number: int
+    step: int
+    start_s: float
+    done: set[int] = dataclasses.field(default_factory=set)   # indices of executed actions
+
+
+@dataclasses.dataclass
+class Modulation:
+    """Bounded modulation of the pattern (dm-control ``hierarchy`` action mode).
+
+    Attributes:
+        frequency_scale: > 1 runs the timed commands of each step faster (0.5 .. 2).
+        amplitude_scale: scales shrink / hold commands toward 0 (0.5 .. 1.5, result clipped).
+    """
+    frequency_scale: float = 1.0
+    amplitude_scale: float = 1.0
+
+
+class CentralPatternGenerator:
+    """Level 1: contact-triggered strides.
+
+    Args:
+        n_segments: N (>= 4).
+        params: the ``cpg`` config section.
+        start_s: time of the first stride's start (s).
+    """
+
+    def __init__(self, n_segments: int, params: Cpg, start_s: float = 0.2):
+        self.n = n_segments
+        self.params = params
+        self.table = step_table(n_segments, params)
+        self.start_s = start_s
+        self.modulation = Modulation()
+        self.reset()
+
+    def reset(self) -> None:
+        self.strides: list[_Stride] = []
+        self.started = False
+        self.completed_strides = 0
+        self.segment_command: list[float | None] = [None] * (self.n + 1)   # index 1..N
+        self.leg_lift = np.zeros(self.n + 1, dtype=bool)
+        self.stalled: list[tuple[float, int, int]] = []   # (time, stride, step) watchdog reports
+        self.step_starts: list[tuple[float, int, int]] = []  # (time, stride, step)
+
+    def phase(self) -> tuple[int, int]:
+        """(step, stride number) of the newest stride; (0, 0) before the first."""
+        if not self.strides:
+            return 0, self.completed_strides
+        s = self.strides[-1]
+        return s.step, s.number
+
+    def end_swing(self, segment: int) -> None:
+        """Segment ``segment`` entered stance (its anterior leg touched down)."""
+        self.segment_command[segment] = None
+
+    def update(self, time_s: float, touchdowns: Sequence[int]) -> None:
+        """Advance steps on touchdown, then execute the due actions of every active stride."""
+        if not self.started:
+            if time_s + 1e-12 < self.start_s:
+                return
+            self.started = True
+            self._new_stride(time_s)
+        for leg in touchdowns:
+            for stride in list(self.strides):
+                if end_leg(stride.step) == leg:
+                    self._advance(stride, time_s)
+        for stride in self.strides:
+            self._execute(stride, time_s)
+            if time_s - stride.start_s > self.params.watchdog_s and (
+                    not self.stalled or self.stalled[-1][1:] != (stride.number, stride.step)):
+                self.stalled.append((time_s, stride.number, stride.step))
+
+    def _new_stride(self, time_s: float) -> None:
+        number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1
+        stride = _Stride(number, 1, time_s)
+        self.strides.append(stride)
+        self.step_starts.append((time_s, number, 1))
+
+    def _advance(self, stride: _Stride, time_s: float) -> None:
+        if stride.step == self.n + 1:
+            self.strides.remove(stride)
+            self.completed_strides = max(self.completed_strides, stride.number)
+            return
+        stride.step += 1
+        stride.start_s = time_s
+        stride.done = set()
+        self.step_starts.append((time_s, stride.number, stride.step))
+        if stride.step == self.n:   # L(N-2) touched down: the next stride begins
+            self._new_stride(time_s)
+
+    def _execute(self, stride: _Stride, time_s: float) -> None:
+        p, mod = self.params, self.modulation
+        elapsed = (time_s - stride.start_s) * mod.frequency_scale
+        for k, act in enumerate(self.table[stride.step - 1]):
+            if k in stride.done or act.time_s > elapsed + 1e-9:
+                continue
+            stride.done.add(k)
+            if act.kind is Kind.LIFT:
+                self.leg_lift[act.index] = True
+            elif act.kind is Kind.LOWER:
+                self.leg_lift[act.index] = False
+            else:
+                value = {Kind.SHRINK: p.shrink_command, Kind.HOLD: p.hold_command,
+                         Kind.RELAX: p.relax_command}[act.kind]
+                if act.kind is not Kind.RELAX:
+                    value = float(np.clip(value * mod.amplitude_scale, 0.0, 1.0))
+                self.segment_command[act.index] = value

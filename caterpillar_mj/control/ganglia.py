@@ -1,0 +1,101 @@
+"""Level 2: the segmental ganglia (thesis 7.3.2, Appendix B; spec section 9).
+
+Mode I (stance), once per touchdown: when L1 lands, the single-segment algorithm
+fits H1 to the target angle (90 deg); when Lk lands (k >= 2), the two-segments
+algorithm sets Hk and H(k-1) to the average of their measured angles. The result
+is stored as the segments' stance commands (s1, s2) for the top / bottom cables.
+
+Mode II (swing): level-1 command c (the same for both cables) is combined with the
+stored stance commands, A1 = c + (s1 - s2)/2, A2 = c + (s2 - s1)/2, each bounded to
+[0, 1] (eq. 7.3, 7.4): level 1 sets the mean contraction, the stance half-difference
+keeps the terrain bend.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+import numpy as np
+
+from .. import geometry
+from . import impedance
+
+
+def swing_commands(level1: float, stance_top: float, stance_bottom: float) -> tuple[float, float]:
+    """Eq. 7.3-7.4: combine a level-1 command with the stance commands; bounded to [0, 1]."""
+    half = 0.5 * (stance_top - stance_bottom)
+    return float(np.clip(level1 + half, 0.0, 1.0)), float(np.clip(level1 - half, 0.0, 1.0))
+
+
+def stance_commands(l1_m: float, l2_m: float, target_angle_rad: float, bar_length_m: float,
+                    leg_length_m: float, law: impedance.ElementLaw) -> tuple[float, float]:
+    """Single-segment algorithm (Appendix B): commands whose rest lengths fit the pinned feet.
+
+    Returns:
+        (top, bottom) commands in [0, 1] with L0(command) = the new cable lengths.
+    """
+    l1_new, l2_new = geometry.single_segment_lengths(l1_m, l2_m, target_angle_rad,
+                                                     bar_length_m, leg_length_m)
+    return (float(impedance.command_for_rest_length(l1_new, law)),
+            float(impedance.command_for_rest_length(l2_new, law)))
+
+
+class Ganglia:
+    """Per-segment stance fitting and swing combination.
+
+    Args:
+        n_segments: N.
+        bar_length_m, leg_length_m: geometry of the Appendix B algorithm.
+        law: element law (for L0(command)).
+        stance_angle_deg: target angle of the single-segment case.
+        initial_command: stance command of every cable at start.
+        enabled: without ganglia, stance commands stay at ``initial_command`` and swing
+            commands are level 1's.
+    """
+
+    def __init__(self, n_segments: int, bar_length_m: float, leg_length_m: float,
+                 law: impedance.ElementLaw, stance_angle_deg: float, initial_command: float,
+                 enabled: bool = True):
+        self.n = n_segments
+        self.b, self.h, self.law = bar_length_m, leg_length_m, law
+        self.target_rad = math.radians(stance_angle_deg)
+        self.initial_command = initial_command
+        self.enabled = enabled
+        self.reset()
+
+    def reset(self) -> None:
+        self.stance = np.full((self.n + 1, 2), self.initial_command)   # rows 1..N used
+
+    def on_touchdown(self, leg: int, cable_lengths_m: np.ndarray) -> list[int]:
+        """Mode I for the touchdown of leg ``leg``; returns the segments refitted.
+
+        Args:
+            cable_lengths_m: (2N,) current cable lengths, top/bottom per segment.
+        """
+        if not self.enabled or leg < 1 or leg > self.n:
+            return []
+        L = np.asarray(cable_lengths_m).reshape(self.n, 2)
+        if leg == 1:
+            self.stance[1] = stance_commands(L[0, 0], L[0, 1], self.target_rad, self.b, self.h, self.law)
+            return [1]
+        segs = [leg - 1, leg]
+        alphas = [geometry.segment_angle_rad(L[i - 1, 0], L[i - 1, 1], self.b) for i in segs]
+        target = float(np.mean(alphas))
+        for i in segs:
+            self.stance[i] = stance_commands(L[i - 1, 0], L[i - 1, 1], target, self.b, self.h, self.law)
+        return segs
+
+    def commands(self, level1: Sequence[float | None]) -> np.ndarray:
+        """(2N,) cable commands: stance commands, or Mode II where level 1 commands a segment."""
+        out = np.empty(2 * self.n)
+        for i in range(1, self.n + 1):
+            c = level1[i]
+            s_top, s_bot = self.stance[i]
+            if c is None:
+                out[2 * i - 2], out[2 * i - 1] = s_top, s_bot
+            elif self.enabled:
+                out[2 * i - 2], out[2 * i - 1] = swing_commands(c, s_top, s_bot)
+            else:
+                out[2 * i - 2] = out[2 * i - 1] = c
+        return out

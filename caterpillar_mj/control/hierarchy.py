@@ -1,0 +1,62 @@
+"""The high level: CPG (level 1) composed with the segmental ganglia (level 2).
+
+The low level only sees what this emits: 2N cable commands in [0, 1] and N+1 leg
+lift commands. Touchdown events (from the grip state machines) drive both levels.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+
+from ..config import Config
+from . import impedance
+from .cpg import CentralPatternGenerator
+from .ganglia import Ganglia
+
+
+class HighLevelController:
+    """CPG + ganglia.
+
+    Args:
+        config: model parameters (``cpg`` and ``ganglia`` sections, geometry).
+        start_s: time of the first stride (s).
+    """
+
+    def __init__(self, config: Config, start_s: float = 0.2):
+        g = config.geometry
+        self.config = config
+        self.cpg = CentralPatternGenerator(g.n_segments, config.cpg, start_s)
+        self.ganglia = Ganglia(g.n_segments, g.bar_length_m, g.leg_length_m,
+                               impedance.ElementLaw.from_config(config),
+                               config.ganglia.stance_angle_deg, config.cpg.stance_command,
+                               config.ganglia.enabled)
+
+    @property
+    def modulation(self):
+        return self.cpg.modulation
+
+    def reset(self, state) -> tuple[np.ndarray, np.ndarray]:
+        self.cpg.reset()
+        self.ganglia.reset()
+        return self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
+
+    def update(self, state, touchdowns: Sequence[int], liftoffs: Sequence[int] = ()
+               ) -> tuple[np.ndarray, np.ndarray]:
+        """One control period: touchdowns end swings and refit stance; then level-1 actions."""
+        for leg in touchdowns:
+            if 1 <= leg <= self.cpg.n:
+                self.cpg.end_swing(leg)
+            self.ganglia.on_touchdown(leg, state.cable_length_m)
+        self.cpg.update(state.time_s, touchdowns)
+        return self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
+
+    def phase(self) -> tuple[int, int]:
+        """(CPG step, stride number) of the newest stride."""
+        return self.cpg.phase()
+
+    @property
+    def stalled(self) -> list[tuple[float, int, int]]:
+        """Watchdog reports: (time_s, stride, step) of steps longer than ``cpg.watchdog_s``."""
+        return self.cpg.stalled

@@ -1,0 +1,128 @@
+"""``crawl()``: simulate a crawl and measure it against thesis chapter 8."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import pathlib
+import tempfile
+
+from .config import Config, default_config
+from .metrics import BIOLOGICAL, METRIC_KEYS, SEGMENT_KEYS, THESIS, compute_metrics
+from .simulation import Simulation, Trajectory
+from .terrain import parse_terrain
+
+
+@dataclasses.dataclass
+class CrawlResult:
+    """A crawl: its trajectory, the metrics dict (DESIGN.md keys) and per-segment rows."""
+    terrain: str
+    duration_s: float
+    seed: int
+    config: Config
+    trajectory: Trajectory
+    metrics: dict
+    per_segment: list[dict]
+
+    def to_json_dict(self) -> dict:
+        return {"terrain": self.terrain, "duration_s": self.duration_s, "seed": self.seed,
+                "config": self.config.to_dict(), "metrics": _clean(self.metrics),
+                "per_segment": [_clean(r) for r in self.per_segment],
+                "failed": self.trajectory.failed, "error": self.trajectory.error}
+
+
+def _clean(d: dict) -> dict:
+    """JSON-safe: NaN -> None."""
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, float) and not math.isfinite(v):
+            v = None
+        out[k] = v
+    return out
+
+
+def crawl(terrain="flat", duration_s: float = 30.0, config: Config | None = None, seed: int = 0,
+          progress: bool = False) -> CrawlResult:
+    """Simulate ``duration_s`` seconds of crawling on ``terrain`` and measure it.
+
+    Args:
+        terrain: terrain string (``flat``, ``incline:angle_deg=30``, ...) or Terrain.
+        duration_s: simulated time (s); metrics ignore the first ``sim.settle_time_s``.
+        config: parameters (defaults from models/caterpillar.yaml).
+        seed: random seed.
+        progress: show a progress bar.
+    """
+    config = config or default_config()
+    terrain = parse_terrain(terrain)
+    with Simulation(config, terrain, seed=seed) as sim:
+        traj = sim.run(duration_s, progress=progress)
+    metrics, per_segment = compute_metrics(traj, terrain)
+    return CrawlResult(terrain.label, float(duration_s), int(seed), config, traj, metrics, per_segment)
+
+
+_ROWS = [  # key, label, scale, unit
+    ("stride_length_m", "stride length", 1e3, "mm"),
+    ("stride_period_s", "new-stride period", 1, "s"),
+    ("stride_duration_s", "stride duration", 1, "s"),
+    ("velocity_m_s", "velocity", 1e3, "mm/s"),
+    ("distance_m", "distance", 1e3, "mm"),
+    ("strides", "complete strides", 1, ""),
+    ("stance_length_m", "stance strut length", 1e3, "mm"),
+    ("min_swing_length_m", "min swing length", 1e3, "mm"),
+    ("length_change", "length change", 100, "%"),
+    ("stance_time_s", "stance time", 1, "s"),
+    ("swing_time_s", "swing time", 1, "s"),
+    ("step_time_s", "step time", 1, "s"),
+    ("duty_factor", "duty factor (swing/step)", 100, "%"),
+    ("area_change", "body area change", 100, "%"),
+    ("cable_force_change", "H3 cable force change", 100, "%"),
+    ("max_legs_lifted", "max legs lifted", 1, ""),
+    ("max_segments_contracting", "max segments contracting", 1, ""),
+    ("detached", "detached", None, ""),
+]
+
+
+def _fmt(value, scale) -> str:
+    if value is None:
+        return "-"
+    if scale is None or isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, float) and not math.isfinite(value):
+        return "nan"
+    v = value * scale
+    return f"{v:.0f}" if isinstance(value, int) else f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
+
+
+def format_table(result: CrawlResult) -> str:
+    """The metrics table: measure | this model | thesis model | biological caterpillar."""
+    head = ("measure", "this model", "thesis model", "caterpillar")
+    rows = [head]
+    for key, label, scale, unit in _ROWS:
+        name = f"{label} ({unit})" if unit else label
+        rows.append((name, _fmt(result.metrics.get(key), scale), _fmt(THESIS.get(key), scale),
+                     _fmt(BIOLOGICAL.get(key), scale)))
+    widths = [max(len(r[c]) for r in rows) for c in range(4)]
+    lines = [f"crawl on {result.terrain}, {result.duration_s:g} s (metrics after "
+             f"{result.config.sim.settle_time_s:g} s of settling)"]
+    for k, r in enumerate(rows):
+        lines.append("  ".join(r[c].ljust(widths[c]) if c == 0 else r[c].rjust(widths[c]) for c in range(4)))
+        if k == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    return "\n".join(lines)
+
+
+def write_json(result: CrawlResult, path: str | os.PathLike) -> None:
+    """Write the DESIGN.md JSON atomically (no half-written file on failure)."""
+    path = pathlib.Path(path)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".json.tmp")
+    try:
+        with os.fdopen(fd, "w") as fh:
+            json.dump(result.to_json_dict(), fh, indent=2)
+            fh.write("\n")
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        pathlib.Path(tmp).unlink(missing_ok=True)
+        raise

@@ -1,0 +1,176 @@
+"""Gait metrics of thesis chapter 8 from a :class:`Trajectory` (spec section 11).
+
+Everything is measured after ``settle_s`` (thesis 8.2.2: steady state after 5 s).
+Definitions:
+  * stride length: displacement of the L0 foot along the surface between consecutive
+    touchdowns of L0 (m);
+  * stride period: time between consecutive stride starts (lift-offs of L0) (s);
+  * stride duration: from the lift-off of L0 to the touchdown of L(N) of the same stride (s);
+  * velocity: centre-of-mass progress along the surface per second (m/s);
+  * swing of segment Hi: from the lift-off of L(i-1) to the next touchdown of Li; stance:
+    the rest of the cycle; stance length: mean strut length in stance; min swing length:
+    mean over swings of the minimum strut length; length change: (stance - min) / stance;
+  * duty factor (thesis footnote 12): swing time / step time;
+  * area change: (max - min) / max of the body area;
+  * cable force change: max |T - F_s0/2| / (F_s0/2) over both H3 cables;
+  * max legs lifted: most legs commanded up at once (strides overlap, so up to 5);
+  * max segments contracting: most segments at once whose mean cable command is >= 0.5
+    (shrink 1.0 / hold 0.7, against ~0.2 in stance and 0 when relaxing);
+  * detached: at some sample no foot was locked, or the centre of mass was more than
+    3 bar lengths from the surface.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .control.legs import Grip
+from .simulation import Trajectory
+from .terrain import Terrain, parse_terrain
+
+METRIC_KEYS = ("stride_length_m", "stride_duration_s", "stride_period_s", "velocity_m_s",
+               "distance_m", "strides", "stance_length_m", "min_swing_length_m", "length_change",
+               "stance_time_s", "swing_time_s", "step_time_s", "duty_factor", "area_change",
+               "cable_force_change", "max_legs_lifted", "max_segments_contracting", "detached")
+SEGMENT_KEYS = ("segment", "stance_length_m", "min_swing_length_m", "length_change",
+                "stance_time_s", "swing_time_s", "step_time_s", "duty_factor")
+
+
+def _events(traj: Trajectory, kind: str, leg: int) -> np.ndarray:
+    return np.array([t for t, k, j in traj.events if k == kind and j == leg])
+
+
+def _mean(values) -> float:
+    values = [v for v in values if np.isfinite(v)]
+    return float(np.mean(values)) if values else float("nan")
+
+
+def _surface_s(terrain: Terrain, points_xz: np.ndarray) -> np.ndarray:
+    s, _, _ = terrain.project(points_xz)
+    return s
+
+
+def swing_windows(traj: Trajectory, segment: int, settle_s: float) -> list[tuple[float, float]]:
+    """(start, end) of every swing of segment ``segment`` (1-based) starting after ``settle_s``."""
+    lifts = _events(traj, "liftoff", segment - 1)
+    downs = _events(traj, "touchdown", segment)
+    windows = []
+    for t0 in lifts[lifts >= settle_s]:
+        later = downs[downs > t0]
+        if later.size:
+            windows.append((float(t0), float(later[0])))
+    return windows
+
+
+def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
+                    settle_s: float | None = None) -> tuple[dict, list[dict]]:
+    """All chapter-8 measures: ``(metrics, per_segment)`` with the keys of DESIGN.md."""
+    terrain = parse_terrain(terrain if terrain is not None else traj.terrain)
+    if settle_s is None:
+        settle_s = float(traj.config["sim"]["settle_time_s"])
+    n = traj.n_segments
+    t = traj.time_s
+    after = t >= settle_s
+    fs0 = float(traj.config["strut"]["force_n"])
+
+    # Strides: L0 lift-off starts a stride, L0 touchdown ends its step 1.
+    l0_down = _events(traj, "touchdown", 0)
+    l0_up = _events(traj, "liftoff", 0)
+    foot0 = traj.foot_xz_m[:, 0, :]
+    down_idx = np.searchsorted(t, l0_down[l0_down >= settle_s])
+    down_s = _surface_s(terrain, foot0[np.clip(down_idx, 0, len(t) - 1)]) if down_idx.size else np.array([])
+    stride_lengths = np.diff(down_s)
+    starts = l0_up[l0_up >= settle_s]
+    periods = np.diff(starts)
+    head_up, head_down = _events(traj, "liftoff", n), _events(traj, "touchdown", n)
+    durations = []
+    for t0 in starts:
+        # L(N) lifts once per stride (step N-1); the stride ends when it lands again.
+        up = head_up[head_up > t0]
+        down = head_down[head_down > up[0]] if up.size else np.array([])
+        if down.size:
+            durations.append(float(down[0] - t0))
+    complete = len(durations)
+
+    com_s = _surface_s(terrain, traj.com_xz_m)
+    distance = float(com_s[-1] - com_s[0]) if len(t) > 1 else 0.0
+    if after.sum() > 1:
+        ta, sa = t[after], com_s[after]
+        velocity = float(np.polyfit(ta - ta[0], sa, 1)[0])
+    else:
+        velocity = float("nan")
+
+    per_segment = []
+    for i in range(1, n + 1):
+        windows = swing_windows(traj, i, settle_s)
+        length = traj.strut_length_m[:, i - 1]
+        in_swing = np.zeros_like(t, dtype=bool)
+        mins = []
+        for a, b in windows:
+            m = (t >= a) & (t <= b)
+            in_swing |= m
+            if m.any():
+                mins.append(length[m].min())
+        stance_mask = after & ~in_swing
+        if windows:
+            stance_mask &= t <= windows[-1][1]
+        stance_len = float(length[stance_mask].mean()) if stance_mask.any() else float("nan")
+        swing_t = _mean([b - a for a, b in windows])
+        step_t = _mean(np.diff([a for a, _ in windows])) if len(windows) > 1 else float("nan")
+        min_len = _mean(mins)
+        per_segment.append({
+            "segment": i, "stance_length_m": stance_len, "min_swing_length_m": min_len,
+            "length_change": (stance_len - min_len) / stance_len if stance_len == stance_len else float("nan"),
+            "stance_time_s": step_t - swing_t, "swing_time_s": swing_t, "step_time_s": step_t,
+            "duty_factor": swing_t / step_t if step_t == step_t and step_t > 0 else float("nan"),
+        })
+
+    area = traj.area_m2[after] if after.any() else traj.area_m2
+    h3 = min(3, n)
+    tension = traj.cable_tension_n[after][:, 2 * h3 - 2: 2 * h3] if after.any() else traj.cable_tension_n
+    rest = 0.5 * fs0
+    lifted = traj.leg_lift_command.sum(1)
+    contracting = (traj.cable_command.reshape(len(t), n, 2).mean(2) >= 0.5).sum(1)
+    locked_any = (traj.grip_state == int(Grip.LOCKED)).any(1)
+    _, _, height = terrain.project(traj.com_xz_m)
+    bar = float(traj.config["geometry"]["bar_length_m"])
+    detached = bool((~locked_any).any() or (np.abs(height) > 3 * bar).any())
+
+    seg_mean = lambda key: _mean([row[key] for row in per_segment])
+    metrics = {
+        "stride_length_m": _mean(stride_lengths),
+        "stride_duration_s": _mean(durations),
+        "stride_period_s": _mean(periods),
+        "velocity_m_s": velocity,
+        "distance_m": distance,
+        "strides": int(complete),
+        "stance_length_m": seg_mean("stance_length_m"),
+        "min_swing_length_m": seg_mean("min_swing_length_m"),
+        "length_change": seg_mean("length_change"),
+        "stance_time_s": seg_mean("stance_time_s"),
+        "swing_time_s": seg_mean("swing_time_s"),
+        "step_time_s": seg_mean("step_time_s"),
+        "duty_factor": seg_mean("duty_factor"),
+        "area_change": float((area.max() - area.min()) / area.max()),
+        "cable_force_change": float(np.abs(tension - rest).max() / rest),
+        "max_legs_lifted": int(lifted.max()),
+        "max_segments_contracting": int(contracting.max()),
+        "detached": detached,
+    }
+    metrics["stride_lengths_m"] = [float(x) for x in stride_lengths]
+    return metrics, per_segment
+
+
+# Thesis model (Table 8.1, sections 8.2-8.5) and the biological caterpillar (same sections).
+THESIS = {
+    "stride_length_m": 4.19e-3, "stride_duration_s": 2.71, "stride_period_s": 2.16,
+    "velocity_m_s": 1.94e-3, "stance_length_m": 4.45e-3, "min_swing_length_m": 3.06e-3,
+    "length_change": 0.31, "stance_time_s": 1.17, "swing_time_s": 0.99, "step_time_s": 2.16,
+    "duty_factor": 0.46, "area_change": 0.0614, "cable_force_change": 0.138,
+    "max_segments_contracting": 3,
+}
+BIOLOGICAL = {
+    "stride_length_m": 8.52e-3, "stride_duration_s": 2.78, "stride_period_s": 2.81,
+    "velocity_m_s": 8.52e-3 / 2.81, "stance_length_m": 5.54e-3, "length_change": 0.30,
+    "duty_factor": 0.41, "max_segments_contracting": 4,
+}
