@@ -14,8 +14,8 @@ masses:
 cable:
   stiffness_relaxed_n_m: 35.0   # [R spec 2] Kmin; Kmax/Kmin = 1.43 fits Table 8.2
   stiffness_shrunk_n_m: 50.0    # [R spec 2] Kmax
-  rest_length_relaxed_m: 5.0e-3 # [P spec 10] L0 at c = 0
-  rest_length_shrunk_m: 2.2e-3  # [P spec 10] L0 at c = 1 (c = 0.2 gives 4.44 mm)
+  rest_length_relaxed_m: 5.5e-3 # [T] L0 at c = 0 (spec proposed 5.0 mm: stance then settled at 3.97 mm)
+  rest_length_shrunk_m: 2.15e-3 # [T] L0 at c = 1; L0(0.7) = 3.16 mm gives the 3.06 mm swing minimum
   damping_n_s_m: 0.5            # [P spec 10] C; mechanical time constant 3C/2K ~ 15-20 ms << tau
   filter_tau_s: 0.305           # [R spec 2] fits Table 8.2: 50 % at 0.26 s, 80 % at 0.56 s
   max_tension_n: 0.5            # [P] safety clamp, ~6 x the resting tension
@@ -40,11 +40,12 @@ cpg:
   hold_command: 0.7          # [P spec 8] ... then held at 0.7 (L0(0.7) = 3.04 mm ~ 3.06 mm minimum)
   shrink_time_s: 0.3         # [P spec 8 / Fig. 7.7]
   relax_command: 0.0         # [P spec 8] RX: both cables to 0
-  stance_command: 0.2        # [P spec 10] resting command (L0 = 4.44 mm)
+  stance_command: 0.3        # [T] initial resting command: L0(0.3) = 4.495 mm ~ 4.45 mm stance
   lift_delay_s: 0.05         # [P spec 8 / Fig. 7.7] L0, L1, L2 lift 0.05 s apart
-  lower_delay_step1_s: 0.25  # [P spec 8] L0 lowered at 0.25 s into step 1
-  lower_delay_s: 0.15        # [P spec 8] trailing leg lowered at 0.15 s in steps 2-9
-  lower_delay_step7_s: 0.20  # [P spec 8] L6 lowered at 0.20 s into step 7
+  lower_delay_step1_s: 0.325 # [T] L0 lowered 0.325 s into step 1 (spec 0.25 s)
+  lower_delay_s: 0.225       # [T] trailing leg lowered 0.225 s into steps 2-9 (spec 0.15 s): the
+                             #     steps then last ~0.31 s and strides start every 2.16 s (Table 8.1)
+  lower_delay_step7_s: 0.275 # [T] L6 lowered 0.275 s into step 7 (spec 0.20 s)
   watchdog_s: 3.0            # [P] a step longer than this is reported (thesis: no timeout)
 ganglia:
   enabled: true              # [S 7.3.2]
