@@ -222,7 +222,10 @@ def _add_leg(spec, bar_body, j: int, config: Config, foot_default, visual_defaul
                  size=[0.6 * rf, 0, 0], rgba=[0.35, 0.3, 0.2, 1])
     leg.add_geom(default=foot_default, name=names.foot(j), type=mujoco.mjtGeom.mjGEOM_SPHERE,
                  pos=[0, 0, -(h - rf)], size=[rf, 0, 0])
-    leg.add_site(name=names.foot(j), pos=[0, 0, -h])
+    # The foot site (grip pin) is the sphere's centre: pinned at one foot radius from the
+    # surface, the sphere stays tangent to it however the bar tilts (a pin at the sphere's
+    # bottom point would make the grip and the contact fight once the bar rotates).
+    leg.add_site(name=names.foot(j), pos=[0, 0, -(h - rf)])
 
 
 def _terrain_geoms(spec: mujoco.MjSpec, terrain: Terrain) -> None:

@@ -93,6 +93,17 @@ class Geometry(_Section):
     leg_length_m: float = _pos()          # h, bar bottom to foot bottom when lowered
     foot_radius_m: float = _pos()
 
+    @property
+    def pin_offset_m(self) -> float:
+        """Bar bottom to the grip pin (the foot centre) along the bar: h - foot radius (m)."""
+        return self.leg_length_m - self.foot_radius_m
+
+    def __post_init__(self):
+        super().__post_init__()
+        if self.foot_radius_m >= self.leg_length_m:
+            raise ConfigError("geometry.foot_radius_m", f"{self.foot_radius_m!r} must be below "
+                              f"geometry.leg_length_m ({self.leg_length_m!r})")
+
 
 @dataclasses.dataclass(frozen=True)
 class Masses(_Section):

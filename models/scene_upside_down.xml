@@ -46,7 +46,7 @@
         <joint name="leg_0_lift" type="slide" range="0 0.0012" armature="0.001"/>
         <geom name="leg_0_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
         <geom name="foot_0" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-        <site name="foot_0" pos="0 0 -0.0012"/>
+        <site name="foot_0" pos="0 0 -0.0009"/>
       </body>
       <body name="bar_1" pos="0.00445 0 0">
         <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
@@ -62,7 +62,7 @@
           <joint name="leg_1_lift" type="slide" range="0 0.0012" armature="0.001"/>
           <geom name="leg_1_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
           <geom name="foot_1" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-          <site name="foot_1" pos="0 0 -0.0012"/>
+          <site name="foot_1" pos="0 0 -0.0009"/>
         </body>
         <body name="bar_2" pos="0.00445 0 0">
           <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
@@ -78,7 +78,7 @@
             <joint name="leg_2_lift" type="slide" range="0 0.0012" armature="0.001"/>
             <geom name="leg_2_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
             <geom name="foot_2" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-            <site name="foot_2" pos="0 0 -0.0012"/>
+            <site name="foot_2" pos="0 0 -0.0009"/>
           </body>
           <body name="bar_3" pos="0.00445 0 0">
             <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
@@ -94,7 +94,7 @@
               <joint name="leg_3_lift" type="slide" range="0 0.0012" armature="0.001"/>
               <geom name="leg_3_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
               <geom name="foot_3" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-              <site name="foot_3" pos="0 0 -0.0012"/>
+              <site name="foot_3" pos="0 0 -0.0009"/>
             </body>
             <body name="bar_4" pos="0.00445 0 0">
               <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
@@ -110,7 +110,7 @@
                 <joint name="leg_4_lift" type="slide" range="0 0.0012" armature="0.001"/>
                 <geom name="leg_4_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                 <geom name="foot_4" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                <site name="foot_4" pos="0 0 -0.0012"/>
+                <site name="foot_4" pos="0 0 -0.0009"/>
               </body>
               <body name="bar_5" pos="0.00445 0 0">
                 <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
@@ -126,7 +126,7 @@
                   <joint name="leg_5_lift" type="slide" range="0 0.0012" armature="0.001"/>
                   <geom name="leg_5_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                   <geom name="foot_5" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                  <site name="foot_5" pos="0 0 -0.0012"/>
+                  <site name="foot_5" pos="0 0 -0.0009"/>
                 </body>
                 <body name="bar_6" pos="0.00445 0 0">
                   <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
@@ -142,7 +142,7 @@
                     <joint name="leg_6_lift" type="slide" range="0 0.0012" armature="0.001"/>
                     <geom name="leg_6_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                     <geom name="foot_6" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                    <site name="foot_6" pos="0 0 -0.0012"/>
+                    <site name="foot_6" pos="0 0 -0.0009"/>
                   </body>
                   <body name="bar_7" pos="0.00445 0 0">
                     <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
@@ -158,7 +158,7 @@
                       <joint name="leg_7_lift" type="slide" range="0 0.0012" armature="0.001"/>
                       <geom name="leg_7_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                       <geom name="foot_7" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                      <site name="foot_7" pos="0 0 -0.0012"/>
+                      <site name="foot_7" pos="0 0 -0.0009"/>
                     </body>
                     <body name="bar_8" pos="0.00445 0 0">
                       <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
@@ -174,7 +174,7 @@
                         <joint name="leg_8_lift" type="slide" range="0 0.0012" armature="0.001"/>
                         <geom name="leg_8_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                         <geom name="foot_8" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                        <site name="foot_8" pos="0 0 -0.0012"/>
+                        <site name="foot_8" pos="0 0 -0.0009"/>
                       </body>
                     </body>
                   </body>

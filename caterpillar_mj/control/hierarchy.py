@@ -28,7 +28,7 @@ class HighLevelController:
         g = config.geometry
         self.config = config
         self.cpg = CentralPatternGenerator(g.n_segments, config.cpg, start_s)
-        self.ganglia = Ganglia(g.n_segments, g.bar_length_m, g.leg_length_m,
+        self.ganglia = Ganglia(g.n_segments, g.bar_length_m, g.pin_offset_m,
                                impedance.ElementLaw.from_config(config),
                                config.ganglia.stance_angle_deg, config.cpg.stance_command,
                                config.ganglia.enabled)

@@ -150,10 +150,12 @@ class LowLevelController:
     def _lock(self, data: mujoco.MjData, j: int) -> None:
         ix = self.index
         foot = data.site_xpos[ix.foot_site[j]]
-        # Pin on the terrain surface, not at the (slightly penetrated) foot, so grip and
-        # contact do not fight (MUJOCO_NOTES.md).
-        _, surface, _ = self.terrain.project(np.array([[foot[0], foot[2]]]))
-        data.mocap_pos[ix.grip_mocap[j]] = [surface[0, 0], foot[1], surface[0, 1]]
+        # Pin the foot centre one foot radius off the terrain surface, not where the (slightly
+        # penetrated) foot is, so grip and contact do not fight (MUJOCO_NOTES.md).
+        s, surface, _ = self.terrain.project(np.array([[foot[0], foot[2]]]))
+        _, _, normal = self.terrain.frame_at(float(s[0]))
+        pin = surface[0] + normal * self.config.geometry.foot_radius_m
+        data.mocap_pos[ix.grip_mocap[j]] = [pin[0], foot[1], pin[1]]
         data.eq_active[ix.grip_eq[j]] = 1
         self.grip[j] = Grip.LOCKED
 
