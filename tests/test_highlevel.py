@@ -113,7 +113,7 @@ def _grip_force(sim) -> float:
     return float(np.abs(d.efc_force[rows]).sum()) if rows.any() else 0.0
 
 
-@pytest.mark.parametrize("target_deg", [80.0, 100.0])
+@pytest.mark.parametrize("target_deg", [80.0, 94.0])  # within the L0 range
 def test_appendix_b_zero_reaction_without_gravity(target_deg):
     """Appendix B: with both feet pinned and no gravity, the single-segment commands bend the
     segment with zero ground reaction and zero internal torque; other commands do not."""
