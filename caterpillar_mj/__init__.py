@@ -7,6 +7,7 @@ Public API (see README.md):
 from . import gl as _gl  # noqa: F401  (sets MUJOCO_GL before mujoco is imported)
 from .builder import build_model, build_spec, build_xml
 from .config import Config, ConfigError, load_config
+from .crawler import CrawlResult, crawl
 from .simulation import Simulation, SimulationError, State, Trajectory
 from .terrain import Terrain, TerrainError, parse_terrain
 
@@ -14,11 +15,3 @@ __all__ = ["Config", "ConfigError", "CrawlResult", "Simulation", "SimulationErro
            "Terrain", "TerrainError", "Trajectory", "build_model", "build_spec", "build_xml",
            "crawl", "load_config", "parse_terrain"]
 __version__ = "0.1.0"
-
-
-def __getattr__(name):  # lazy: the crawl pulls in the high level and metrics
-    if name in ("crawl", "CrawlResult"):
-        from . import crawl as _crawl_module
-
-        return getattr(_crawl_module, name)
-    raise AttributeError(name)

@@ -124,7 +124,7 @@ def cmd_generate(args) -> int:
 
 
 def cmd_crawl(args) -> int:
-    from .crawl import crawl, format_table, write_json
+    from .crawler import crawl, format_table, write_json
 
     config = _load_config(args)
     for target in (args.json, args.video, args.trajectory):
