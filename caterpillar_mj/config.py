@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import pathlib
 from typing import Any, Mapping, Sequence
 
@@ -27,6 +28,9 @@ class ConfigError(ValueError):
     def __init__(self, field: str, message: str):
         self.field = field
         super().__init__(f"{field}: {message}" if field else message)
+
+
+_YAML11_FLOAT = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
 
 
 def _f(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False,
@@ -54,6 +58,8 @@ class _Section:
             meta, value, name = f.metadata, getattr(self, f.name), f"{section}.{f.name}"
             kind = meta.get("kind", float)
             if kind is float:
+                if isinstance(value, str) and _YAML11_FLOAT.fullmatch(value.strip()):
+                    value = float(value)  # PyYAML (YAML 1.1) reads 1e-3 as a string
                 if isinstance(value, bool) or not isinstance(value, (int, float)):
                     raise ConfigError(name, f"expected a number, got {value!r}")
                 value = float(value)
@@ -271,6 +277,11 @@ def _merge(base: dict, top: Mapping) -> dict:
 
 
 def _parse_scalar(text: str) -> Any:
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
     try:
         return yaml.safe_load(text)
     except yaml.YAMLError:

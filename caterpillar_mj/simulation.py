@@ -196,6 +196,8 @@ class Simulation:
         self.high = high_level
         dt = self.config.sim.timestep_s
         self.steps_per_control = max(1, int(round(self.config.sim.control_period_s / dt)))
+        # "left the terrain": every bar midpoint farther than this from the surface (m)
+        self._max_height_m = 3.0 * (self.config.geometry.bar_length_m + self.config.geometry.leg_length_m)
         self._closed = False
         self.events: list[tuple[float, str, int]] = []
         callback.register(self.data, self.low)
@@ -264,11 +266,12 @@ class Simulation:
             if self._step_count % self.steps_per_control == 0:
                 self._control_tick()
             k = min(remaining, self.steps_per_control - self._step_count % self.steps_per_control)
+            t_before = self.time_s
             with callback.active():
                 mujoco.mj_step(self.model, self.data, nstep=k)
             self._step_count += k
             remaining -= k
-            self._check()
+            self._check(t_before)
 
     def _control_tick(self) -> None:
         touchdowns, liftoffs = self.low.update_legs(self.data)
@@ -280,19 +283,44 @@ class Simulation:
             self.low.set_cable_commands(cables, t)
             self.low.set_leg_commands(legs, t)
 
-    def _check(self) -> None:
-        d = self.data
-        if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number > 0:
-            raise SimulationError("MuJoCo reported bad accelerations (the simulation diverged)",
-                                  self.time_s, cause="bad_qacc")
-        if not np.all(np.isfinite(d.qpos)):
-            raise SimulationError("non-finite positions", self.time_s, cause="nan")
-        lengths = d.ten_length[self.index.cable_tendon]
+    def _check(self, t_before: float) -> None:
+        """Stop on divergence or an absurd state, naming the time, the segment and the cause.
+
+        Runs after every control period. ``t_before`` is the time at the start of the period
+        (MuJoCo resets the data on bad accelerations, so ``data.time`` is no longer valid).
+        """
+        d, ix, W = self.data, self.index, mujoco.mjtWarning
+        bad = d.warning[W.mjWARN_BADQACC]
+        if bad.number > 0:
+            seg = self._segment_of_dof(int(bad.lastinfo))
+            raise SimulationError("the simulation diverged (MuJoCo: NaN, Inf or huge acceleration"
+                                  f" at DOF {int(bad.lastinfo)})", t_before, seg, cause="bad_qacc")
+        for w, what in ((W.mjWARN_CNSTRFULL, "constraint"), (W.mjWARN_CONTACTFULL, "contact")):
+            if d.warning[w].number > 0:
+                raise SimulationError(f"MuJoCo's {what} buffer overflowed", t_before, cause="overflow")
+        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
+            raise SimulationError("non-finite positions or velocities", t_before, cause="nan")
+        lengths = d.ten_length[ix.cable_tendon]
         limit = 3.0 * self.config.cable.rest_length_relaxed_m
         if np.any(lengths > limit):
             i = int(np.argmax(lengths)) // 2 + 1
             raise SimulationError(f"cable length {lengths.max() * 1e3:.2f} mm exceeds 3 x the relaxed "
                                   f"rest length", self.time_s, segment=i, cause="cable_overstretch")
+        _, _, height = self.terrain.project(physics.bar_mid_xz(ix, d))
+        far = np.abs(height) > self._max_height_m
+        if far.all():
+            raise SimulationError(f"the body left the terrain ({np.abs(height).min() * 1e3:.1f} mm "
+                                  "from the surface)", self.time_s, cause="left_terrain")
+
+    def _segment_of_dof(self, dof: int) -> int | None:
+        """The segment whose joints include ``dof`` (legs count with their bar's segment)."""
+        if dof < 0 or dof >= self.model.nv:
+            return None
+        body = int(self.model.dof_bodyid[dof])
+        bars = list(self.index.bar_body)
+        while body not in bars and body > 0:
+            body = int(self.model.body_parentid[body])
+        return max(bars.index(body), 1) if body in bars else None
 
     # --- reading ---------------------------------------------------------------------------
     def state(self) -> State:
