@@ -1,10 +1,172 @@
-"""Pick MuJoCo's OpenGL backend before mujoco is imported (headless by default).
+"""Pick MuJoCo's OpenGL backend: headless EGL by default, OSMesa as an automatic fallback.
 
-``MUJOCO_GL`` is read when mujoco is first imported, so this module runs first from
-``caterpillar_mj/__init__.py``. Default: ``egl`` (GPU, or Mesa's software renderer
-llvmpipe where there is no GPU). A user's own ``MUJOCO_GL`` is respected.
+``MUJOCO_GL`` is read once, when mujoco is first imported, so this module runs
+first from ``caterpillar_mj/__init__.py`` and only sets ``MUJOCO_GL=egl`` where
+the user has not chosen a backend. Importing it costs nothing else: no probe, no
+subprocess.
+
+The backend is checked lazily, the first time something renders
+(:func:`render_backend`, cached for the process):
+
+1. In this process: create a tiny ``mujoco.Renderer`` and draw one frame. EGL
+   works on a GPU, and without one through Mesa's software rasteriser
+   (llvmpipe) with Debian's ``libegl1 libegl-mesa0 libgl1-mesa-dri``.
+2. If that fails and the user did not set ``MUJOCO_GL`` (we picked ``egl``):
+   probe ``MUJOCO_GL=osmesa`` in a child Python process (``libosmesa6``). The
+   backend cannot change after mujoco is imported, so when OSMesa is the one
+   that works the renderer re-runs itself in a child process with
+   ``MUJOCO_GL=osmesa`` (:mod:`caterpillar_mj.render` does this).
+3. If nothing works: :class:`BackendError` (an ``OSError``: the CLI prints its
+   one line and exits 2) naming the Debian packages to install.
+
+A ``MUJOCO_GL`` set by the user is respected and never replaced: if it cannot
+render, the error says so.
 """
 
-import os
+from __future__ import annotations
 
-os.environ.setdefault("MUJOCO_GL", "egl")
+import dataclasses
+import functools
+import os
+import subprocess
+import sys
+
+DEFAULT_BACKEND = "egl"
+FALLBACK_BACKEND = "osmesa"
+#: Debian packages that provide the headless backends (scripts/install_system_deps.sh).
+SYSTEM_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2 libosmesa6"
+
+# Read once, before mujoco can be imported by anything of ours.
+USER_BACKEND: str | None = os.environ.get("MUJOCO_GL") or None
+_MUJOCO_IMPORTED_FIRST = "mujoco" in sys.modules   # then MUJOCO_GL below comes too late
+os.environ.setdefault("MUJOCO_GL", DEFAULT_BACKEND)
+
+_PROBE_TIMEOUT_S = 60.0
+_SOFTWARE_RENDERERS = ("llvmpipe", "softpipe", "swrast")
+
+
+class BackendError(OSError):
+    """No OpenGL backend can render on this machine (message names what to install)."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Backend:
+    """The OpenGL backend rendering will use.
+
+    Attributes:
+        name: value of ``MUJOCO_GL`` (``egl``, ``osmesa``, ...).
+        renderer: OpenGL renderer string, e.g. ``llvmpipe (LLVM 15.0.6, 256 bits)``.
+        in_process: True if this process can render; False if rendering must run in a
+            child process started with ``MUJOCO_GL=name`` (:func:`child_env`).
+        replaced: the backend that failed in this process ("" if none did).
+    """
+    name: str
+    renderer: str
+    in_process: bool
+    replaced: str = ""
+
+    @property
+    def software(self) -> bool:
+        """True for Mesa's CPU rasterisers (no GPU)."""
+        return any(s in self.renderer.lower() for s in _SOFTWARE_RENDERERS)
+
+    def describe(self) -> str:
+        """One line for the user, e.g. ``MUJOCO_GL=egl (llvmpipe ..., software, no GPU)``."""
+        kind = "software, no GPU" if self.software else "hardware"
+        where = "" if self.in_process else f"; {self.replaced} failed here, rendering in a subprocess"
+        return f"MUJOCO_GL={self.name} ({self.renderer}, {kind}{where})"
+
+
+def child_env(backend: str) -> dict[str, str]:
+    """Environment for a child process that must render with ``backend``.
+
+    ``PYOPENGL_PLATFORM`` is set too: importing mujoco's EGL module sets it to ``egl``
+    in this process's environment, and a child would inherit that.
+    """
+    env = dict(os.environ)
+    env["MUJOCO_GL"] = backend
+    env["PYOPENGL_PLATFORM"] = backend
+    return env
+
+
+def _one_line(text: str) -> str:
+    lines = [ln.strip() for ln in text.strip().splitlines() if ln.strip()]
+    return lines[-1] if lines else "no output"
+
+
+def draw_one_frame() -> str:
+    """Draw one 8x8 frame with the backend mujoco was imported with.
+
+    Returns:
+        The OpenGL renderer string (``unknown`` if the driver does not say).
+
+    Raises:
+        Exception: whatever the backend raises (ImportError, RuntimeError, mujoco.FatalError).
+    """
+    import mujoco
+
+    model = mujoco.MjModel.from_xml_string(
+        "<mujoco><worldbody><geom size='1'/></worldbody></mujoco>")
+    renderer = mujoco.Renderer(model, 8, 8)
+    try:
+        renderer.update_scene(mujoco.MjData(model))
+        renderer.render()
+        from OpenGL import GL
+
+        name = GL.glGetString(GL.GL_RENDERER)
+        return name.decode(errors="replace") if name else "unknown"
+    finally:
+        renderer.close()
+
+
+def _probe_here() -> tuple[str | None, str]:
+    """(renderer string or None, error) for the backend of this process."""
+    import warnings
+
+    try:
+        with warnings.catch_warnings():   # glfw warns (no DISPLAY) before it fails
+            warnings.simplefilter("ignore")
+            return draw_one_frame(), ""
+    except Exception as exc:  # ImportError, RuntimeError, mujoco.FatalError, ...
+        return None, f"{type(exc).__name__}: {_one_line(str(exc))}"
+
+
+def _probe_child(backend: str) -> tuple[str | None, str]:
+    """(renderer string or None, error) for ``backend``, tried in a child Python process."""
+    try:
+        code = "from caterpillar_mj.gl import draw_one_frame; print(draw_one_frame())"
+        done = subprocess.run([sys.executable, "-c", code], env=child_env(backend),
+                              capture_output=True, text=True, timeout=_PROBE_TIMEOUT_S)
+    except (OSError, subprocess.TimeoutExpired) as exc:
+        return None, f"{type(exc).__name__}: {exc}"
+    if done.returncode != 0:
+        return None, _one_line(done.stderr)
+    return _one_line(done.stdout), ""
+
+
+@functools.cache
+def render_backend() -> Backend:
+    """The backend to render with, probed on first use and cached for the process.
+
+    Costs about 0.1-0.4 s the first time (one 8x8 frame; plus a child process when EGL
+    fails).
+
+    Raises:
+        BackendError: no backend works; the message names the packages to install.
+    """
+    current = os.environ.get("MUJOCO_GL", DEFAULT_BACKEND)
+    if _MUJOCO_IMPORTED_FIRST and USER_BACKEND is None:
+        current = "glfw"   # mujoco was imported before us, with MUJOCO_GL unset: its default
+    renderer, error = _probe_here()
+    if renderer is not None:
+        return Backend(current, renderer, in_process=True)
+    if USER_BACKEND is not None:
+        raise BackendError(
+            f"MUJOCO_GL={USER_BACKEND} (set by you) cannot render here ({error}); unset MUJOCO_GL "
+            f"to let caterpillar-mj pick egl or osmesa, or install Debian packages: {SYSTEM_PACKAGES}")
+    fallback, fallback_error = _probe_child(FALLBACK_BACKEND)
+    if fallback is not None:
+        return Backend(FALLBACK_BACKEND, fallback, in_process=False, replaced=current)
+    raise BackendError(
+        f"no OpenGL backend can render ({current}: {error}; {FALLBACK_BACKEND}: {fallback_error}); "
+        f"install Debian packages: {SYSTEM_PACKAGES} (bash scripts/install_system_deps.sh)")
