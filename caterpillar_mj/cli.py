@@ -93,7 +93,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--width", type=_positive_int, default=640)
     p.add_argument("--height", type=_positive_int, default=480)
     p.add_argument("--fps", type=_positive_int, default=30)
-    p.add_argument("--camera", default="track", help="track (default) or side")
+    p.add_argument("--camera", default="follow", help="follow (default), track or side")
 
     p = sub.add_parser("sweep", help="run a YAML sweep of terrains, overrides and seeds")
     p.add_argument("spec", type=pathlib.Path)
@@ -129,6 +129,11 @@ def cmd_crawl(args) -> int:
     config = _load_config(args)
     for target in (args.json, args.video, args.trajectory):
         _check_writable(target)
+    if args.video:  # refuse a bad video path or a missing GL backend before simulating
+        from .render import announced_backend, validate_video_path
+
+        validate_video_path(args.video)
+        announced_backend()
     result = crawl(args.terrain, args.duration, config=config, seed=args.seed, progress=args.progress)
     print(format_table(result))
     if args.json:
