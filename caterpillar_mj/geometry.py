@@ -108,3 +108,16 @@ def tetanic_time_to_fraction_s(fraction, tau_s, stiffness_relaxed_n_m, stiffness
     # cf^2 + r cf - fraction (1 + r) = 0
     cf = (-r + math.sqrt(r * r + 4 * fraction * (1 + r))) / 2
     return -tau_s * math.log(1.0 - cf)
+
+
+# --- cable tensions of the loaded final segment (6.14-6.17) ----------------------------------
+
+def axial_tension_n(strut_force_n, force_n):
+    """Axial compression F (6.15): T1 = T2 = (F_s0 - F) / 2 (N); < 0 means slack."""
+    return 0.5 * (strut_force_n - np.asarray(force_n))
+
+
+def bending_tensions_n(strut_force_n, stiffness_n_m, bar_length_m, theta_rad):
+    """Pure bending at s = L0 (6.16-6.18): T1,2 = F_s0/2 +- K b sin(theta/2) (N), top first."""
+    d = stiffness_n_m * bar_length_m * np.sin(np.asarray(theta_rad) / 2)
+    return 0.5 * strut_force_n + d, 0.5 * strut_force_n - d
