@@ -174,7 +174,8 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
         t = spec.add_tendon(name=names.strut_tendon(i), rgba=list(_RGBA_STRUT), width=0.2e-3)
         t.wrap_site(names.bar_site(i - 1, "mid"))
         t.wrap_site(names.bar_site(i, "mid"))
-        t = spec.add_tendon(name=names.shear(i), rgba=[0, 0, 0, 0])
+        t = spec.add_tendon(name=names.shear(i), rgba=[0, 0, 0, 0],
+                            damping=config.shear.damping_n_m_s_rad)
         t.wrap_joint(names.strut_hinge_posterior(i), 0.5)
         t.wrap_joint(names.strut_hinge_anterior(i), -0.5)
 

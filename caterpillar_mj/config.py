@@ -148,6 +148,7 @@ class Strut(_Section):
 class ShearTorque(_Section):
     """Area-conserving internal torque M = -K_M * beta (thesis 6.2.3)."""
     stiffness_n_m_rad: float = _f(0.0, None)  # K_M (0 disables area conservation)
+    damping_n_m_s_rad: float = _f(0.0, None)  # damping of the shear mode (numerical, small)
 
 
 @dataclasses.dataclass(frozen=True)

@@ -64,6 +64,7 @@ class ModelIndex:
         act = lambda nm: _id(model, O.mjOBJ_ACTUATOR, nm)
         site = lambda nm: _id(model, O.mjOBJ_SITE, nm)
         cables = [names.cable(i, s) for i in seg for s in names.CABLE_SIDES]
+        has_root = mujoco.mj_name2id(model, O.mjOBJ_JOINT, names.ROOT_JOINTS[0]) >= 0
         arr = lambda xs: np.array(list(xs), dtype=np.int64)
         return cls(
             n_segments=n,
@@ -89,8 +90,9 @@ class ModelIndex:
             bar_top_site=arr(site(names.bar_site(j, "top")) for j in legs),
             bar_bottom_site=arr(site(names.bar_site(j, "bottom")) for j in legs),
             bar_mid_site=arr(site(names.bar_site(j, "mid")) for j in legs),
-            root_qpos=arr(model.jnt_qposadr[jnt(nm)] for nm in names.ROOT_JOINTS),
-            root_dof=arr(model.jnt_dofadr[jnt(nm)] for nm in names.ROOT_JOINTS),
+            # The root joints are absent when the posterior bar is held (experiments).
+            root_qpos=arr(model.jnt_qposadr[jnt(nm)] for nm in names.ROOT_JOINTS if has_root),
+            root_dof=arr(model.jnt_dofadr[jnt(nm)] for nm in names.ROOT_JOINTS if has_root),
         )
 
 

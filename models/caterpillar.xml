@@ -225,7 +225,7 @@
       <site site="bar_0_mid"/>
       <site site="bar_1_mid"/>
     </spatial>
-    <fixed name="shear_1" springlength="0">
+    <fixed name="shear_1" damping="1e-06" springlength="0">
       <joint joint="strut_1_hinge_posterior" coef="0.5"/>
       <joint joint="strut_1_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -241,7 +241,7 @@
       <site site="bar_1_mid"/>
       <site site="bar_2_mid"/>
     </spatial>
-    <fixed name="shear_2" springlength="0">
+    <fixed name="shear_2" damping="1e-06" springlength="0">
       <joint joint="strut_2_hinge_posterior" coef="0.5"/>
       <joint joint="strut_2_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -257,7 +257,7 @@
       <site site="bar_2_mid"/>
       <site site="bar_3_mid"/>
     </spatial>
-    <fixed name="shear_3" springlength="0">
+    <fixed name="shear_3" damping="1e-06" springlength="0">
       <joint joint="strut_3_hinge_posterior" coef="0.5"/>
       <joint joint="strut_3_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -273,7 +273,7 @@
       <site site="bar_3_mid"/>
       <site site="bar_4_mid"/>
     </spatial>
-    <fixed name="shear_4" springlength="0">
+    <fixed name="shear_4" damping="1e-06" springlength="0">
       <joint joint="strut_4_hinge_posterior" coef="0.5"/>
       <joint joint="strut_4_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -289,7 +289,7 @@
       <site site="bar_4_mid"/>
       <site site="bar_5_mid"/>
     </spatial>
-    <fixed name="shear_5" springlength="0">
+    <fixed name="shear_5" damping="1e-06" springlength="0">
       <joint joint="strut_5_hinge_posterior" coef="0.5"/>
       <joint joint="strut_5_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -305,7 +305,7 @@
       <site site="bar_5_mid"/>
       <site site="bar_6_mid"/>
     </spatial>
-    <fixed name="shear_6" springlength="0">
+    <fixed name="shear_6" damping="1e-06" springlength="0">
       <joint joint="strut_6_hinge_posterior" coef="0.5"/>
       <joint joint="strut_6_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -321,7 +321,7 @@
       <site site="bar_6_mid"/>
       <site site="bar_7_mid"/>
     </spatial>
-    <fixed name="shear_7" springlength="0">
+    <fixed name="shear_7" damping="1e-06" springlength="0">
       <joint joint="strut_7_hinge_posterior" coef="0.5"/>
       <joint joint="strut_7_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -337,7 +337,7 @@
       <site site="bar_7_mid"/>
       <site site="bar_8_mid"/>
     </spatial>
-    <fixed name="shear_8" springlength="0">
+    <fixed name="shear_8" damping="1e-06" springlength="0">
       <joint joint="strut_8_hinge_posterior" coef="0.5"/>
       <joint joint="strut_8_hinge_anterior" coef="-0.5"/>
     </fixed>

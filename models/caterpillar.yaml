@@ -24,6 +24,8 @@ strut:
   damping_n_s_m: 0.5         # [S 7.2.2] same C as the cables
 shear:
   stiffness_n_m_rad: 2.0e-4  # [P spec 10] K_M ~ 0.4 x K b^2 / 2
+  damping_n_m_s_rad: 1.0e-6  # [T] damping ratio ~0.45 of the shear mode, which no element damps:
+                             #     without it, hanging from one foot it self-excites (+-0.7 rad)
 legs:
   stroke_m: 1.0e-3           # [P spec 10] lift height
   move_time_s: 0.1           # [P spec 10] T_leg of the cubic path

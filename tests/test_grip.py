@@ -144,14 +144,7 @@ def test_locked_feet_hold_body_hanging_from_ceiling(config):
     assert excursion.max() < HOLD_TOLERANCE_M
 
 
-@pytest.mark.parametrize("ceiling", [
-    False,
-    pytest.param(True, marks=pytest.mark.xfail(strict=True, reason=(
-        "physics bug: the shear mode has almost no damping (ratio ~0.02); hanging from one "
-        "soft `connect` grip at the 0.5 ms step it self-excites into a +-0.7 rad shear "
-        "oscillation and the locked foot slides ~0.66 mm. Fix: damp the shear tendon "
-        "(builder: add_tendon(name=shear_i, damping=[1e-6, 0, 0])); measured then 2.8 um."))),
-], ids=["floor", "ceiling"])
+@pytest.mark.parametrize("ceiling", [False, True], ids=["floor", "ceiling"])
 def test_single_locked_foot_holds_the_body(config, ceiling):
     """Thesis 7.2.3 ("when a leg is locked to the ground it cannot move"): the body stands
     on (floor) or hangs from (ceiling, gravity reversed) its middle foot alone, the others

@@ -109,7 +109,10 @@ class LowLevelController:
         ix, law = self.index, self.law
         cf = self.filtered_commands(data.time)
         tension = impedance.cable_elastic_tension_n(data.ten_length[ix.cable_tendon], cf, law)
-        data.ctrl[ix.cable_act] = -tension   # a tendon actuator force > 0 lengthens the tendon
+        # The tendon damping C v acts outside this law; where elastic tension + C v < 0 a slack
+        # cable would push, so cancel that part: the cable stays tension-only.
+        push = np.minimum(tension + law.damping_n_s_m * data.ten_velocity[ix.cable_tendon], 0.0)
+        data.ctrl[ix.cable_act] = push - tension   # a tendon actuator force > 0 lengthens it
         data.ctrl[ix.strut_act] = law.strut_force_n
         # Torque on the fixed tendon beta = (qA - qB)/2 is f; each hinge gets f/2 => f = 2M.
         data.ctrl[ix.shear_act] = 2.0 * impedance.shear_torque_n_m(data.ten_length[ix.shear_tendon], law)
