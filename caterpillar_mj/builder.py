@@ -217,7 +217,7 @@ def _add_leg(spec, bar_body, j: int, config: Config, foot_default, visual_defaul
     leg.inertia = [i_leg, i_leg, 1e-14]
     leg.explicitinertial = True
     leg.add_joint(name=names.leg_lift(j), type=_joint_type("slide"), axis=[0, 0, 1],
-                  range=[0.0, 1.2 * legs.stroke_m], armature=legs.armature_kg)
+                  range=[-legs.reach_m, 1.2 * legs.stroke_m], armature=legs.armature_kg)
     leg.add_geom(default=visual_default, name=f"{names.leg(j)}_geom",
                  type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, 0, -(h - rf)],
                  size=[0.6 * rf, 0, 0], rgba=[0.35, 0.3, 0.2, 1])
@@ -259,7 +259,7 @@ def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
     for j in range(n + 1):
         act = spec.add_actuator(name=names.leg_lift(j), target=names.leg_lift(j),
                                 trntype=mujoco.mjtTrn.mjTRN_JOINT,
-                                ctrlrange=[-0.5 * legs.stroke_m, 1.2 * legs.stroke_m])
+                                ctrlrange=[-legs.reach_m, 1.2 * legs.stroke_m])
         act.set_to_position(kp=legs.kp_n_m, kv=legs.kv_n_s_m)
 
 

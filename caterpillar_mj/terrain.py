@@ -6,9 +6,18 @@ travels along the tangent; its body lies on the side of the surface normal,
 which is the tangent turned +90 degrees in the (x, z) plane. On the ceiling
 (``upside_down``) the tangent points to -x, so the normal points down.
 
-Terrain strings: ``flat``, ``incline:angle_deg=30``, ``vertical``,
-``curved:radius_m=0.02``, ``upside_down``, or the path of a YAML file holding
-``{name: ..., params: {...}}``.
+Terrain strings (parameters in SI units / degrees, defaults in brackets):
+
+* ``flat``: the ground plane z = 0;
+* ``incline:angle_deg=30`` (angle_deg [30] in 0..90, radius_m [0.01] of the rounded
+  transition, run_up_m [0.05] of flat before it);
+* ``vertical`` (radius_m, run_up_m as for incline; a 90 degree incline);
+* ``curved`` (radius_m [0.03], angle_deg [30], run_up_m): a bump, concave-convex-concave;
+* ``upside_down``: the underside of a ceiling, gravity unchanged;
+* or the path of a ``.yaml`` file holding ``{name: ..., params: {...}}``.
+
+The surface geometry (:meth:`Terrain.project`, :meth:`Terrain.frame_at`) is exact; the
+MuJoCo geoms are boxes whose faces follow it within 2 um (:meth:`Terrain.box_geoms`).
 """
 
 from __future__ import annotations
@@ -58,8 +67,42 @@ class Piece:
         return np.stack([x, z], -1), ang
 
     def end(self) -> tuple[tuple[float, float], float]:
+        """End point (m) and tangent angle (rad)."""
         p, a = self.point(np.array([self.length_m]))
         return (float(p[0, 0]), float(p[0, 1])), float(a[0])
+
+    def nearest(self, points_xz: np.ndarray, extend_before: bool = False,
+                extend_after: bool = False) -> np.ndarray:
+        """Arc length from the start (m) of the nearest point of the piece to each point.
+
+        Exact for lines and arcs. The result is clipped to ``[0, length_m]`` except where
+        ``extend_before`` / ``extend_after`` let a straight piece continue beyond its ends
+        (the first and last pieces of a terrain), so that arc length stays continuous and
+        monotonic past the modelled surface.
+
+        Args:
+            points_xz: (n, 2) points (m).
+            extend_before: a straight piece may return ds < 0.
+            extend_after: a straight piece may return ds > length_m.
+        """
+        a0, k = self.start_angle_rad, self.curvature_1_m
+        rel = points_xz - np.asarray(self.start_xz)
+        if k == 0.0:
+            ds = rel @ np.array([math.cos(a0), math.sin(a0)])
+            lo = -np.inf if extend_before else 0.0
+            hi = np.inf if extend_after else self.length_m
+            return np.clip(ds, lo, hi)
+        # Centre of the arc: one radius along the start normal (n0 / k carries the sign).
+        n0 = np.array([-math.sin(a0), math.cos(a0)])
+        v = rel - n0 / k
+        # The surface point at tangent angle a is centre - n(a) / k, so the nearest point
+        # of the full circle has n(a) = -sign(k) v / |v|.
+        u = -math.copysign(1.0, k) * v
+        ang = np.arctan2(-u[:, 0], u[:, 1])
+        # Unwrap about the middle of the arc, then convert turned angle to arc length.
+        mid = 0.5 * k * self.length_m
+        turn = mid + (ang - a0 - mid + math.pi) % (2.0 * math.pi) - math.pi
+        return np.clip(turn / k, 0.0, self.length_m)
 
 
 def _chain(start_xz, start_angle, spec: list[tuple[float, float]]) -> tuple[Piece, ...]:
@@ -93,13 +136,16 @@ class Terrain:
 
     @property
     def label(self) -> str:
-        """Canonical terrain string, e.g. ``incline:angle_deg=30``."""
+        """Canonical terrain string with every parameter, e.g.
+        ``incline:angle_deg=30,radius_m=0.01,run_up_m=0.05``; ``parse_terrain(label)`` gives
+        the same terrain back (numbers are written exactly)."""
         if not self.params:
             return self.name
-        return self.name + ":" + ",".join(f"{k}={v:g}" for k, v in self.params.items())
+        return self.name + ":" + ",".join(f"{k}={_exact(v)}" for k, v in self.params.items())
 
     @property
     def length_m(self) -> float:
+        """Arc length of the modelled surface (m)."""
         return sum(p.length_m for p in self.pieces)
 
     def sample(self, spacing_m: float = 5e-5) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -129,42 +175,56 @@ class Terrain:
         raise AssertionError("unreachable")
 
     def project(self, points_xz: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Nearest surface points of ``points_xz`` (n, 2).
+        """Nearest surface points of ``points_xz`` (n, 2), exact for the lines and arcs.
+
+        Arc length is continuous along the surface (the pieces join with continuous tangents)
+        and keeps growing linearly past both ends of the modelled surface.
 
         Returns:
             (arc lengths s [m] (n,), surface points (n, 2) [m], signed normal distances (n,) [m]:
             > 0 on the body's side of the surface).
         """
         pts = np.atleast_2d(np.asarray(points_xz, dtype=float))
-        s, samples, ang = self._samples()
-        d2 = ((pts[:, None, :] - samples[None, :, :]) ** 2).sum(-1)
-        idx = d2.argmin(1)
-        normal = np.stack([-np.sin(ang[idx]), np.cos(ang[idx])], -1)
-        # Refine along the local tangent so that s is continuous between samples.
-        tangent = np.stack([np.cos(ang[idx]), np.sin(ang[idx])], -1)
-        along = ((pts - samples[idx]) * tangent).sum(-1)
-        along = np.clip(along, -5e-5, 5e-5)
-        surface = samples[idx] + along[:, None] * tangent
-        dist = ((pts - surface) * normal).sum(-1)
-        return s[idx] + along, surface, dist
+        n = len(pts)
+        best_d2 = np.full(n, np.inf)
+        best_s, best_p = np.zeros(n), np.zeros((n, 2))
+        best_a = np.zeros(n)
+        start = 0.0
+        last = len(self.pieces) - 1
+        for k, piece in enumerate(self.pieces):
+            ds = piece.nearest(pts, extend_before=k == 0, extend_after=k == last)
+            p, a = piece.point(ds)
+            d2 = ((pts - p) ** 2).sum(-1)
+            better = d2 < best_d2
+            best_d2[better], best_s[better] = d2[better], start + ds[better]
+            best_p[better], best_a[better] = p[better], a[better]
+            start += piece.length_m
+        normal = np.stack([-np.sin(best_a), np.cos(best_a)], -1)
+        dist = ((pts - best_p) * normal).sum(-1)
+        return best_s, best_p, dist
 
-    def _samples(self):
-        cache = self.__dict__.get("_sample_cache")
-        if cache is None:
-            cache = self.sample()
-            object.__setattr__(self, "_sample_cache", cache)
-        return cache
-
-    def box_geoms(self, max_box_length_m: float = 1.0e-3) -> list[tuple[np.ndarray, float, float]]:
-        """Boxes approximating the surface: (centre xz [m], tangent angle [rad], half length [m]).
+    def box_geoms(self, max_box_length_m: float = 1.0e-3,
+                  max_sagitta_m: float = 2.0e-6) -> list[tuple[np.ndarray, float, float]]:
+        """Boxes tiling the surface: (centre xz [m], tangent angle [rad], half length [m]).
 
         Each box has its face on the surface and its body behind it (away from the normal).
-        Arcs are split into boxes no longer than ``max_box_length_m``.
+        A straight piece is one box; an arc is split into chords whose top faces meet at
+        points of the arc, so the faces form a closed polyline (no crack), and which are
+        short enough that a chord departs from the arc by at most ``max_sagitta_m``
+        (sagitta = chord^2 / (8 R)). The default 2 um is a fifth of the 10 um contact
+        width and keeps a grip pinned on the exact arc from pressing into the chord box.
+
+        Args:
+            max_box_length_m: longest chord on an arc (m).
+            max_sagitta_m: largest gap between a chord and its arc (m).
         """
         boxes = []
         for piece in self.pieces:
-            n = 1 if piece.curvature_1_m == 0.0 else max(
-                1, int(math.ceil(piece.length_m / max_box_length_m)))
+            n = 1
+            if piece.curvature_1_m != 0.0:
+                radius = 1.0 / abs(piece.curvature_1_m)
+                longest = min(max_box_length_m, math.sqrt(8.0 * radius * max_sagitta_m))
+                n = max(1, int(math.ceil(piece.length_m / longest)))
             edges = np.linspace(0.0, piece.length_m, n + 1)
             p, a = piece.point(edges)
             for k in range(n):
@@ -180,6 +240,12 @@ class Terrain:
         return boxes
 
 
+def _exact(value: float) -> str:
+    """Shortest decimal text of ``value`` that reads back as the same float."""
+    text = f"{value:g}"
+    return text if float(text) == value else repr(float(value))
+
+
 def _float_param(params: Mapping[str, Any], name: str, default: float, lo: float, hi: float,
                  terrain: str) -> float:
     value = params.get(name, default)
@@ -190,48 +256,65 @@ def _float_param(params: Mapping[str, Any], name: str, default: float, lo: float
     return float(value)
 
 
-RUN_UP_M = 0.08          # straight run-up: the 8-segment body is ~40 mm long
-TERRAIN_LENGTH_M = 0.4   # enough for several minutes of crawling at ~2 mm/s
+# The tail (bar_0) starts 10 mm along the surface. The default 8-segment body spans
+# 8 x 4.45 mm = 35.6 mm, so with a 50 mm run-up the head starts ~4 mm before the transition
+# and reaches it during the 5 s of settling: a 40 s crawl at ~1-2 mm/s then takes most of
+# the body over it. A longer body needs a longer ``run_up_m`` (it must spawn on the flat).
+START_S_M = 0.01
+RUN_UP_M = 0.05
+TERRAIN_LENGTH_M = 0.4   # beyond the run-up: several minutes of crawling at ~2 mm/s
+TRANSITION_RADIUS_M = 0.02
 
 
 def flat(**params) -> Terrain:
-    """Horizontal ground at z = 0."""
+    """Horizontal ground at z = 0 (a MuJoCo plane); the tail starts at x = 0."""
     _no_params("flat", params, ())
     return Terrain("flat", {}, _chain((-0.05, 0.0), 0.0, [(TERRAIN_LENGTH_M, 0.0)]),
                    start_s_m=0.05, infinite_plane=True)
 
 
 def incline(**params) -> Terrain:
-    """A flat run-up, a rounded transition of radius ``radius_m`` and a slope of ``angle_deg``."""
+    """A flat run-up of ``run_up_m``, a rounded (concave) transition of ``radius_m`` and a
+    straight slope of ``angle_deg`` (0 = flat, 90 = vertical wall)."""
     _no_params("incline", params, ("angle_deg", "radius_m", "run_up_m"))
-    angle = math.radians(_float_param(params, "angle_deg", 30.0, 0.0, 90.0, "incline"))
-    radius = _float_param(params, "radius_m", 0.01, 0.002, 1.0, "incline")
-    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.05, 1.0, "incline")
+    angle_deg = _float_param(params, "angle_deg", 30.0, 0.0, 90.0, "incline")
+    radius = _float_param(params, "radius_m", TRANSITION_RADIUS_M, 0.002, 1.0, "incline")
+    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "incline")
+    return Terrain("incline", {"angle_deg": angle_deg, "radius_m": radius, "run_up_m": run_up},
+                   _chain((0.0, 0.0), 0.0, _ramp(run_up, math.radians(angle_deg), radius)),
+                   start_s_m=START_S_M)
+
+
+def _ramp(run_up: float, angle: float, radius: float) -> list[tuple[float, float]]:
     spec = [(run_up, 0.0)]
     if angle > 0:
         spec.append((radius * angle, 1.0 / radius))
     spec.append((TERRAIN_LENGTH_M, 0.0))
-    return Terrain("incline", {"angle_deg": math.degrees(angle), "radius_m": radius},
-                   _chain((0.0, 0.0), 0.0, spec), start_s_m=0.01)
+    return spec
 
 
 def vertical(**params) -> Terrain:
-    """A flat run-up turning up into a vertical wall (incline of 90 degrees)."""
-    _no_params("vertical", params, ("radius_m",))
-    radius = _float_param(params, "radius_m", 0.01, 0.002, 1.0, "vertical")
-    t = incline(angle_deg=90.0, radius_m=radius)
-    return dataclasses.replace(t, name="vertical", params={"radius_m": radius})
+    """A flat run-up turning up into a vertical wall (an incline of 90 degrees)."""
+    _no_params("vertical", params, ("radius_m", "run_up_m"))
+    radius = _float_param(params, "radius_m", TRANSITION_RADIUS_M, 0.002, 1.0, "vertical")
+    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "vertical")
+    return Terrain("vertical", {"radius_m": radius, "run_up_m": run_up},
+                   _chain((0.0, 0.0), 0.0, _ramp(run_up, math.pi / 2, radius)),
+                   start_s_m=START_S_M)
 
 
 def curved(**params) -> Terrain:
-    """A flat run-up, then a convex and a concave arc of ``radius_m`` turning by ``angle_deg``."""
-    _no_params("curved", params, ("radius_m", "angle_deg"))
+    """A flat run-up, then a bump: a concave arc turning up by ``angle_deg``, a convex crest
+    turning down by twice that, and a concave arc back to flat, all of ``radius_m``."""
+    _no_params("curved", params, ("radius_m", "angle_deg", "run_up_m"))
     radius = _float_param(params, "radius_m", 0.03, 0.005, 1.0, "curved")
-    angle = math.radians(_float_param(params, "angle_deg", 30.0, 1.0, 90.0, "curved"))
-    spec = [(RUN_UP_M, 0.0), (radius * angle, 1.0 / radius), (2 * radius * angle, -1.0 / radius),
-            (radius * angle, 1.0 / radius), (TERRAIN_LENGTH_M, 0.0)]
-    return Terrain("curved", {"radius_m": radius, "angle_deg": math.degrees(angle)},
-                   _chain((0.0, 0.0), 0.0, spec), start_s_m=0.01)
+    angle_deg = _float_param(params, "angle_deg", 30.0, 1.0, 90.0, "curved")
+    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "curved")
+    arc = radius * math.radians(angle_deg)
+    spec = [(run_up, 0.0), (arc, 1.0 / radius), (2 * arc, -1.0 / radius),
+            (arc, 1.0 / radius), (TERRAIN_LENGTH_M, 0.0)]
+    return Terrain("curved", {"radius_m": radius, "angle_deg": angle_deg, "run_up_m": run_up},
+                   _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
 
 
 def upside_down(**params) -> Terrain:
@@ -255,43 +338,57 @@ def _no_params(name: str, params: Mapping[str, Any], allowed: tuple[str, ...]) -
 def parse_terrain(spec: "str | Terrain | Mapping[str, Any]") -> Terrain:
     """Turn ``name:key=value,...``, a YAML file path or a mapping into a :class:`Terrain`.
 
+    Args:
+        spec: ``incline:angle_deg=45``, ``curved:radius_m=0.02,angle_deg=20``, a ``.yaml`` /
+            ``.yml`` file holding ``{name: ..., params: {...}}``, such a mapping, or a Terrain.
+
     Raises:
-        TerrainError: unknown name, unknown parameter, or a value out of range.
+        TerrainError: unknown name, unknown or repeated parameter, or a value out of range.
     """
     if isinstance(spec, Terrain):
         return spec
     if isinstance(spec, Mapping):
-        name, params = spec.get("name"), dict(spec.get("params") or {})
+        name, params = spec.get("name"), spec.get("params") or {}
+        if not isinstance(params, Mapping):
+            raise TerrainError(f"{name}.params", f"expected a mapping of parameters, got {params!r}")
+        unknown = sorted(set(spec) - {"name", "params"})
+        if unknown:
+            raise TerrainError(f"terrain.{unknown[0]}", "unknown key; allowed: name, params")
+        params = dict(params)
     elif isinstance(spec, str):
         text = spec.strip()
-        if text.endswith((".yaml", ".yml")) or pathlib.Path(text).is_file():
+        if text.endswith((".yaml", ".yml")):
             return parse_terrain(_read_terrain_file(pathlib.Path(text)))
         name, _, rest = text.partition(":")
+        name = name.strip()
         params = {}
         for item in filter(None, (p.strip() for p in rest.split(","))):
             key, eq, value = item.partition("=")
-            if not eq:
+            key = key.strip()
+            if not eq or not key:
                 raise TerrainError(f"{name}.{item}", "expected key=value")
+            if key in params:
+                raise TerrainError(f"{name}.{key}", "given twice")
             try:
-                params[key.strip()] = float(value)
+                params[key] = float(value)
             except ValueError:
-                raise TerrainError(f"{name}.{key.strip()}", f"expected a number, got {value!r}") from None
+                raise TerrainError(f"{name}.{key}", f"expected a number, got {value.strip()!r}") from None
     else:
         raise TerrainError("terrain", f"expected a terrain string, got {spec!r}")
     if name not in TERRAINS:
-        raise TerrainError("terrain", f"unknown terrain {name!r}; allowed: {', '.join(TERRAINS)}")
+        raise TerrainError("terrain", f"unknown terrain {name!r}; allowed: {', '.join(TERRAINS)} "
+                           "or a .yaml file")
     return TERRAINS[name](**params)
 
 
 def _read_terrain_file(path: pathlib.Path) -> Mapping[str, Any]:
-    import yaml  # local import: only config-like files are read here
+    # The one YAML reader lives in config.py (DESIGN: only config.py reads YAML).
+    from .config import ConfigError, _read_yaml
 
     try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, UnicodeDecodeError) as exc:
-        raise TerrainError("terrain", f"cannot read {path}: {exc}") from None
-    except yaml.YAMLError:
-        raise TerrainError("terrain", f"invalid YAML in {path}") from None
-    if not isinstance(data, Mapping) or "name" not in data:
+        data = _read_yaml(path)
+    except ConfigError as exc:
+        raise TerrainError("terrain", str(exc).removeprefix("config: ")) from None
+    if "name" not in data:
         raise TerrainError("terrain", f"{path} must hold a mapping with 'name' and optional 'params'")
     return data

@@ -35,6 +35,11 @@ legs:
                              #     stiff against the body weight (constraint stiffness scales
                              #     with the effective mass; a 5 mg leg sank 0.6 mm)
   friction: 1.0              # [P] sliding friction of an unlocked foot
+  press_m: 1.0e-4            # [T] locked legs press kp x 0.1 mm = 2 mN ~ body weight per leg (1.6 mN)
+  reach_m: 3.0e-3            # [T] a lowering leg may extend 3 mm past nominal to find the
+                             #     surface (concave transitions, the ceiling); thesis legs have
+                             #     two fixed positions, which stalled every non-flat terrain
+  search_speed_m_s: 0.01     # [T] extension speed after the 0.1 s lowering path
   grip_reach_m: 1.0e-4       # [T] proleg hooks reach 0.1 mm: a lowering foot this close locks
                              #     (foot geom gap: detected, no contact force until touching)
 cpg:

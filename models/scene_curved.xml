@@ -28,72 +28,100 @@
   </default>
 
   <worldbody>
-    <geom name="terrain_0" size="0.04 0.01 0.001" pos="0.04 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_1" size="0.000517214 0.01 0.001" pos="0.0805071 0 -0.000991835" quat="0.999967 0 -0.00818114 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_2" size="0.000517214 0.01 0.001" pos="0.0815209 0 -0.000958648" quat="0.999699 0 -0.0245412 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_3" size="0.000517214 0.01 0.001" pos="0.082533 0 -0.00089231" quat="0.999163 0 -0.0408947 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_4" size="0.000517214 0.01 0.001" pos="0.0835424 0 -0.000792892" quat="0.998361 0 -0.0572373 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_5" size="0.000517214 0.01 0.001" pos="0.0845481 0 -0.000660499" quat="0.99729 0 -0.0735646 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_6" size="0.000517214 0.01 0.001" pos="0.0855488 0 -0.000495275" quat="0.995953 0 -0.0898721 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_7" size="0.000517214 0.01 0.001" pos="0.0865436 0 -0.000297396" quat="0.99435 0 -0.106156 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_8" size="0.000517214 0.01 0.001" pos="0.0875314 0 -6.70733e-05" quat="0.99248 0 -0.122411 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_9" size="0.000517214 0.01 0.001" pos="0.0885111 0 0.000195446" quat="0.990344 0 -0.138633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_10" size="0.000517214 0.01 0.001" pos="0.0894818 0 0.00048988" quat="0.987943 0 -0.154818 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_11" size="0.000517214 0.01 0.001" pos="0.0904422 0 0.000815915" quat="0.985278 0 -0.170962 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_12" size="0.000517214 0.01 0.001" pos="0.0913915 0 0.0011732" quat="0.982349 0 -0.18706 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_13" size="0.000517214 0.01 0.001" pos="0.0923286 0 0.00156136" quat="0.979156 0 -0.203108 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_14" size="0.000517214 0.01 0.001" pos="0.0932525 0 0.00197996" quat="0.975702 0 -0.219101 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_15" size="0.000517214 0.01 0.001" pos="0.0941622 0 0.00242857" quat="0.971987 0 -0.235036 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_16" size="0.000517214 0.01 0.001" pos="0.0950567 0 0.00290671" quat="0.968011 0 -0.250908 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_17" size="0.000517214 0.01 0.001" pos="0.0959148 0 0.00338359" quat="0.968011 0 -0.250908 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_18" size="0.000517214 0.01 0.001" pos="0.0967516 0 0.00383087" quat="0.971987 0 -0.235036 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_19" size="0.000517214 0.01 0.001" pos="0.0976026 0 0.00425053" quat="0.975702 0 -0.219101 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_20" size="0.000517214 0.01 0.001" pos="0.0984669 0 0.00464213" quat="0.979156 0 -0.203108 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_21" size="0.000517214 0.01 0.001" pos="0.0993435 0 0.00500524" quat="0.982349 0 -0.18706 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_22" size="0.000517214 0.01 0.001" pos="0.100232 0 0.00533947" quat="0.985278 0 -0.170962 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_23" size="0.000517214 0.01 0.001" pos="0.10113 0 0.00564447" quat="0.987943 0 -0.154818 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_24" size="0.000517214 0.01 0.001" pos="0.102038 0 0.00591991" quat="0.990344 0 -0.138633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_25" size="0.000517214 0.01 0.001" pos="0.102955 0 0.00616549" quat="0.99248 0 -0.122411 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_26" size="0.000517214 0.01 0.001" pos="0.103879 0 0.00638095" quat="0.99435 0 -0.106156 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_27" size="0.000517214 0.01 0.001" pos="0.104809 0 0.00656606" quat="0.995953 0 -0.0898721 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_28" size="0.000517214 0.01 0.001" pos="0.105745 0 0.00672062" quat="0.99729 0 -0.0735646 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_29" size="0.000517214 0.01 0.001" pos="0.106686 0 0.00684447" quat="0.998361 0 -0.0572373 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_30" size="0.000517214 0.01 0.001" pos="0.10763 0 0.00693748" quat="0.999163 0 -0.0408947 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_31" size="0.000517214 0.01 0.001" pos="0.108577 0 0.00699953" quat="0.999699 0 -0.0245412 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_32" size="0.000517214 0.01 0.001" pos="0.109526 0 0.00703058" quat="0.999967 0 -0.00818114 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_33" size="0.000517214 0.01 0.001" pos="0.110474 0 0.00703058" quat="0.999967 0 0.00818114 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_34" size="0.000517214 0.01 0.001" pos="0.111423 0 0.00699953" quat="0.999699 0 0.0245412 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_35" size="0.000517214 0.01 0.001" pos="0.11237 0 0.00693748" quat="0.999163 0 0.0408947 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_36" size="0.000517214 0.01 0.001" pos="0.113314 0 0.00684447" quat="0.998361 0 0.0572373 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_37" size="0.000517214 0.01 0.001" pos="0.114255 0 0.00672062" quat="0.99729 0 0.0735646 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_38" size="0.000517214 0.01 0.001" pos="0.115191 0 0.00656606" quat="0.995953 0 0.0898721 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_39" size="0.000517214 0.01 0.001" pos="0.116121 0 0.00638095" quat="0.99435 0 0.106156 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_40" size="0.000517214 0.01 0.001" pos="0.117045 0 0.00616549" quat="0.99248 0 0.122411 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_41" size="0.000517214 0.01 0.001" pos="0.117962 0 0.00591991" quat="0.990344 0 0.138633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_42" size="0.000517214 0.01 0.001" pos="0.11887 0 0.00564447" quat="0.987943 0 0.154818 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_43" size="0.000517214 0.01 0.001" pos="0.119768 0 0.00533947" quat="0.985278 0 0.170962 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_44" size="0.000517214 0.01 0.001" pos="0.120656 0 0.00500524" quat="0.982349 0 0.18706 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_45" size="0.000517214 0.01 0.001" pos="0.121533 0 0.00464213" quat="0.979156 0 0.203108 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_46" size="0.000517214 0.01 0.001" pos="0.122397 0 0.00425053" quat="0.975702 0 0.219101 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_47" size="0.000517214 0.01 0.001" pos="0.123248 0 0.00383087" quat="0.971987 0 0.235036 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_48" size="0.000517214 0.01 0.001" pos="0.124085 0 0.00338359" quat="0.968011 0 0.250908 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_49" size="0.000517214 0.01 0.001" pos="0.124943 0 0.00290671" quat="0.968011 0 0.250908 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_50" size="0.000517214 0.01 0.001" pos="0.125838 0 0.00242857" quat="0.971987 0 0.235036 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_51" size="0.000517214 0.01 0.001" pos="0.126748 0 0.00197996" quat="0.975702 0 0.219101 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_52" size="0.000517214 0.01 0.001" pos="0.127671 0 0.00156136" quat="0.979156 0 0.203108 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_53" size="0.000517214 0.01 0.001" pos="0.128608 0 0.0011732" quat="0.982349 0 0.18706 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_54" size="0.000517214 0.01 0.001" pos="0.129558 0 0.000815915" quat="0.985278 0 0.170962 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_55" size="0.000517214 0.01 0.001" pos="0.130518 0 0.00048988" quat="0.987943 0 0.154818 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_56" size="0.000517214 0.01 0.001" pos="0.131489 0 0.000195446" quat="0.990344 0 0.138633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_57" size="0.000517214 0.01 0.001" pos="0.132469 0 -6.70733e-05" quat="0.99248 0 0.122411 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_58" size="0.000517214 0.01 0.001" pos="0.133456 0 -0.000297396" quat="0.99435 0 0.106156 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_59" size="0.000517214 0.01 0.001" pos="0.134451 0 -0.000495275" quat="0.995953 0 0.0898721 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_60" size="0.000517214 0.01 0.001" pos="0.135452 0 -0.000660499" quat="0.99729 0 0.0735646 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_61" size="0.000517214 0.01 0.001" pos="0.136458 0 -0.000792892" quat="0.998361 0 0.0572373 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_62" size="0.000517214 0.01 0.001" pos="0.137467 0 -0.00089231" quat="0.999163 0 0.0408947 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_63" size="0.000517214 0.01 0.001" pos="0.138479 0 -0.000958648" quat="0.999699 0 0.0245412 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_64" size="0.000517214 0.01 0.001" pos="0.139493 0 -0.000991835" quat="0.999967 0 0.00818114 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_65" size="0.2 0.01 0.001" pos="0.34 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_0" size="0.025 0.01 0.001" pos="0.025 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_1" size="0.000362852 0.01 0.001" pos="0.0503528 0 -0.000996048" quat="0.999984 0 -0.00569126 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_2" size="0.000362852 0.01 0.001" pos="0.0510583 0 -0.000979985" quat="0.999854 0 -0.017073 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_3" size="0.000362852 0.01 0.001" pos="0.0517632 0 -0.000947868" quat="0.999595 0 -0.0284526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_4" size="0.000362852 0.01 0.001" pos="0.0524673 0 -0.000899712" quat="0.999207 0 -0.0398285 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_5" size="0.000362852 0.01 0.001" pos="0.05317 0 -0.000835542" quat="0.998688 0 -0.0511992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_6" size="0.000362852 0.01 0.001" pos="0.0538711 0 -0.000755393" quat="0.998041 0 -0.0625633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_7" size="0.000362852 0.01 0.001" pos="0.0545702 0 -0.000659306" quat="0.997264 0 -0.0739193 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_8" size="0.000362852 0.01 0.001" pos="0.0552669 0 -0.00054733" quat="0.996358 0 -0.0852657 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_9" size="0.000362852 0.01 0.001" pos="0.0559609 0 -0.000419523" quat="0.995323 0 -0.0966011 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_10" size="0.000362852 0.01 0.001" pos="0.0566518 0 -0.000275952" quat="0.994159 0 -0.107924 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_11" size="0.000362852 0.01 0.001" pos="0.0573392 0 -0.000116692" quat="0.992866 0 -0.119233 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_12" size="0.000362852 0.01 0.001" pos="0.0580229 0 5.81766e-05" quat="0.991445 0 -0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_13" size="0.000362852 0.01 0.001" pos="0.0587024 0 0.000248562" quat="0.989895 0 -0.141803 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_14" size="0.000362852 0.01 0.001" pos="0.0593774 0 0.000454365" quat="0.988217 0 -0.153061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_15" size="0.000362852 0.01 0.001" pos="0.0600475 0 0.000675479" quat="0.986411 0 -0.164299 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_16" size="0.000362852 0.01 0.001" pos="0.0607124 0 0.00091179" quat="0.984477 0 -0.175516 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_17" size="0.000362852 0.01 0.001" pos="0.0613718 0 0.00116318" quat="0.982415 0 -0.18671 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_18" size="0.000362852 0.01 0.001" pos="0.0620252 0 0.00142951" quat="0.980226 0 -0.19788 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_19" size="0.000362852 0.01 0.001" pos="0.0626725 0 0.00171064" quat="0.97791 0 -0.209025 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_20" size="0.000362852 0.01 0.001" pos="0.0633132 0 0.00200644" quat="0.975468 0 -0.220142 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_21" size="0.000362852 0.01 0.001" pos="0.0639469 0 0.00231674" quat="0.972899 0 -0.231231 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_22" size="0.000362852 0.01 0.001" pos="0.0645735 0 0.00264139" quat="0.970204 0 -0.24229 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_23" size="0.000362852 0.01 0.001" pos="0.0651925 0 0.00298022" quat="0.967383 0 -0.253318 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_24" size="0.000362852 0.01 0.001" pos="0.0657878 0 0.00331494" quat="0.967383 0 -0.253318 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_25" size="0.000362852 0.01 0.001" pos="0.0663668 0 0.0036319" quat="0.970204 0 -0.24229 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_26" size="0.000362852 0.01 0.001" pos="0.0669529 0 0.00393561" quat="0.972899 0 -0.231231 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_27" size="0.000362852 0.01 0.001" pos="0.0675458 0 0.00422589" quat="0.975468 0 -0.220142 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_28" size="0.000362852 0.01 0.001" pos="0.0681452 0 0.0045026" quat="0.97791 0 -0.209025 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_29" size="0.000362852 0.01 0.001" pos="0.0687506 0 0.0047656" quat="0.980226 0 -0.19788 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_30" size="0.000362852 0.01 0.001" pos="0.0693619 0 0.00501474" quat="0.982415 0 -0.18671 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_31" size="0.000362852 0.01 0.001" pos="0.0699788 0 0.00524991" quat="0.984477 0 -0.175516 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_32" size="0.000362852 0.01 0.001" pos="0.0706008 0 0.00547097" quat="0.986411 0 -0.164299 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_33" size="0.000362852 0.01 0.001" pos="0.0712277 0 0.00567782" quat="0.988217 0 -0.153061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_34" size="0.000362852 0.01 0.001" pos="0.0718591 0 0.00587035" quat="0.989895 0 -0.141803 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_35" size="0.000362852 0.01 0.001" pos="0.0724948 0 0.00604845" quat="0.991445 0 -0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_36" size="0.000362852 0.01 0.001" pos="0.0731343 0 0.00621203" quat="0.992866 0 -0.119233 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_37" size="0.000362852 0.01 0.001" pos="0.0737774 0 0.00636102" quat="0.994159 0 -0.107924 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_38" size="0.000362852 0.01 0.001" pos="0.0744237 0 0.00649533" quat="0.995323 0 -0.0966011 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_39" size="0.000362852 0.01 0.001" pos="0.0750729 0 0.00661489" quat="0.996358 0 -0.0852657 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_40" size="0.000362852 0.01 0.001" pos="0.0757247 0 0.00671964" quat="0.997264 0 -0.0739193 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_41" size="0.000362852 0.01 0.001" pos="0.0763787 0 0.00680953" quat="0.998041 0 -0.0625633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_42" size="0.000362852 0.01 0.001" pos="0.0770345 0 0.0068845" quat="0.998688 0 -0.0511992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_43" size="0.000362852 0.01 0.001" pos="0.0776919 0 0.00694453" quat="0.999207 0 -0.0398285 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_44" size="0.000362852 0.01 0.001" pos="0.0783505 0 0.00698958" quat="0.999595 0 -0.0284526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_45" size="0.000362852 0.01 0.001" pos="0.07901 0 0.00701963" quat="0.999854 0 -0.017073 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_46" size="0.000362852 0.01 0.001" pos="0.0796699 0 0.00703465" quat="0.999984 0 -0.00569126 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_47" size="0.000362852 0.01 0.001" pos="0.0803301 0 0.00703465" quat="0.999984 0 0.00569126 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_48" size="0.000362852 0.01 0.001" pos="0.08099 0 0.00701963" quat="0.999854 0 0.017073 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_49" size="0.000362852 0.01 0.001" pos="0.0816495 0 0.00698958" quat="0.999595 0 0.0284526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_50" size="0.000362852 0.01 0.001" pos="0.0823081 0 0.00694453" quat="0.999207 0 0.0398285 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_51" size="0.000362852 0.01 0.001" pos="0.0829655 0 0.0068845" quat="0.998688 0 0.0511992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_52" size="0.000362852 0.01 0.001" pos="0.0836213 0 0.00680953" quat="0.998041 0 0.0625633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_53" size="0.000362852 0.01 0.001" pos="0.0842753 0 0.00671964" quat="0.997264 0 0.0739193 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_54" size="0.000362852 0.01 0.001" pos="0.0849271 0 0.00661489" quat="0.996358 0 0.0852657 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_55" size="0.000362852 0.01 0.001" pos="0.0855763 0 0.00649533" quat="0.995323 0 0.0966011 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_56" size="0.000362852 0.01 0.001" pos="0.0862226 0 0.00636102" quat="0.994159 0 0.107924 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_57" size="0.000362852 0.01 0.001" pos="0.0868657 0 0.00621203" quat="0.992866 0 0.119233 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_58" size="0.000362852 0.01 0.001" pos="0.0875052 0 0.00604845" quat="0.991445 0 0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_59" size="0.000362852 0.01 0.001" pos="0.0881409 0 0.00587035" quat="0.989895 0 0.141803 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_60" size="0.000362852 0.01 0.001" pos="0.0887723 0 0.00567782" quat="0.988217 0 0.153061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_61" size="0.000362852 0.01 0.001" pos="0.0893992 0 0.00547097" quat="0.986411 0 0.164299 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_62" size="0.000362852 0.01 0.001" pos="0.0900212 0 0.00524991" quat="0.984477 0 0.175516 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_63" size="0.000362852 0.01 0.001" pos="0.0906381 0 0.00501474" quat="0.982415 0 0.18671 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_64" size="0.000362852 0.01 0.001" pos="0.0912494 0 0.0047656" quat="0.980226 0 0.19788 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_65" size="0.000362852 0.01 0.001" pos="0.0918548 0 0.0045026" quat="0.97791 0 0.209025 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_66" size="0.000362852 0.01 0.001" pos="0.0924542 0 0.00422589" quat="0.975468 0 0.220142 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_67" size="0.000362852 0.01 0.001" pos="0.0930471 0 0.00393561" quat="0.972899 0 0.231231 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_68" size="0.000362852 0.01 0.001" pos="0.0936332 0 0.0036319" quat="0.970204 0 0.24229 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_69" size="0.000362852 0.01 0.001" pos="0.0942122 0 0.00331494" quat="0.967383 0 0.253318 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_70" size="0.000362852 0.01 0.001" pos="0.0948075 0 0.00298022" quat="0.967383 0 0.253318 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_71" size="0.000362852 0.01 0.001" pos="0.0954265 0 0.00264139" quat="0.970204 0 0.24229 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_72" size="0.000362852 0.01 0.001" pos="0.0960531 0 0.00231674" quat="0.972899 0 0.231231 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_73" size="0.000362852 0.01 0.001" pos="0.0966868 0 0.00200644" quat="0.975468 0 0.220142 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_74" size="0.000362852 0.01 0.001" pos="0.0973275 0 0.00171064" quat="0.97791 0 0.209025 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_75" size="0.000362852 0.01 0.001" pos="0.0979748 0 0.00142951" quat="0.980226 0 0.19788 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_76" size="0.000362852 0.01 0.001" pos="0.0986282 0 0.00116318" quat="0.982415 0 0.18671 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_77" size="0.000362852 0.01 0.001" pos="0.0992876 0 0.00091179" quat="0.984477 0 0.175516 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_78" size="0.000362852 0.01 0.001" pos="0.0999525 0 0.000675479" quat="0.986411 0 0.164299 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_79" size="0.000362852 0.01 0.001" pos="0.100623 0 0.000454365" quat="0.988217 0 0.153061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_80" size="0.000362852 0.01 0.001" pos="0.101298 0 0.000248562" quat="0.989895 0 0.141803 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_81" size="0.000362852 0.01 0.001" pos="0.101977 0 5.81766e-05" quat="0.991445 0 0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_82" size="0.000362852 0.01 0.001" pos="0.102661 0 -0.000116692" quat="0.992866 0 0.119233 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_83" size="0.000362852 0.01 0.001" pos="0.103348 0 -0.000275952" quat="0.994159 0 0.107924 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_84" size="0.000362852 0.01 0.001" pos="0.104039 0 -0.000419523" quat="0.995323 0 0.0966011 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_85" size="0.000362852 0.01 0.001" pos="0.104733 0 -0.00054733" quat="0.996358 0 0.0852657 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_86" size="0.000362852 0.01 0.001" pos="0.10543 0 -0.000659306" quat="0.997264 0 0.0739193 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_87" size="0.000362852 0.01 0.001" pos="0.106129 0 -0.000755393" quat="0.998041 0 0.0625633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_88" size="0.000362852 0.01 0.001" pos="0.10683 0 -0.000835542" quat="0.998688 0 0.0511992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_89" size="0.000362852 0.01 0.001" pos="0.107533 0 -0.000899712" quat="0.999207 0 0.0398285 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_90" size="0.000362852 0.01 0.001" pos="0.108237 0 -0.000947868" quat="0.999595 0 0.0284526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_91" size="0.000362852 0.01 0.001" pos="0.108942 0 -0.000979985" quat="0.999854 0 0.017073 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_92" size="0.000362852 0.01 0.001" pos="0.109647 0 -0.000996048" quat="0.999984 0 0.00569126 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_93" size="0.2 0.01 0.001" pos="0.31 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
     <camera name="side" quat="0.707107 0.707107 0 0" pos="0.04 -0.16 0.0087" fovy="30"/>
     <light name="sun" castshadow="false" pos="0.01 0 0.2" diffuse="0.8 0.8 0.8" type="directional"/>
     <body name="bar_0" pos="0.01 0 0.0037">
@@ -108,7 +136,7 @@
       <camera name="track" quat="0.707107 0.707107 0 0" pos="0.02 -0.09 0.004" mode="trackcom" fovy="30"/>
       <body name="leg_0" pos="0 0 -0.0025">
         <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-        <joint name="leg_0_lift" type="slide" range="0 0.0012" armature="0.001"/>
+        <joint name="leg_0_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
         <geom name="leg_0_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
         <geom name="foot_0" class="foot" size="0.0003" pos="0 0 -0.0009"/>
         <site name="foot_0" pos="0 0 -0.0009"/>
@@ -124,7 +152,7 @@
         <site name="bar_1_bottom" pos="0 0 -0.0025"/>
         <body name="leg_1" pos="0 0 -0.0025">
           <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-          <joint name="leg_1_lift" type="slide" range="0 0.0012" armature="0.001"/>
+          <joint name="leg_1_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
           <geom name="leg_1_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
           <geom name="foot_1" class="foot" size="0.0003" pos="0 0 -0.0009"/>
           <site name="foot_1" pos="0 0 -0.0009"/>
@@ -140,7 +168,7 @@
           <site name="bar_2_bottom" pos="0 0 -0.0025"/>
           <body name="leg_2" pos="0 0 -0.0025">
             <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-            <joint name="leg_2_lift" type="slide" range="0 0.0012" armature="0.001"/>
+            <joint name="leg_2_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
             <geom name="leg_2_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
             <geom name="foot_2" class="foot" size="0.0003" pos="0 0 -0.0009"/>
             <site name="foot_2" pos="0 0 -0.0009"/>
@@ -156,7 +184,7 @@
             <site name="bar_3_bottom" pos="0 0 -0.0025"/>
             <body name="leg_3" pos="0 0 -0.0025">
               <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-              <joint name="leg_3_lift" type="slide" range="0 0.0012" armature="0.001"/>
+              <joint name="leg_3_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
               <geom name="leg_3_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
               <geom name="foot_3" class="foot" size="0.0003" pos="0 0 -0.0009"/>
               <site name="foot_3" pos="0 0 -0.0009"/>
@@ -172,7 +200,7 @@
               <site name="bar_4_bottom" pos="0 0 -0.0025"/>
               <body name="leg_4" pos="0 0 -0.0025">
                 <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                <joint name="leg_4_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                <joint name="leg_4_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                 <geom name="leg_4_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                 <geom name="foot_4" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                 <site name="foot_4" pos="0 0 -0.0009"/>
@@ -188,7 +216,7 @@
                 <site name="bar_5_bottom" pos="0 0 -0.0025"/>
                 <body name="leg_5" pos="0 0 -0.0025">
                   <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                  <joint name="leg_5_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                  <joint name="leg_5_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                   <geom name="leg_5_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                   <geom name="foot_5" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                   <site name="foot_5" pos="0 0 -0.0009"/>
@@ -204,7 +232,7 @@
                   <site name="bar_6_bottom" pos="0 0 -0.0025"/>
                   <body name="leg_6" pos="0 0 -0.0025">
                     <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                    <joint name="leg_6_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                    <joint name="leg_6_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                     <geom name="leg_6_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                     <geom name="foot_6" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                     <site name="foot_6" pos="0 0 -0.0009"/>
@@ -220,7 +248,7 @@
                     <site name="bar_7_bottom" pos="0 0 -0.0025"/>
                     <body name="leg_7" pos="0 0 -0.0025">
                       <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                      <joint name="leg_7_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                      <joint name="leg_7_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                       <geom name="leg_7_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                       <geom name="foot_7" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                       <site name="foot_7" pos="0 0 -0.0009"/>
@@ -236,7 +264,7 @@
                       <site name="bar_8_bottom" pos="0 0 -0.0025"/>
                       <body name="leg_8" pos="0 0 -0.0025">
                         <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                        <joint name="leg_8_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                        <joint name="leg_8_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                         <geom name="leg_8_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                         <geom name="foot_8" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                         <site name="foot_8" pos="0 0 -0.0009"/>
@@ -292,7 +320,7 @@
       <site site="bar_0_mid"/>
       <site site="bar_1_mid"/>
     </spatial>
-    <fixed name="shear_1" springlength="0">
+    <fixed name="shear_1" damping="1e-06" springlength="0">
       <joint joint="strut_1_hinge_posterior" coef="0.5"/>
       <joint joint="strut_1_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -308,7 +336,7 @@
       <site site="bar_1_mid"/>
       <site site="bar_2_mid"/>
     </spatial>
-    <fixed name="shear_2" springlength="0">
+    <fixed name="shear_2" damping="1e-06" springlength="0">
       <joint joint="strut_2_hinge_posterior" coef="0.5"/>
       <joint joint="strut_2_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -324,7 +352,7 @@
       <site site="bar_2_mid"/>
       <site site="bar_3_mid"/>
     </spatial>
-    <fixed name="shear_3" springlength="0">
+    <fixed name="shear_3" damping="1e-06" springlength="0">
       <joint joint="strut_3_hinge_posterior" coef="0.5"/>
       <joint joint="strut_3_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -340,7 +368,7 @@
       <site site="bar_3_mid"/>
       <site site="bar_4_mid"/>
     </spatial>
-    <fixed name="shear_4" springlength="0">
+    <fixed name="shear_4" damping="1e-06" springlength="0">
       <joint joint="strut_4_hinge_posterior" coef="0.5"/>
       <joint joint="strut_4_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -356,7 +384,7 @@
       <site site="bar_4_mid"/>
       <site site="bar_5_mid"/>
     </spatial>
-    <fixed name="shear_5" springlength="0">
+    <fixed name="shear_5" damping="1e-06" springlength="0">
       <joint joint="strut_5_hinge_posterior" coef="0.5"/>
       <joint joint="strut_5_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -372,7 +400,7 @@
       <site site="bar_5_mid"/>
       <site site="bar_6_mid"/>
     </spatial>
-    <fixed name="shear_6" springlength="0">
+    <fixed name="shear_6" damping="1e-06" springlength="0">
       <joint joint="strut_6_hinge_posterior" coef="0.5"/>
       <joint joint="strut_6_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -388,7 +416,7 @@
       <site site="bar_6_mid"/>
       <site site="bar_7_mid"/>
     </spatial>
-    <fixed name="shear_7" springlength="0">
+    <fixed name="shear_7" damping="1e-06" springlength="0">
       <joint joint="strut_7_hinge_posterior" coef="0.5"/>
       <joint joint="strut_7_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -404,7 +432,7 @@
       <site site="bar_7_mid"/>
       <site site="bar_8_mid"/>
     </spatial>
-    <fixed name="shear_8" springlength="0">
+    <fixed name="shear_8" damping="1e-06" springlength="0">
       <joint joint="strut_8_hinge_posterior" coef="0.5"/>
       <joint joint="strut_8_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -455,15 +483,15 @@
     <general name="shear_6" tendon="shear_6" ctrllimited="false"/>
     <general name="shear_7" tendon="shear_7" ctrllimited="false"/>
     <general name="shear_8" tendon="shear_8" ctrllimited="false"/>
-    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
   </actuator>
 
   <sensor>

@@ -28,14 +28,27 @@
   </default>
 
   <worldbody>
-    <geom name="terrain_0" size="0.04 0.01 0.001" pos="0.04 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_1" size="0.000489813 0.01 0.001" pos="0.0804794 0 -0.000980022" quat="0.999762 0 -0.0218149 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_2" size="0.000489813 0.01 0.001" pos="0.0814345 0 -0.000896457" quat="0.997859 0 -0.0654031 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_3" size="0.000489813 0.01 0.001" pos="0.0823788 0 -0.000729964" quat="0.994056 0 -0.108867 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_4" size="0.000489813 0.01 0.001" pos="0.0833049 0 -0.000481809" quat="0.988362 0 -0.152123 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_5" size="0.000489813 0.01 0.001" pos="0.0842059 0 -0.000153882" quat="0.980785 0 -0.19509 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_6" size="0.000489813 0.01 0.001" pos="0.0850748 0 0.000251323" quat="0.971342 0 -0.237686 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_7" size="0.2 0.01 0.001" pos="0.258705 0 0.100474" quat="0.965926 0 -0.258819 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_0" size="0.025 0.01 0.001" pos="0.025 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_1" size="0.000299348 0.01 0.001" pos="0.0502893 0 -0.000996108" quat="0.999976 0 -0.0068894 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_2" size="0.000299348 0.01 0.001" pos="0.0508677 0 -0.000980164" quat="0.999786 0 -0.0206669 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_3" size="0.000299348 0.01 0.001" pos="0.0514455 0 -0.000948288" quat="0.999407 0 -0.0344405 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_4" size="0.000299348 0.01 0.001" pos="0.0520222 0 -0.000900504" quat="0.998837 0 -0.0482075 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_5" size="0.000299348 0.01 0.001" pos="0.0525973 0 -0.000836848" quat="0.998078 0 -0.0619654 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_6" size="0.000299348 0.01 0.001" pos="0.0531705 0 -0.000757369" quat="0.99713 0 -0.0757115 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_7" size="0.000299348 0.01 0.001" pos="0.0537412 0 -0.000662128" quat="0.995992 0 -0.0894433 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_8" size="0.000299348 0.01 0.001" pos="0.0543091 0 -0.000551196" quat="0.994665 0 -0.103158 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_9" size="0.000299348 0.01 0.001" pos="0.0548738 0 -0.000424657" quat="0.993149 0 -0.116853 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_10" size="0.000299348 0.01 0.001" pos="0.0554347 0 -0.000282608" quat="0.991445 0 -0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_11" size="0.000299348 0.01 0.001" pos="0.0559915 0 -0.000125158" quat="0.989552 0 -0.144174 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_12" size="0.000299348 0.01 0.001" pos="0.0565438 0 4.75762e-05" quat="0.987472 0 -0.157795 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_13" size="0.000299348 0.01 0.001" pos="0.0570911 0 0.000235462" quat="0.985204 0 -0.171386 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_14" size="0.000299348 0.01 0.001" pos="0.057633 0 0.000438356" quat="0.982749 0 -0.184944 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_15" size="0.000299348 0.01 0.001" pos="0.0581691 0 0.000656105" quat="0.980107 0 -0.198468 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_16" size="0.000299348 0.01 0.001" pos="0.058699 0 0.000888543" quat="0.97728 0 -0.211953 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_17" size="0.000299348 0.01 0.001" pos="0.0592223 0 0.0011355" quat="0.974267 0 -0.225399 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_18" size="0.000299348 0.01 0.001" pos="0.0597386 0 0.00139677" quat="0.971069 0 -0.238801 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_19" size="0.000299348 0.01 0.001" pos="0.0602475 0 0.00167218" quat="0.967686 0 -0.252158 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_20" size="0.2 0.01 0.001" pos="0.233705 0 0.101813" quat="0.965926 0 -0.258819 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
     <camera name="side" quat="0.707107 0.707107 0 0" pos="0.04 -0.16 0.0087" fovy="30"/>
     <light name="sun" castshadow="false" pos="0.01 0 0.2" diffuse="0.8 0.8 0.8" type="directional"/>
     <body name="bar_0" pos="0.01 0 0.0037">
@@ -50,7 +63,7 @@
       <camera name="track" quat="0.707107 0.707107 0 0" pos="0.02 -0.09 0.004" mode="trackcom" fovy="30"/>
       <body name="leg_0" pos="0 0 -0.0025">
         <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-        <joint name="leg_0_lift" type="slide" range="0 0.0012" armature="0.001"/>
+        <joint name="leg_0_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
         <geom name="leg_0_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
         <geom name="foot_0" class="foot" size="0.0003" pos="0 0 -0.0009"/>
         <site name="foot_0" pos="0 0 -0.0009"/>
@@ -66,7 +79,7 @@
         <site name="bar_1_bottom" pos="0 0 -0.0025"/>
         <body name="leg_1" pos="0 0 -0.0025">
           <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-          <joint name="leg_1_lift" type="slide" range="0 0.0012" armature="0.001"/>
+          <joint name="leg_1_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
           <geom name="leg_1_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
           <geom name="foot_1" class="foot" size="0.0003" pos="0 0 -0.0009"/>
           <site name="foot_1" pos="0 0 -0.0009"/>
@@ -82,7 +95,7 @@
           <site name="bar_2_bottom" pos="0 0 -0.0025"/>
           <body name="leg_2" pos="0 0 -0.0025">
             <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-            <joint name="leg_2_lift" type="slide" range="0 0.0012" armature="0.001"/>
+            <joint name="leg_2_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
             <geom name="leg_2_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
             <geom name="foot_2" class="foot" size="0.0003" pos="0 0 -0.0009"/>
             <site name="foot_2" pos="0 0 -0.0009"/>
@@ -98,7 +111,7 @@
             <site name="bar_3_bottom" pos="0 0 -0.0025"/>
             <body name="leg_3" pos="0 0 -0.0025">
               <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-              <joint name="leg_3_lift" type="slide" range="0 0.0012" armature="0.001"/>
+              <joint name="leg_3_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
               <geom name="leg_3_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
               <geom name="foot_3" class="foot" size="0.0003" pos="0 0 -0.0009"/>
               <site name="foot_3" pos="0 0 -0.0009"/>
@@ -114,7 +127,7 @@
               <site name="bar_4_bottom" pos="0 0 -0.0025"/>
               <body name="leg_4" pos="0 0 -0.0025">
                 <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                <joint name="leg_4_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                <joint name="leg_4_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                 <geom name="leg_4_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                 <geom name="foot_4" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                 <site name="foot_4" pos="0 0 -0.0009"/>
@@ -130,7 +143,7 @@
                 <site name="bar_5_bottom" pos="0 0 -0.0025"/>
                 <body name="leg_5" pos="0 0 -0.0025">
                   <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                  <joint name="leg_5_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                  <joint name="leg_5_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                   <geom name="leg_5_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                   <geom name="foot_5" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                   <site name="foot_5" pos="0 0 -0.0009"/>
@@ -146,7 +159,7 @@
                   <site name="bar_6_bottom" pos="0 0 -0.0025"/>
                   <body name="leg_6" pos="0 0 -0.0025">
                     <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                    <joint name="leg_6_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                    <joint name="leg_6_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                     <geom name="leg_6_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                     <geom name="foot_6" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                     <site name="foot_6" pos="0 0 -0.0009"/>
@@ -162,7 +175,7 @@
                     <site name="bar_7_bottom" pos="0 0 -0.0025"/>
                     <body name="leg_7" pos="0 0 -0.0025">
                       <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                      <joint name="leg_7_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                      <joint name="leg_7_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                       <geom name="leg_7_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                       <geom name="foot_7" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                       <site name="foot_7" pos="0 0 -0.0009"/>
@@ -178,7 +191,7 @@
                       <site name="bar_8_bottom" pos="0 0 -0.0025"/>
                       <body name="leg_8" pos="0 0 -0.0025">
                         <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                        <joint name="leg_8_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                        <joint name="leg_8_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                         <geom name="leg_8_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                         <geom name="foot_8" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                         <site name="foot_8" pos="0 0 -0.0009"/>
@@ -234,7 +247,7 @@
       <site site="bar_0_mid"/>
       <site site="bar_1_mid"/>
     </spatial>
-    <fixed name="shear_1" springlength="0">
+    <fixed name="shear_1" damping="1e-06" springlength="0">
       <joint joint="strut_1_hinge_posterior" coef="0.5"/>
       <joint joint="strut_1_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -250,7 +263,7 @@
       <site site="bar_1_mid"/>
       <site site="bar_2_mid"/>
     </spatial>
-    <fixed name="shear_2" springlength="0">
+    <fixed name="shear_2" damping="1e-06" springlength="0">
       <joint joint="strut_2_hinge_posterior" coef="0.5"/>
       <joint joint="strut_2_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -266,7 +279,7 @@
       <site site="bar_2_mid"/>
       <site site="bar_3_mid"/>
     </spatial>
-    <fixed name="shear_3" springlength="0">
+    <fixed name="shear_3" damping="1e-06" springlength="0">
       <joint joint="strut_3_hinge_posterior" coef="0.5"/>
       <joint joint="strut_3_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -282,7 +295,7 @@
       <site site="bar_3_mid"/>
       <site site="bar_4_mid"/>
     </spatial>
-    <fixed name="shear_4" springlength="0">
+    <fixed name="shear_4" damping="1e-06" springlength="0">
       <joint joint="strut_4_hinge_posterior" coef="0.5"/>
       <joint joint="strut_4_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -298,7 +311,7 @@
       <site site="bar_4_mid"/>
       <site site="bar_5_mid"/>
     </spatial>
-    <fixed name="shear_5" springlength="0">
+    <fixed name="shear_5" damping="1e-06" springlength="0">
       <joint joint="strut_5_hinge_posterior" coef="0.5"/>
       <joint joint="strut_5_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -314,7 +327,7 @@
       <site site="bar_5_mid"/>
       <site site="bar_6_mid"/>
     </spatial>
-    <fixed name="shear_6" springlength="0">
+    <fixed name="shear_6" damping="1e-06" springlength="0">
       <joint joint="strut_6_hinge_posterior" coef="0.5"/>
       <joint joint="strut_6_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -330,7 +343,7 @@
       <site site="bar_6_mid"/>
       <site site="bar_7_mid"/>
     </spatial>
-    <fixed name="shear_7" springlength="0">
+    <fixed name="shear_7" damping="1e-06" springlength="0">
       <joint joint="strut_7_hinge_posterior" coef="0.5"/>
       <joint joint="strut_7_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -346,7 +359,7 @@
       <site site="bar_7_mid"/>
       <site site="bar_8_mid"/>
     </spatial>
-    <fixed name="shear_8" springlength="0">
+    <fixed name="shear_8" damping="1e-06" springlength="0">
       <joint joint="strut_8_hinge_posterior" coef="0.5"/>
       <joint joint="strut_8_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -397,15 +410,15 @@
     <general name="shear_6" tendon="shear_6" ctrllimited="false"/>
     <general name="shear_7" tendon="shear_7" ctrllimited="false"/>
     <general name="shear_8" tendon="shear_8" ctrllimited="false"/>
-    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
   </actuator>
 
   <sensor>

@@ -43,7 +43,7 @@
       <camera name="track" quat="0 0 -0.707107 0.707107" pos="-0.02 -0.09 -0.004" mode="trackcom" fovy="30"/>
       <body name="leg_0" pos="0 0 -0.0025">
         <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-        <joint name="leg_0_lift" type="slide" range="0 0.0012" armature="0.001"/>
+        <joint name="leg_0_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
         <geom name="leg_0_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
         <geom name="foot_0" class="foot" size="0.0003" pos="0 0 -0.0009"/>
         <site name="foot_0" pos="0 0 -0.0009"/>
@@ -59,7 +59,7 @@
         <site name="bar_1_bottom" pos="0 0 -0.0025"/>
         <body name="leg_1" pos="0 0 -0.0025">
           <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-          <joint name="leg_1_lift" type="slide" range="0 0.0012" armature="0.001"/>
+          <joint name="leg_1_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
           <geom name="leg_1_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
           <geom name="foot_1" class="foot" size="0.0003" pos="0 0 -0.0009"/>
           <site name="foot_1" pos="0 0 -0.0009"/>
@@ -75,7 +75,7 @@
           <site name="bar_2_bottom" pos="0 0 -0.0025"/>
           <body name="leg_2" pos="0 0 -0.0025">
             <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-            <joint name="leg_2_lift" type="slide" range="0 0.0012" armature="0.001"/>
+            <joint name="leg_2_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
             <geom name="leg_2_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
             <geom name="foot_2" class="foot" size="0.0003" pos="0 0 -0.0009"/>
             <site name="foot_2" pos="0 0 -0.0009"/>
@@ -91,7 +91,7 @@
             <site name="bar_3_bottom" pos="0 0 -0.0025"/>
             <body name="leg_3" pos="0 0 -0.0025">
               <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-              <joint name="leg_3_lift" type="slide" range="0 0.0012" armature="0.001"/>
+              <joint name="leg_3_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
               <geom name="leg_3_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
               <geom name="foot_3" class="foot" size="0.0003" pos="0 0 -0.0009"/>
               <site name="foot_3" pos="0 0 -0.0009"/>
@@ -107,7 +107,7 @@
               <site name="bar_4_bottom" pos="0 0 -0.0025"/>
               <body name="leg_4" pos="0 0 -0.0025">
                 <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                <joint name="leg_4_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                <joint name="leg_4_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                 <geom name="leg_4_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                 <geom name="foot_4" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                 <site name="foot_4" pos="0 0 -0.0009"/>
@@ -123,7 +123,7 @@
                 <site name="bar_5_bottom" pos="0 0 -0.0025"/>
                 <body name="leg_5" pos="0 0 -0.0025">
                   <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                  <joint name="leg_5_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                  <joint name="leg_5_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                   <geom name="leg_5_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                   <geom name="foot_5" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                   <site name="foot_5" pos="0 0 -0.0009"/>
@@ -139,7 +139,7 @@
                   <site name="bar_6_bottom" pos="0 0 -0.0025"/>
                   <body name="leg_6" pos="0 0 -0.0025">
                     <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                    <joint name="leg_6_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                    <joint name="leg_6_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                     <geom name="leg_6_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                     <geom name="foot_6" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                     <site name="foot_6" pos="0 0 -0.0009"/>
@@ -155,7 +155,7 @@
                     <site name="bar_7_bottom" pos="0 0 -0.0025"/>
                     <body name="leg_7" pos="0 0 -0.0025">
                       <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                      <joint name="leg_7_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                      <joint name="leg_7_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                       <geom name="leg_7_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                       <geom name="foot_7" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                       <site name="foot_7" pos="0 0 -0.0009"/>
@@ -171,7 +171,7 @@
                       <site name="bar_8_bottom" pos="0 0 -0.0025"/>
                       <body name="leg_8" pos="0 0 -0.0025">
                         <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                        <joint name="leg_8_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                        <joint name="leg_8_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                         <geom name="leg_8_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                         <geom name="foot_8" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                         <site name="foot_8" pos="0 0 -0.0009"/>
@@ -390,15 +390,15 @@
     <general name="shear_6" tendon="shear_6" ctrllimited="false"/>
     <general name="shear_7" tendon="shear_7" ctrllimited="false"/>
     <general name="shear_8" tendon="shear_8" ctrllimited="false"/>
-    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
   </actuator>
 
   <sensor>

@@ -28,24 +28,64 @@
   </default>
 
   <worldbody>
-    <geom name="terrain_0" size="0.04 0.01 0.001" pos="0.04 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_1" size="0.000549744 0.01 0.001" pos="0.0805392 0 -0.000974719" quat="0.999699 0 -0.0245412 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_2" size="0.000549744 0.01 0.001" pos="0.0816123 0 -0.000869027" quat="0.99729 0 -0.0735646 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_3" size="0.000549744 0.01 0.001" pos="0.0826699 0 -0.000658659" quat="0.99248 0 -0.122411 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_4" size="0.000549744 0.01 0.001" pos="0.0837017 0 -0.000345643" quat="0.985278 0 -0.170962 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_5" size="0.000549744 0.01 0.001" pos="0.084698 0 6.70067e-05" quat="0.975702 0 -0.219101 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_6" size="0.000549744 0.01 0.001" pos="0.0856489 0 0.000575317" quat="0.963776 0 -0.266713 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_7" size="0.000549744 0.01 0.001" pos="0.0865455 0 0.00117439" quat="0.949528 0 -0.313682 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_8" size="0.000549744 0.01 0.001" pos="0.0873791 0 0.00185846" quat="0.932993 0 -0.359895 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_9" size="0.000549744 0.01 0.001" pos="0.0881415 0 0.00262094" quat="0.91421 0 -0.405241 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_10" size="0.000549744 0.01 0.001" pos="0.0888256 0 0.00345448" quat="0.893224 0 -0.449611 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_11" size="0.000549744 0.01 0.001" pos="0.0894247 0 0.00435106" quat="0.870087 0 -0.492898 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_12" size="0.000549744 0.01 0.001" pos="0.089933 0 0.00530204" quat="0.844854 0 -0.534998 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_13" size="0.000549744 0.01 0.001" pos="0.0903456 0 0.00629827" quat="0.817585 0 -0.575808 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_14" size="0.000549744 0.01 0.001" pos="0.0906587 0 0.00733014" quat="0.788346 0 -0.615232 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_15" size="0.000549744 0.01 0.001" pos="0.090869 0 0.00838773" quat="0.757209 0 -0.653173 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_16" size="0.000549744 0.01 0.001" pos="0.0909747 0 0.00946085" quat="0.724247 0 -0.689541 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_17" size="0.2 0.01 0.001" pos="0.091 0 0.21" quat="0.707107 0 -0.707107 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_0" size="0.025 0.01 0.001" pos="0.025 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_1" size="0.000304515 0.01 0.001" pos="0.0502945 0 -0.000995968" quat="0.999975 0 -0.00701243 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_2" size="0.000304515 0.01 0.001" pos="0.0508832 0 -0.000979449" quat="0.999779 0 -0.0210359 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_3" size="0.000304515 0.01 0.001" pos="0.0514713 0 -0.000946425" quat="0.999385 0 -0.0350552 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_4" size="0.000304515 0.01 0.001" pos="0.0520582 0 -0.000896922" quat="0.998795 0 -0.0490677 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_5" size="0.000304515 0.01 0.001" pos="0.0526434 0 -0.000830978" quat="0.998009 0 -0.0630705 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_6" size="0.000304515 0.01 0.001" pos="0.0532266 0 -0.000748645" quat="0.997026 0 -0.0770608 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_7" size="0.000304515 0.01 0.001" pos="0.0538073 0 -0.000649988" quat="0.995848 0 -0.0910361 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_8" size="0.000304515 0.01 0.001" pos="0.0543849 0 -0.000535085" quat="0.994473 0 -0.104993 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_9" size="0.000304515 0.01 0.001" pos="0.0549591 0 -0.000404026" quat="0.992903 0 -0.11893 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_10" size="0.000304515 0.01 0.001" pos="0.0555295 0 -0.000256914" quat="0.991137 0 -0.132843 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_11" size="0.000304515 0.01 0.001" pos="0.0560954 0 -9.38648e-05" quat="0.989177 0 -0.14673 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_12" size="0.000304515 0.01 0.001" pos="0.0566566 0 8.4993e-05" quat="0.987021 0 -0.160589 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_13" size="0.000304515 0.01 0.001" pos="0.0572125 0 0.000279519" quat="0.984672 0 -0.174415 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_14" size="0.000304515 0.01 0.001" pos="0.0577627 0 0.00048956" quat="0.982129 0 -0.188208 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_15" size="0.000304515 0.01 0.001" pos="0.0583069 0 0.00071495" quat="0.979393 0 -0.201963 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_16" size="0.000304515 0.01 0.001" pos="0.0588445 0 0.000955513" quat="0.976464 0 -0.215679 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_17" size="0.000304515 0.01 0.001" pos="0.0593751 0 0.00121106" quat="0.973344 0 -0.229352 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_18" size="0.000304515 0.01 0.001" pos="0.0598984 0 0.00148139" quat="0.970031 0 -0.24298 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_19" size="0.000304515 0.01 0.001" pos="0.0604139 0 0.00176629" quat="0.966528 0 -0.25656 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_20" size="0.000304515 0.01 0.001" pos="0.0609212 0 0.00206553" quat="0.962835 0 -0.27009 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_21" size="0.000304515 0.01 0.001" pos="0.0614199 0 0.00237888" quat="0.958952 0 -0.283567 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_22" size="0.000304515 0.01 0.001" pos="0.0619096 0 0.0027061" quat="0.954881 0 -0.296988 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_23" size="0.000304515 0.01 0.001" pos="0.0623899 0 0.00304692" quat="0.950622 0 -0.310351 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_24" size="0.000304515 0.01 0.001" pos="0.0628605 0 0.00340108" quat="0.946176 0 -0.323652 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_25" size="0.000304515 0.01 0.001" pos="0.063321 0 0.0037683" quat="0.941544 0 -0.33689 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_26" size="0.000304515 0.01 0.001" pos="0.063771 0 0.00414829" quat="0.936727 0 -0.350061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_27" size="0.000304515 0.01 0.001" pos="0.0642102 0 0.00454075" quat="0.931725 0 -0.363164 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_28" size="0.000304515 0.01 0.001" pos="0.0646382 0 0.00494537" quat="0.92654 0 -0.376195 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_29" size="0.000304515 0.01 0.001" pos="0.0650546 0 0.00536184" quat="0.921173 0 -0.389153 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_30" size="0.000304515 0.01 0.001" pos="0.0654592 0 0.00578983" quat="0.915625 0 -0.402033 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_31" size="0.000304515 0.01 0.001" pos="0.0658517 0 0.00622899" quat="0.909897 0 -0.414835 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_32" size="0.000304515 0.01 0.001" pos="0.0662317 0 0.00667899" quat="0.903989 0 -0.427555 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_33" size="0.000304515 0.01 0.001" pos="0.0665989 0 0.00713947" quat="0.897904 0 -0.440191 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_34" size="0.000304515 0.01 0.001" pos="0.0669531 0 0.00761006" quat="0.891642 0 -0.45274 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_35" size="0.000304515 0.01 0.001" pos="0.0672939 0 0.00809041" quat="0.885205 0 -0.465201 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_36" size="0.000304515 0.01 0.001" pos="0.0676211 0 0.00858012" quat="0.878594 0 -0.47757 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_37" size="0.000304515 0.01 0.001" pos="0.0679345 0 0.00907882" quat="0.87181 0 -0.489844 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_38" size="0.000304515 0.01 0.001" pos="0.0682337 0 0.00958611" quat="0.864854 0 -0.502023 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_39" size="0.000304515 0.01 0.001" pos="0.0685186 0 0.0101016" quat="0.857729 0 -0.514103 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_40" size="0.000304515 0.01 0.001" pos="0.0687889 0 0.0106249" quat="0.850434 0 -0.526081 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_41" size="0.000304515 0.01 0.001" pos="0.0690445 0 0.0111555" quat="0.842973 0 -0.537957 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_42" size="0.000304515 0.01 0.001" pos="0.069285 0 0.0116931" quat="0.835345 0 -0.549726 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_43" size="0.000304515 0.01 0.001" pos="0.0695104 0 0.0122373" quat="0.827553 0 -0.561387 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_44" size="0.000304515 0.01 0.001" pos="0.0697205 0 0.0127875" quat="0.819599 0 -0.572938 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_45" size="0.000304515 0.01 0.001" pos="0.069915 0 0.0133434" quat="0.811483 0 -0.584376 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_46" size="0.000304515 0.01 0.001" pos="0.0700939 0 0.0139046" quat="0.803208 0 -0.595699 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_47" size="0.000304515 0.01 0.001" pos="0.0702569 0 0.0144705" quat="0.794774 0 -0.606905 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_48" size="0.000304515 0.01 0.001" pos="0.070404 0 0.0150409" quat="0.786184 0 -0.617992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_49" size="0.000304515 0.01 0.001" pos="0.0705351 0 0.0156151" quat="0.77744 0 -0.628957 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_50" size="0.000304515 0.01 0.001" pos="0.07065 0 0.0161927" quat="0.768543 0 -0.639798 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_51" size="0.000304515 0.01 0.001" pos="0.0707486 0 0.0167734" quat="0.759494 0 -0.650514 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_52" size="0.000304515 0.01 0.001" pos="0.070831 0 0.0173566" quat="0.750297 0 -0.661101 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_53" size="0.000304515 0.01 0.001" pos="0.0708969 0 0.0179418" quat="0.740951 0 -0.671559 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_54" size="0.000304515 0.01 0.001" pos="0.0709464 0 0.0185287" quat="0.73146 0 -0.681884 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_55" size="0.000304515 0.01 0.001" pos="0.0709794 0 0.0191168" quat="0.721825 0 -0.692076 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_56" size="0.000304515 0.01 0.001" pos="0.070996 0 0.0197055" quat="0.712048 0 -0.702131 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_57" size="0.2 0.01 0.001" pos="0.071 0 0.22" quat="0.707107 0 -0.707107 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
     <camera name="side" quat="0.707107 0.707107 0 0" pos="0.04 -0.16 0.0087" fovy="30"/>
     <light name="sun" castshadow="false" pos="0.01 0 0.2" diffuse="0.8 0.8 0.8" type="directional"/>
     <body name="bar_0" pos="0.01 0 0.0037">
@@ -60,7 +100,7 @@
       <camera name="track" quat="0.707107 0.707107 0 0" pos="0.02 -0.09 0.004" mode="trackcom" fovy="30"/>
       <body name="leg_0" pos="0 0 -0.0025">
         <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-        <joint name="leg_0_lift" type="slide" range="0 0.0012" armature="0.001"/>
+        <joint name="leg_0_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
         <geom name="leg_0_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
         <geom name="foot_0" class="foot" size="0.0003" pos="0 0 -0.0009"/>
         <site name="foot_0" pos="0 0 -0.0009"/>
@@ -76,7 +116,7 @@
         <site name="bar_1_bottom" pos="0 0 -0.0025"/>
         <body name="leg_1" pos="0 0 -0.0025">
           <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-          <joint name="leg_1_lift" type="slide" range="0 0.0012" armature="0.001"/>
+          <joint name="leg_1_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
           <geom name="leg_1_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
           <geom name="foot_1" class="foot" size="0.0003" pos="0 0 -0.0009"/>
           <site name="foot_1" pos="0 0 -0.0009"/>
@@ -92,7 +132,7 @@
           <site name="bar_2_bottom" pos="0 0 -0.0025"/>
           <body name="leg_2" pos="0 0 -0.0025">
             <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-            <joint name="leg_2_lift" type="slide" range="0 0.0012" armature="0.001"/>
+            <joint name="leg_2_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
             <geom name="leg_2_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
             <geom name="foot_2" class="foot" size="0.0003" pos="0 0 -0.0009"/>
             <site name="foot_2" pos="0 0 -0.0009"/>
@@ -108,7 +148,7 @@
             <site name="bar_3_bottom" pos="0 0 -0.0025"/>
             <body name="leg_3" pos="0 0 -0.0025">
               <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-              <joint name="leg_3_lift" type="slide" range="0 0.0012" armature="0.001"/>
+              <joint name="leg_3_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
               <geom name="leg_3_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
               <geom name="foot_3" class="foot" size="0.0003" pos="0 0 -0.0009"/>
               <site name="foot_3" pos="0 0 -0.0009"/>
@@ -124,7 +164,7 @@
               <site name="bar_4_bottom" pos="0 0 -0.0025"/>
               <body name="leg_4" pos="0 0 -0.0025">
                 <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                <joint name="leg_4_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                <joint name="leg_4_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                 <geom name="leg_4_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                 <geom name="foot_4" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                 <site name="foot_4" pos="0 0 -0.0009"/>
@@ -140,7 +180,7 @@
                 <site name="bar_5_bottom" pos="0 0 -0.0025"/>
                 <body name="leg_5" pos="0 0 -0.0025">
                   <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                  <joint name="leg_5_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                  <joint name="leg_5_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                   <geom name="leg_5_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                   <geom name="foot_5" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                   <site name="foot_5" pos="0 0 -0.0009"/>
@@ -156,7 +196,7 @@
                   <site name="bar_6_bottom" pos="0 0 -0.0025"/>
                   <body name="leg_6" pos="0 0 -0.0025">
                     <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                    <joint name="leg_6_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                    <joint name="leg_6_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                     <geom name="leg_6_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                     <geom name="foot_6" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                     <site name="foot_6" pos="0 0 -0.0009"/>
@@ -172,7 +212,7 @@
                     <site name="bar_7_bottom" pos="0 0 -0.0025"/>
                     <body name="leg_7" pos="0 0 -0.0025">
                       <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                      <joint name="leg_7_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                      <joint name="leg_7_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                       <geom name="leg_7_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                       <geom name="foot_7" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                       <site name="foot_7" pos="0 0 -0.0009"/>
@@ -188,7 +228,7 @@
                       <site name="bar_8_bottom" pos="0 0 -0.0025"/>
                       <body name="leg_8" pos="0 0 -0.0025">
                         <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                        <joint name="leg_8_lift" type="slide" range="0 0.0012" armature="0.001"/>
+                        <joint name="leg_8_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
                         <geom name="leg_8_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
                         <geom name="foot_8" class="foot" size="0.0003" pos="0 0 -0.0009"/>
                         <site name="foot_8" pos="0 0 -0.0009"/>
@@ -244,7 +284,7 @@
       <site site="bar_0_mid"/>
       <site site="bar_1_mid"/>
     </spatial>
-    <fixed name="shear_1" springlength="0">
+    <fixed name="shear_1" damping="1e-06" springlength="0">
       <joint joint="strut_1_hinge_posterior" coef="0.5"/>
       <joint joint="strut_1_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -260,7 +300,7 @@
       <site site="bar_1_mid"/>
       <site site="bar_2_mid"/>
     </spatial>
-    <fixed name="shear_2" springlength="0">
+    <fixed name="shear_2" damping="1e-06" springlength="0">
       <joint joint="strut_2_hinge_posterior" coef="0.5"/>
       <joint joint="strut_2_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -276,7 +316,7 @@
       <site site="bar_2_mid"/>
       <site site="bar_3_mid"/>
     </spatial>
-    <fixed name="shear_3" springlength="0">
+    <fixed name="shear_3" damping="1e-06" springlength="0">
       <joint joint="strut_3_hinge_posterior" coef="0.5"/>
       <joint joint="strut_3_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -292,7 +332,7 @@
       <site site="bar_3_mid"/>
       <site site="bar_4_mid"/>
     </spatial>
-    <fixed name="shear_4" springlength="0">
+    <fixed name="shear_4" damping="1e-06" springlength="0">
       <joint joint="strut_4_hinge_posterior" coef="0.5"/>
       <joint joint="strut_4_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -308,7 +348,7 @@
       <site site="bar_4_mid"/>
       <site site="bar_5_mid"/>
     </spatial>
-    <fixed name="shear_5" springlength="0">
+    <fixed name="shear_5" damping="1e-06" springlength="0">
       <joint joint="strut_5_hinge_posterior" coef="0.5"/>
       <joint joint="strut_5_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -324,7 +364,7 @@
       <site site="bar_5_mid"/>
       <site site="bar_6_mid"/>
     </spatial>
-    <fixed name="shear_6" springlength="0">
+    <fixed name="shear_6" damping="1e-06" springlength="0">
       <joint joint="strut_6_hinge_posterior" coef="0.5"/>
       <joint joint="strut_6_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -340,7 +380,7 @@
       <site site="bar_6_mid"/>
       <site site="bar_7_mid"/>
     </spatial>
-    <fixed name="shear_7" springlength="0">
+    <fixed name="shear_7" damping="1e-06" springlength="0">
       <joint joint="strut_7_hinge_posterior" coef="0.5"/>
       <joint joint="strut_7_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -356,7 +396,7 @@
       <site site="bar_7_mid"/>
       <site site="bar_8_mid"/>
     </spatial>
-    <fixed name="shear_8" springlength="0">
+    <fixed name="shear_8" damping="1e-06" springlength="0">
       <joint joint="strut_8_hinge_posterior" coef="0.5"/>
       <joint joint="strut_8_hinge_anterior" coef="-0.5"/>
     </fixed>
@@ -407,15 +447,15 @@
     <general name="shear_6" tendon="shear_6" ctrllimited="false"/>
     <general name="shear_7" tendon="shear_7" ctrllimited="false"/>
     <general name="shear_8" tendon="shear_8" ctrllimited="false"/>
-    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.0005 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
+    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
   </actuator>
 
   <sensor>

@@ -54,8 +54,14 @@ class LowLevelController:
         self.law = impedance.ElementLaw.from_config(config)
         n = index.n_segments
         self._n_cables = 2 * n
-        self._lowered_target_m = -0.25 * config.legs.stroke_m
-        self._lifted_target_m = config.legs.stroke_m
+        legs = config.legs
+        # Leg slide: 0 is the nominal (lowered) length, +stroke lifted, down to -reach extended.
+        # A lowering leg follows the cubic path to -press in move_time_s, then keeps extending
+        # at search_speed until it touches or reaches -reach; a locked leg holds its length
+        # at touchdown, pressed by `press` (kp * press ~ the body weight per leg).
+        self._lowered_target_m = -legs.press_m
+        self._lifted_target_m = legs.stroke_m
+        self._reach_m = legs.reach_m
         self.reset(0.0)
 
     # --- state ---------------------------------------------------------------------------
@@ -70,6 +76,7 @@ class LowLevelController:
         self._leg_from = np.full(n + 1, self._lowered_target_m)
         self._leg_to = np.full(n + 1, self._lowered_target_m)
         self._leg_t0 = np.full(n + 1, float(time_s))
+        self._leg_search = np.zeros(n + 1, dtype=bool)
 
     def filtered_commands(self, time_s: float) -> np.ndarray:
         """Filtered commands cf at ``time_s`` (2N,)."""
@@ -97,11 +104,18 @@ class LowLevelController:
             self._leg_from[changed] = now[changed]
             self._leg_to[changed] = np.where(lift[changed], self._lifted_target_m, self._lowered_target_m)
             self._leg_t0[changed] = time_s
+            self._leg_search[changed] = ~lift[changed]
             self.leg_lift = lift
 
     def _leg_target(self, time_s: float) -> np.ndarray:
-        return cubic_path(self._leg_from, self._leg_to, time_s - self._leg_t0,
-                          self.config.legs.move_time_s)
+        legs = self.config.legs
+        elapsed = time_s - self._leg_t0
+        target = cubic_path(self._leg_from, self._leg_to, elapsed, legs.move_time_s)
+        searching = self._leg_search & (elapsed > legs.move_time_s)
+        if searching.any():
+            extra = legs.search_speed_m_s * (elapsed[searching] - legs.move_time_s)
+            target[searching] = np.maximum(self._leg_to[searching] - extra, -self._reach_m)
+        return target
 
     # --- physics callback ----------------------------------------------------------------
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -161,6 +175,13 @@ class LowLevelController:
         data.mocap_pos[ix.grip_mocap[j]] = [pin[0], foot[1], pin[1]]
         data.eq_active[ix.grip_eq[j]] = 1
         self.grip[j] = Grip.LOCKED
+        # Stop searching; the leg returns from its touchdown length to nominal (pressed) along
+        # the cubic path: a leg that searched pulls its pinned bar back to standing height (on
+        # a ceiling, up against gravity), one that touched down half-lifted pushes it up.
+        self._leg_from[j] = float(data.qpos[ix.leg_qpos[j]])
+        self._leg_to[j] = self._lowered_target_m
+        self._leg_t0[j] = float(data.time)
+        self._leg_search[j] = False
 
     @property
     def grip_states(self) -> np.ndarray:
