@@ -13,9 +13,11 @@ Actuators, by backend:
     impedance law writes at every physics step.
   * ``native``: ``general`` actuators with ``filterexact`` dynamics whose gain and
     bias express the same law; Python only writes commands (see ``control.native``).
-Element damping C is a tendon / joint damping in both backends, so that the
+Element damping C: in the callback backend a tendon / joint damping, so that the
 ``implicitfast`` integrator treats it implicitly (explicit damping of 0.5 N s/m
-on ~0.1 g bodies is unstable at a 0.5 ms step).
+on ~0.1 g bodies is unstable at a 0.5 ms step); in the native backend the velocity
+term of the actuator bias, which ``implicitfast`` also treats implicitly, so that
+the cable's tension-only clamp (tendon ``actuatorfrcrange``) includes it.
 """
 
 from __future__ import annotations
@@ -77,6 +79,7 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
     terrain = parse_terrain(terrain)
     g, cab, st = config.geometry, config.cable, config.strut
     n, b, s0 = g.n_segments, g.bar_length_m, g.strut_length_m
+    native = config.controller.backend == "native"
 
     spec = mujoco.MjSpec()
     spec.modelname = "caterpillar" if robot_only else f"caterpillar_{terrain.name}"
@@ -141,7 +144,8 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
             body.add_joint(name=names.strut_hinge_posterior(j), type=_joint_type("hinge"),
                            pos=[-s0, 0, 0], axis=[0, 1, 0])
             body.add_joint(name=names.strut_slide(j), type=_joint_type("slide"), axis=[1, 0, 0],
-                           damping=st.damping_n_s_m, range=[-0.8 * s0, 1.0 * s0],
+                           damping=0.0 if native else st.damping_n_s_m,
+                           range=[-0.8 * s0, 1.0 * s0],
                            armature=1e-5)
             body.add_joint(name=names.strut_hinge_anterior(j), type=_joint_type("hinge"),
                            axis=[0, 1, 0])
@@ -167,8 +171,11 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
 
     for i in range(1, n + 1):
         for side in names.CABLE_SIDES:
-            t = spec.add_tendon(name=names.cable(i, side), damping=cab.damping_n_s_m,
-                                rgba=list(_RGBA_CABLE))
+            t = spec.add_tendon(name=names.cable(i, side), rgba=list(_RGBA_CABLE),
+                                damping=0.0 if native else cab.damping_n_s_m)
+            if native:   # tension only, the sum of both cable actuators (control.native)
+                t.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
+                t.actfrcrange = [-cab.max_tension_n, 0.0]
             t.wrap_site(names.bar_site(i - 1, side))
             t.wrap_site(names.bar_site(i, side))
         t = spec.add_tendon(name=names.strut_tendon(i), rgba=list(_RGBA_STRUT), width=0.2e-3)
@@ -176,6 +183,9 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
         t.wrap_site(names.bar_site(i, "mid"))
         t = spec.add_tendon(name=names.shear(i), rgba=[0, 0, 0, 0],
                             damping=config.shear.damping_n_m_s_rad)
+        if native:   # M = -K_M beta at both hinges: a spring of 2 K_M on beta (see lowlevel)
+            t.stiffness = [2.0 * config.shear.stiffness_n_m_rad, 0.0, 0.0]
+            t.springlength = [0.0, 0.0]
         t.wrap_joint(names.strut_hinge_posterior(i), 0.5)
         t.wrap_joint(names.strut_hinge_anterior(i), -0.5)
 
@@ -244,7 +254,20 @@ def _terrain_geoms(spec: mujoco.MjSpec, terrain: Terrain) -> None:
 
 def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
     n, legs = config.geometry.n_segments, config.legs
-    fmax = config.cable.max_tension_n
+    if config.controller.backend == "native":
+        _native_element_actuators(spec, config)
+    else:
+        _callback_element_actuators(spec, config)
+    for j in range(n + 1):
+        act = spec.add_actuator(name=names.leg_lift(j), target=names.leg_lift(j),
+                                trntype=mujoco.mjtTrn.mjTRN_JOINT,
+                                ctrlrange=[-legs.reach_m, 1.2 * legs.stroke_m])
+        act.set_to_position(kp=legs.kp_n_m, kv=legs.kv_n_s_m)
+
+
+def _callback_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
+    """``motor`` actuators whose ``ctrl`` (a force, N or N m) the Python law writes."""
+    n, fmax = config.geometry.n_segments, config.cable.max_tension_n
     for i in range(1, n + 1):
         for side in names.CABLE_SIDES:
             spec.add_actuator(name=names.cable(i, side), target=names.cable(i, side),
@@ -256,11 +279,46 @@ def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
     for i in range(1, n + 1):
         spec.add_actuator(name=names.shear(i), target=names.shear(i),
                           trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrllimited=False)
-    for j in range(n + 1):
-        act = spec.add_actuator(name=names.leg_lift(j), target=names.leg_lift(j),
-                                trntype=mujoco.mjtTrn.mjTRN_JOINT,
-                                ctrlrange=[-legs.reach_m, 1.2 * legs.stroke_m])
-        act.set_to_position(kp=legs.kp_n_m, kv=legs.kv_n_s_m)
+
+
+def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
+    """The element laws as ``general`` actuators (see :mod:`control.native`).
+
+    Cable (tendon length L, velocity v, filtered command cf = actuator state):
+    force = gain(L) * cf + bias(L, v) + q, with gain = g0 - dK L and
+    bias = -T0 + Kr L0r - Kr L - C v; q is the ``*_quadratic`` direct actuator that
+    carries -dK dL cf^2. Struts: gain 0, bias F_s0 - C v. The shear actuators stay (ctrl
+    0) so both backends share one actuator layout; the torque is the tendon spring.
+    """
+    from .control.native import cable_coefficients, cable_quadratic
+
+    n, fmax = config.geometry.n_segments, config.cable.max_tension_n
+    co = cable_coefficients(config)
+    A = mujoco.mjtGain, mujoco.mjtBias
+    for i in range(1, n + 1):
+        for side in names.CABLE_SIDES:
+            spec.add_actuator(name=names.cable(i, side), target=names.cable(i, side),
+                              trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[0.0, 1.0],
+                              dyntype=mujoco.mjtDyn.mjDYN_FILTEREXACT,
+                              dynprm=[config.cable.filter_tau_s] + [0.0] * 9,
+                              gaintype=A[0].mjGAIN_AFFINE,
+                              gainprm=[co.gain0_n, co.gain1_n_m, 0.0] + [0.0] * 7,
+                              biastype=A[1].mjBIAS_AFFINE,
+                              biasprm=[co.bias0_n, co.bias1_n_m, co.bias2_n_s_m] + [0.0] * 7)
+    for i in range(1, n + 1):
+        for side in names.CABLE_SIDES:
+            spec.add_actuator(name=cable_quadratic(i, side), target=names.cable(i, side),
+                              trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[-fmax, 0.0])
+    for i in range(1, n + 1):
+        spec.add_actuator(name=names.strut_slide(i), target=names.strut_slide(i),
+                          trntype=mujoco.mjtTrn.mjTRN_JOINT, ctrllimited=False,
+                          gaintype=A[0].mjGAIN_FIXED, gainprm=[0.0] * 10,
+                          biastype=A[1].mjBIAS_AFFINE,
+                          biasprm=[config.strut.force_n, 0.0, -config.strut.damping_n_s_m]
+                          + [0.0] * 7)
+    for i in range(1, n + 1):
+        spec.add_actuator(name=names.shear(i), target=names.shear(i),
+                          trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrllimited=False)
 
 
 def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: bool) -> None:

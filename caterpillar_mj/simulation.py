@@ -189,7 +189,13 @@ class Simulation:
         self.model = build_model(self.config, self.terrain, spec_hook)
         self.data = mujoco.MjData(self.model)
         self.index = physics.ModelIndex.from_model(self.model)
-        self.low = LowLevelController(self.config, self.index, self.terrain)
+        self._native = self.config.controller.backend == "native"
+        if self._native:
+            from .control.native import NativeLowLevelController
+            self.low = NativeLowLevelController(self.config, self.index, self.terrain,
+                                                self.model, self.data)
+        else:
+            self.low = LowLevelController(self.config, self.index, self.terrain)
         if high_level == "hierarchy":
             from .control.hierarchy import HighLevelController
             high_level = HighLevelController(self.config)
@@ -200,7 +206,8 @@ class Simulation:
         self._max_height_m = 3.0 * (self.config.geometry.bar_length_m + self.config.geometry.leg_length_m)
         self._closed = False
         self.events: list[tuple[float, str, int]] = []
-        callback.register(self.data, self.low)
+        if not self._native:
+            callback.register(self.data, self.low)
         self.reset()
 
     # --- lifecycle -----------------------------------------------------------------------
@@ -267,8 +274,13 @@ class Simulation:
                 self._control_tick()
             k = min(remaining, self.steps_per_control - self._step_count % self.steps_per_control)
             t_before = self.time_s
-            with callback.active():
-                mujoco.mj_step(self.model, self.data, nstep=k)
+            if self._native:   # laws in MuJoCo's actuators: no Python callback
+                self.low.advance(self.data, k)
+                with callback.suspended():
+                    mujoco.mj_step(self.model, self.data, nstep=k)
+            else:
+                with callback.active():
+                    mujoco.mj_step(self.model, self.data, nstep=k)
             self._step_count += k
             remaining -= k
             self._check(t_before)
