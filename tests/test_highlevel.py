@@ -117,7 +117,9 @@ def _grip_force(sim) -> float:
 def test_appendix_b_zero_reaction_without_gravity(target_deg):
     """Appendix B: with both feet pinned and no gravity, the single-segment commands bend the
     segment with zero ground reaction and zero internal torque; other commands do not."""
-    cfg = cm.load_config(overrides={"geometry.n_segments": 1, "sim.gravity_m_s2": 0.0})
+    # Without weight to carry the legs do not press (legs.press_m preloads foot and grip).
+    cfg = cm.load_config(overrides={"geometry.n_segments": 1, "sim.gravity_m_s2": 0.0,
+                                    "legs.press_m": 0.0})
     law = impedance.ElementLaw.from_config(cfg)
     b, h = cfg.geometry.bar_length_m, cfg.geometry.pin_offset_m
     results = {}
