@@ -355,7 +355,11 @@ def _cameras(spec: mujoco.MjSpec, rot: np.ndarray, root_pos: np.ndarray) -> None
 def build_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
               robot_only: bool = False) -> str:
     """MJCF text of the model (byte-identical for the same inputs)."""
-    return build_spec(config, terrain, robot_only).to_xml()
+    from .control import callback  # to_xml compiles: no Python callback may run meanwhile
+
+    spec = build_spec(config, terrain, robot_only)
+    with callback.suspended():
+        return spec.to_xml()
 
 
 def build_model(config: Config | None = None, terrain: "str | Terrain" = "flat",
