@@ -465,6 +465,43 @@ def axial(config: Config, load_fraction: float = LOAD_FRACTION,
         reference={"axial_stiffness_n_m": 2 * k})
 
 
+def _bending_comparison(config: Config, load, overload, theta: float):
+    """Settle under ``load`` and compare with the bent-segment prediction at angle ``theta``.
+
+    Prediction (eq. 6.18): s = L0, cable lengths L0 +- b sin(theta/2), tensions
+    F_s0/2 -+ K b sin(theta/2); a cable goes slack under ``load`` only where a predicted
+    tension is <= 0, and always under ``overload``. Tolerance: 10 % of the length change
+    (lengths), of theta (angle) and of K times the length change (tensions).
+
+    Returns:
+        (sample, measured, predicted, tolerance), the dicts with the same keys.
+    """
+    rest, k, law = _stance(config)
+    b = config.geometry.bar_length_m
+    sample, _ = _settled(config, load)
+    l1, l2 = (float(x) for x in geometry.cable_lengths(rest, theta, b))
+    t1, t2 = (float(x) for x in geometry.bending_tensions_n(law.strut_force_n, k, b, theta))
+    measured = {
+        "strut_length_m": sample.last("strut_length_m"),
+        "bending_angle_rad": sample.last("bending_rad"),
+        "top_length_m": sample.last("top_length_m"),
+        "bottom_length_m": sample.last("bottom_length_m"),
+        "top_tension_n": sample.last("top_tension_n"),
+        "bottom_tension_n": sample.last("bottom_tension_n"),
+        "slack": went_slack(sample, law),
+        "overload_slack": _overload_slack(config, overload),
+    }
+    predicted = {"strut_length_m": rest, "bending_angle_rad": theta, "top_length_m": l1,
+                 "bottom_length_m": l2, "top_tension_n": t1, "bottom_tension_n": t2,
+                 "slack": min(t1, t2) <= 0.0, "overload_slack": True}
+    dl = abs(l1 - rest)
+    tolerance = {"strut_length_m": 0.1 * dl, "bending_angle_rad": 0.1 * abs(theta),
+                 "top_length_m": 0.1 * dl, "bottom_length_m": 0.1 * dl,
+                 "top_tension_n": 0.1 * k * dl, "bottom_tension_n": 0.1 * k * dl,
+                 "slack": 0.0, "overload_slack": 0.0}
+    return sample, measured, predicted, tolerance
+
+
 def bending_torque(config: Config, load_fraction: float = LOAD_FRACTION,
                    torque_n_m: float | None = None) -> ExperimentResult:
     """Bending torque at the anterior bar (thesis eq. 6.16, Fig. 6.15b).
@@ -485,30 +522,11 @@ def bending_torque(config: Config, load_fraction: float = LOAD_FRACTION,
               if torque_n_m is None else float(torque_n_m))
     theta = float(geometry.bending_torque_angle_rad(torque, k, b))
     limit = float(geometry.bending_torque_limit_n_m(law.strut_force_n, b, theta))
-    sample, _ = _settled(config, torque_load(torque))
-    l1, l2 = (float(x) for x in geometry.cable_lengths(rest, theta, b))
-    t1, t2 = (float(x) for x in geometry.bending_tensions_n(law.strut_force_n, k, b, theta))
     # The overload limit is evaluated at the angle reached there; 1.25 x the small-angle
     # limit is beyond it for any angle.
     overload = OVERLOAD_FACTOR * float(geometry.bending_torque_limit_n_m(law.strut_force_n, b))
-    measured = {
-        "strut_length_m": sample.last("strut_length_m"),
-        "bending_angle_rad": sample.last("bending_rad"),
-        "top_length_m": sample.last("top_length_m"),
-        "bottom_length_m": sample.last("bottom_length_m"),
-        "top_tension_n": sample.last("top_tension_n"),
-        "bottom_tension_n": sample.last("bottom_tension_n"),
-        "slack": went_slack(sample, law),
-        "overload_slack": _overload_slack(config, torque_load(overload)),
-    }
-    predicted = {"strut_length_m": rest, "bending_angle_rad": theta, "top_length_m": l1,
-                 "bottom_length_m": l2, "top_tension_n": t1, "bottom_tension_n": t2,
-                 "slack": min(t1, t2) <= 0.0, "overload_slack": True}
-    dl = abs(l1 - rest)
-    tolerance = {"strut_length_m": 0.1 * dl, "bending_angle_rad": 0.1 * abs(theta),
-                 "top_length_m": 0.1 * dl, "bottom_length_m": 0.1 * dl,
-                 "top_tension_n": 0.1 * k * dl, "bottom_tension_n": 0.1 * k * dl,
-                 "slack": 0.0, "overload_slack": 0.0}
+    sample, measured, predicted, tolerance = _bending_comparison(
+        config, torque_load(torque), torque_load(overload), theta)
     return ExperimentResult(
         "bending-torque", measured, predicted, tolerance,
         load={"torque_n_m": torque, "limit_n_m": limit, "overload_torque_n_m": overload,
@@ -538,28 +556,9 @@ def bending_force(config: Config, load_fraction: float = BENDING_FORCE_FRACTION,
              if force_n is None else float(force_n))
     theta = float(geometry.bending_force_angle_rad(force, rest, k, b))
     limit = float(geometry.bending_force_limit_n(law.strut_force_n, rest, b, theta))
-    sample, _ = _settled(config, normal_load(force))
-    l1, l2 = (float(x) for x in geometry.cable_lengths(rest, theta, b))
-    t1, t2 = (float(x) for x in geometry.bending_tensions_n(law.strut_force_n, k, b, theta))
     overload = OVERLOAD_FACTOR * float(geometry.bending_force_limit_n(law.strut_force_n, rest, b))
-    measured = {
-        "strut_length_m": sample.last("strut_length_m"),
-        "bending_angle_rad": sample.last("bending_rad"),
-        "top_length_m": sample.last("top_length_m"),
-        "bottom_length_m": sample.last("bottom_length_m"),
-        "top_tension_n": sample.last("top_tension_n"),
-        "bottom_tension_n": sample.last("bottom_tension_n"),
-        "slack": went_slack(sample, law),
-        "overload_slack": _overload_slack(config, normal_load(overload)),
-    }
-    predicted = {"strut_length_m": rest, "bending_angle_rad": theta, "top_length_m": l1,
-                 "bottom_length_m": l2, "top_tension_n": t1, "bottom_tension_n": t2,
-                 "slack": min(t1, t2) <= 0.0, "overload_slack": True}
-    dl = abs(l1 - rest)
-    tolerance = {"strut_length_m": 0.1 * dl, "bending_angle_rad": 0.1 * abs(theta),
-                 "top_length_m": 0.1 * dl, "bottom_length_m": 0.1 * dl,
-                 "top_tension_n": 0.1 * k * dl, "bottom_tension_n": 0.1 * k * dl,
-                 "slack": 0.0, "overload_slack": 0.0}
+    sample, measured, predicted, tolerance = _bending_comparison(
+        config, normal_load(force), normal_load(overload), theta)
     reference = {"bending_stiffness_n_m_rad": k * b * b / 2,
                  "measured_shear_angle_rad": sample.last("shear_rad")}
     if config.shear.stiffness_n_m_rad > 0:
