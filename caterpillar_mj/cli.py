@@ -127,8 +127,9 @@ def cmd_crawl(args) -> int:
     from .crawler import crawl, format_table, write_json
 
     config = _load_config(args)
-    for target in (args.json, args.video, args.trajectory):
-        _check_writable(target)
+    if args.plots and args.duration < 2 * config.sim.record_period_s:
+        raise UsageError(f"--plots needs a --duration of at least two recording periods "
+                         f"(2 x sim.record_period_s = {2 * config.sim.record_period_s:g} s)")
     if args.video:  # refuse a bad video path or a missing GL backend before simulating
         from .render import announced_backend, validate_video_path
 
@@ -180,16 +181,60 @@ def cmd_bench(args) -> int:
     return cli_bench(args)
 
 
-def _check_writable(path: pathlib.Path | None) -> None:
+def _probe_folder(folder: pathlib.Path) -> str | None:
+    """Why a file cannot be created in ``folder`` (None if it can): tries it, since
+    ``os.access`` says yes to root everywhere, /proc included."""
+    import tempfile
+
+    try:
+        with tempfile.TemporaryFile(dir=folder, prefix=".caterpillar-mj-probe-"):
+            pass
+    except OSError as exc:
+        return exc.strerror or type(exc).__name__
+    return None
+
+
+def _check_writable(path: pathlib.Path | None, option: str = "") -> None:
+    """Refuse (exit 2, before any work) an output file that cannot be written."""
     if path is None:
         return
+    what = f"{option} {path}" if option else str(path)
+    if path.is_dir():
+        raise UsageError(f"cannot write {what}: it is a folder")
     parent = path.resolve().parent
     if not parent.is_dir():
-        raise UsageError(f"cannot write {path}: folder {parent} does not exist")
-    import os
+        raise UsageError(f"cannot write {what}: folder {parent} does not exist")
+    why = _probe_folder(parent)
+    if why:
+        raise UsageError(f"cannot write {what}: folder {parent} is not writable ({why})")
 
-    if not os.access(parent, os.W_OK):
-        raise UsageError(f"cannot write {path}: folder {parent} is not writable")
+
+def _check_creatable_dir(path: pathlib.Path | None, option: str) -> None:
+    """Refuse (exit 2, before any work) an output folder that cannot be created or written."""
+    if path is None:
+        return
+    what = f"{option} {path}"
+    existing = path.resolve()
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if not existing.is_dir():
+        raise UsageError(f"cannot create the folder {what}: {existing} is not a folder")
+    why = _probe_folder(existing)
+    if why:
+        raise UsageError(f"cannot write into {what}: folder {existing} is not writable ({why})")
+
+
+# Output paths of each subcommand, checked before the subcommand does any work.
+_OUTPUT_FILES = {"crawl": ("json", "video", "trajectory"), "segment": ("json",),
+                 "render": ("out",), "bench": ("json",)}
+_OUTPUT_DIRS = {"crawl": ("plots",), "generate": ("out",), "sweep": ("out",)}
+
+
+def _check_outputs(args) -> None:
+    for name in _OUTPUT_FILES.get(args.command, ()):
+        _check_writable(getattr(args, name, None), f"--{name}")
+    for name in _OUTPUT_DIRS.get(args.command, ()):
+        _check_creatable_dir(getattr(args, name, None), f"--{name}")
 
 
 COMMANDS = {"generate": cmd_generate, "crawl": cmd_crawl, "segment": cmd_segment,
@@ -202,6 +247,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     from .simulation import SimulationError
 
     try:
+        _check_outputs(args)
         return COMMANDS[args.command](args)
     except SimulationError as exc:
         print(f"caterpillar-mj {args.command}: simulation failed: {exc}", file=sys.stderr)

@@ -93,7 +93,7 @@ class _Section:
 class Geometry(_Section):
     """Segment geometry (thesis 5.1, 8.1). Lengths in metres."""
     n_segments: int = _f(1, 64, kind=int)
-    bar_length_m: float = _pos()          # b, bar (antecosta) height
+    bar_length_m: float = _f(1e-5, 1.0)   # b, bar (antecosta) height
     bar_radius_m: float = _pos()          # visual/inertial radius of a bar
     strut_length_m: float = _pos()        # initial strut length s (stance length)
     leg_length_m: float = _pos()          # h, bar bottom to foot bottom when lowered
@@ -191,7 +191,7 @@ class Ganglia(_Section):
 @dataclasses.dataclass(frozen=True)
 class SimParams(_Section):
     """Simulation settings."""
-    timestep_s: float = _f(0.0, 0.01, lo_open=True)
+    timestep_s: float = _f(1e-5, 0.01)
     control_period_s: float = _f(0.0, 0.1, lo_open=True)
     settle_time_s: float = _f(0.0, None)     # metrics ignore this initial span
     integrator: str = _f(choices=("implicitfast", "implicit", "Euler", "RK4"), kind=str)
@@ -205,6 +205,35 @@ class SimParams(_Section):
 class Controller(_Section):
     """Low-level controller backend."""
     backend: str = _f(choices=("callback", "native"), kind=str)
+
+
+# MuJoCo refuses a moving body whose mass or principal inertia is below mjMINVAL (1e-15);
+# keep a margin of 10 so that the check here, not the compiler, names the field.
+_MIN_MASS_KG = _MIN_INERTIA_KG_M2 = 1e-14
+
+
+def _check_bar_inertia(g: Geometry, m: Masses) -> None:
+    """The bodies the builder makes from these values must be acceptable to MuJoCo.
+
+    A bar gets ``N m / (N + 1) - leg mass`` (builder.bar_masses_kg) and the inertia of a
+    rod of length b and radius r; a leg its own mass.
+    """
+    n = g.n_segments
+    share = n * m.segment_mass_kg / (n + 1)
+    m_bar = share - m.leg_mass_kg
+    if m_bar < _MIN_MASS_KG:
+        raise ConfigError("masses.leg_mass_kg", f"{m.leg_mass_kg!r} leaves no mass for the bars: it "
+                          f"must be below a bar's share N x masses.segment_mass_kg / (N + 1) = "
+                          f"{share:g} kg")
+    if m.leg_mass_kg < _MIN_MASS_KG:
+        raise ConfigError("masses.leg_mass_kg", f"{m.leg_mass_kg!r} is below MuJoCo's minimum body "
+                          f"mass ({_MIN_MASS_KG:g} kg)")
+    axial = m_bar * g.bar_radius_m ** 2 / 2
+    if axial < _MIN_INERTIA_KG_M2:
+        raise ConfigError("geometry.bar_radius_m", f"{g.bar_radius_m!r} gives a bar axial inertia "
+                          f"m r^2 / 2 = {axial:.3g} kg m^2, below MuJoCo's minimum "
+                          f"({_MIN_INERTIA_KG_M2:g}): raise geometry.bar_radius_m or "
+                          "masses.segment_mass_kg")
 
 
 _SECTIONS: dict[str, type] = {
@@ -230,6 +259,7 @@ class Config:
     controller: Controller
 
     def __post_init__(self):
+        _check_bar_inertia(self.geometry, self.masses)
         if self.sim.control_period_s < self.sim.timestep_s:
             raise ConfigError("sim.control_period_s", f"{self.sim.control_period_s!r} must be >= "
                               f"sim.timestep_s ({self.sim.timestep_s!r})")

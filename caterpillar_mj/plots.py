@@ -70,7 +70,8 @@ def centre_of_mass(result, path: pathlib.Path) -> pathlib.Path:
     fig, ax = _figure(figsize=(8, 3))
     com = traj.com_xz_m * 1e3
     ax.plot(com[:, 0], com[:, 1], color="tab:blue", lw=0.8)
-    step = max(1, int(round(0.1 / np.median(np.diff(traj.time_s)))))
+    dt = np.diff(traj.time_s)
+    step = max(1, int(round(0.1 / np.median(dt)))) if dt.size else 1
     ax.plot(com[::step, 0], com[::step, 1], "k*", ms=3)
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("z (mm)")
@@ -103,6 +104,8 @@ def body_area(result, path: pathlib.Path) -> pathlib.Path:
     traj, settle = result.trajectory, result.config.sim.settle_time_s
     t = traj.time_s
     m = t >= settle
+    if not m.any():   # a run shorter than the settling time: show all of it
+        m = np.ones_like(m)
     area = traj.area_m2 * 1e6
     fig, ax = _figure(figsize=(8, 3))
     ax.plot(t[m], area[m], lw=1)

@@ -148,6 +148,25 @@ class Terrain:
         """Arc length of the modelled surface (m)."""
         return sum(p.length_m for p in self.pieces)
 
+    def check_fits(self, body_length_m: float) -> None:
+        """Raise :class:`TerrainError` unless a body of ``body_length_m`` (tail to head along
+        the surface, m) spawns on the first, straight piece.
+
+        The body is placed along the tangent at ``start_s_m``; a head beyond the run-up would
+        start inside the slope or wall (MuJoCo then diverges at once).
+        """
+        first = self.pieces[0]
+        room = first.length_m - self.start_s_m
+        if self.infinite_plane or body_length_m <= room + 1e-12:
+            return
+        need = self.start_s_m + body_length_m
+        if "run_up_m" in self.params:
+            raise TerrainError(f"{self.name}.run_up_m", f"{self.params['run_up_m']!r} is too short "
+                               f"for the body ({body_length_m * 1e3:.4g} mm from the tail at "
+                               f"{self.start_s_m * 1e3:g} mm): it must be >= {need:.6g} m")
+        raise TerrainError(self.name, f"the body ({body_length_m * 1e3:.4g} mm) is longer than "
+                           f"the terrain's straight start ({room * 1e3:.4g} mm)")
+
     def sample(self, spacing_m: float = 5e-5) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Dense samples of the surface: (s [m], points (n, 2) [m], tangent angles [rad])."""
         s_all, p_all, a_all, s0 = [], [], [], 0.0
@@ -351,10 +370,12 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]") -> Terrain:
         name, params = spec.get("name"), spec.get("params") or {}
         if not isinstance(params, Mapping):
             raise TerrainError(f"{name}.params", f"expected a mapping of parameters, got {params!r}")
-        unknown = sorted(set(spec) - {"name", "params"})
+        unknown = sorted(map(str, set(spec) - {"name", "params"}))
         if unknown:
             raise TerrainError(f"terrain.{unknown[0]}", "unknown key; allowed: name, params")
-        params = dict(params)
+        if not isinstance(name, str):
+            raise TerrainError("terrain.name", f"expected a terrain name, got {name!r}")
+        params = {str(k): v for k, v in params.items()}
     elif isinstance(spec, str):
         text = spec.strip()
         if text.endswith((".yaml", ".yml")):

@@ -135,7 +135,7 @@ from dm_env import specs
 
 from .. import names
 from .. import physics as views
-from ..builder import build_xml
+from ..builder import build_model, build_xml
 from ..config import Config, default_config
 from ..control import callback
 from ..control.hierarchy import HighLevelController
@@ -257,6 +257,7 @@ def make_environment(terrain: "str | Terrain", time_limit: float = _DEFAULT_TIME
     kwargs = dict(environment_kwargs or {})
     if "n_sub_steps" not in kwargs:
         kwargs.setdefault("control_timestep", config.sim.control_period_s)
+    kwargs.setdefault("legacy_step", False)   # as Physics.from_config: matches Simulation
     return control.Environment(physics, task, time_limit=time_limit, **kwargs)
 
 
@@ -308,7 +309,12 @@ class Physics(mujoco.Physics):
     @classmethod
     def from_config(cls, config: Config | None = None, terrain: "str | Terrain" = "flat"
                     ) -> "Physics":
-        """Compile ``build_xml(config, terrain)`` and attach a fresh low level, at rest.
+        """Compile the model of ``build_model(config, terrain)`` and attach a fresh low level,
+        at rest.
+
+        The model is compiled from the ``MjSpec`` (as :class:`caterpillar_mj.Simulation` does),
+        not from its MJCF text: the text rounds numbers (inertias to 6 digits), and the same
+        config and seed must give bit-identical trajectories here and there.
 
         Args:
             config: model parameters (default ``models/caterpillar.yaml``).
@@ -316,9 +322,15 @@ class Physics(mujoco.Physics):
         """
         config = config or default_config()
         terrain = parse_terrain(terrain)
-        with callback.suspended():   # MjSpec.to_xml compiles too
-            xml, assets = get_model_and_assets(config, terrain)
-        physics = cls.from_xml_string(xml, assets=assets)
+        g = config.geometry
+        terrain.check_fits(g.n_segments * g.strut_length_m)
+        with callback.suspended():   # no model compiles while a Python callback is installed
+            model = build_model(config, terrain)
+        physics = cls.from_model(mujoco.wrapper.MjModel(model))
+        # No trailing mj_step1: the control period then reads the same (one physics step
+        # old) derived quantities as Simulation's, e.g. a foot's position when its grip
+        # locks, so both give bit-identical trajectories. Set it True for fresh ones.
+        physics.legacy_step = False
         physics._install(config, terrain,
                          LowLevelController(config, physics.model_index, terrain))
         physics.reset()
@@ -409,8 +421,9 @@ class Physics(mujoco.Physics):
     def step(self, nstep: int = 1) -> None:
         """Advance ``nstep`` physics steps with the impedance law in MuJoCo's callback.
 
-        ``mj_step`` runs inside :func:`callback.active`; with ``legacy_step`` (dm-control's
-        default) a trailing ``mj_step1`` brings position- and velocity-dependent fields up
+        ``mj_step`` runs inside :func:`callback.active`; with ``legacy_step`` (False for a
+        physics from :meth:`from_config`, so that it matches :class:`caterpillar_mj.Simulation`
+        bit for bit) a trailing ``mj_step1`` brings position- and velocity-dependent fields up
         to date. Unlike dm-control's legacy step, every step is a full ``mj_step``, so grip
         toggles and anchors set between steps take effect at the next step, exactly as in
         :class:`caterpillar_mj.Simulation`.
