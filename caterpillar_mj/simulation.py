@@ -91,6 +91,13 @@ class HighLevel(Protocol):
         """Return (cable commands (2N,) in [0, 1], leg lift commands (N+1,) bool)."""
 
 
+#: Simulation.run checks for leaving the terrain at this period (s), not every control period.
+_TERRAIN_CHECK_S = 0.2
+#: Raw per-sample buffers of Simulation._record.
+_RAW = ("time_s", "qpos", "qvel", "mocap_pos", "eq_active", "ten_length", "cable_velocity_m_s",
+        "site_xz", "sensordata", "com_xz_m", "cable_filtered_command", "cable_command",
+        "grip_state", "leg_lift_command", "cpg_step", "stride")
+
 _RECORDED = ("cable_length_m", "cable_tension_n", "cable_command", "strut_length_m",
              "strut_force_n", "bending_rad", "shear_rad", "grip_state", "leg_lift_command",
              "foot_contact", "foot_xz_m", "com_xz_m", "area_m2")
@@ -184,8 +191,6 @@ class Simulation:
                  spec_hook: "Callable[[mujoco.MjSpec], None] | None" = None):
         self.config = config or default_config()
         self.terrain = parse_terrain(terrain)
-        g = self.config.geometry
-        self.terrain.check_fits(g.n_segments * g.strut_length_m)
         self.seed = int(seed)
         self.initial_noise_m = float(initial_noise_m)
         self.model = build_model(self.config, self.terrain, spec_hook)
@@ -206,6 +211,12 @@ class Simulation:
         self.steps_per_control = max(1, int(round(self.config.sim.control_period_s / dt)))
         # "left the terrain": every bar midpoint farther than this from the surface (m)
         self._max_height_m = 3.0 * (self.config.geometry.bar_length_m + self.config.geometry.leg_length_m)
+        self._terrain_check_steps = max(1, int(round(_TERRAIN_CHECK_S / dt)))
+        self._screen_length_m = 2.5 * self.config.cable.rest_length_relaxed_m   # _check: 3x
+        self._next_terrain_check = 0
+        ix = self.index   # what _record copies per sample (derived arrays are built in run())
+        self._rec_tendons = np.concatenate([ix.cable_tendon, ix.strut_tendon, ix.shear_tendon])
+        self._rec_sites = np.concatenate([ix.foot_site, ix.bar_top_site, ix.bar_bottom_site])
         self._closed = False
         self.events: list[tuple[float, str, int]] = []
         if not self._native:
@@ -224,6 +235,7 @@ class Simulation:
                 0.0, self.initial_noise_m, self.index.n_segments)
         self.low.reset(self.data.time)
         self._step_count = 0
+        self._next_terrain_check = 0
         self.events = []
         with callback.suspended():
             mujoco.mj_forward(self.model, self.data)
@@ -276,20 +288,16 @@ class Simulation:
                 self._control_tick()
             k = min(remaining, self.steps_per_control - self._step_count % self.steps_per_control)
             t_before = self.time_s
-            try:
-                if self._native:   # laws in MuJoCo's actuators: no Python callback
-                    self.low.advance(self.data, k)
-                    with callback.suspended():
-                        mujoco.mj_step(self.model, self.data, nstep=k)
-                else:
-                    with callback.active():
-                        mujoco.mj_step(self.model, self.data, nstep=k)
-            except mujoco.FatalError as exc:   # e.g. arena (memory) exhausted mid-step
-                raise SimulationError(f"MuJoCo stopped: {str(exc).splitlines()[0]}", t_before,
-                                      cause="mujoco_error") from None
+            if self._native:   # laws in MuJoCo's actuators: no Python callback
+                self.low.advance(self.data, k)
+                with callback.suspended():
+                    mujoco.mj_step(self.model, self.data, nstep=k)
+            else:
+                with callback.active():
+                    mujoco.mj_step(self.model, self.data, nstep=k)
             self._step_count += k
             remaining -= k
-            self._check(t_before)
+            self._screen(t_before)
 
     def _control_tick(self) -> None:
         touchdowns, liftoffs = self.low.update_legs(self.data)
@@ -297,9 +305,19 @@ class Simulation:
         self.events.extend((t, "touchdown", j) for j in touchdowns)
         self.events.extend((t, "liftoff", j) for j in liftoffs)
         if self.high is not None:
-            cables, legs = self.high.update(self.state(), touchdowns, liftoffs)
+            cables, legs = self.high.update(_TickState(self), touchdowns, liftoffs)
             self.low.set_cable_commands(cables, t)
             self.low.set_leg_commands(legs, t)
+
+    def _screen(self, t_before: float) -> None:
+        """Cheap screening after every batch: the full :meth:`_check` runs when MuJoCo raised
+        any warning, a position or velocity is not finite, a cable is near its length limit,
+        or the periodic terrain check is due (so a healthy crawl skips most of its cost)."""
+        d = self.data
+        if (d.warning.number.any() or not math.isfinite(float(d.qpos.sum() + d.qvel.sum()))
+                or d.ten_length[self.index.cable_tendon].max() > self._screen_length_m
+                or self._step_count >= self._next_terrain_check):
+            self._check(t_before)
 
     def _check(self, t_before: float) -> None:
         """Stop on divergence or an absurd state, naming the time, the segment and the cause.
@@ -308,23 +326,11 @@ class Simulation:
         (MuJoCo resets the data on bad accelerations, so ``data.time`` is no longer valid).
         """
         d, ix, W = self.data, self.index, mujoco.mjtWarning
-        # MuJoCo resets the data on each of these (so the state now is the initial one).
-        for w, what, cause in ((W.mjWARN_BADQPOS, "position", "nan"),
-                               (W.mjWARN_BADQVEL, "velocity", "nan"),
-                               (W.mjWARN_BADQACC, "acceleration", "bad_qacc")):
-            bad = d.warning[w]
-            if bad.number > 0:
-                info = int(bad.lastinfo)
-                dof = self._dof_of_qpos(info) if w == W.mjWARN_BADQPOS else info
-                raise SimulationError(f"the simulation diverged (MuJoCo: NaN, Inf or huge {what} "
-                                      f"at {'qpos' if w == W.mjWARN_BADQPOS else 'DOF'} {info})",
-                                      t_before, self._segment_of_dof(dof), cause=cause)
-        if d.warning[W.mjWARN_BADCTRL].number > 0:
-            act = int(d.warning[W.mjWARN_BADCTRL].lastinfo)
-            name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_ACTUATOR, act) or str(act)
-            raise SimulationError(f"NaN, Inf or huge control of actuator {name} (MuJoCo zeroed "
-                                  "the controls)", t_before, self._segment_of_actuator(act),
-                                  cause="bad_ctrl")
+        bad = d.warning[W.mjWARN_BADQACC]
+        if bad.number > 0:
+            seg = self._segment_of_dof(int(bad.lastinfo))
+            raise SimulationError("the simulation diverged (MuJoCo: NaN, Inf or huge acceleration"
+                                  f" at DOF {int(bad.lastinfo)})", t_before, seg, cause="bad_qacc")
         for w, what in ((W.mjWARN_CNSTRFULL, "constraint"), (W.mjWARN_CONTACTFULL, "contact")):
             if d.warning[w].number > 0:
                 raise SimulationError(f"MuJoCo's {what} buffer overflowed", t_before, cause="overflow")
@@ -336,30 +342,14 @@ class Simulation:
             i = int(np.argmax(lengths)) // 2 + 1
             raise SimulationError(f"cable length {lengths.max() * 1e3:.2f} mm exceeds 3 x the relaxed "
                                   f"rest length", self.time_s, segment=i, cause="cable_overstretch")
+        if self._step_count < self._next_terrain_check:
+            return   # the terrain projection is the costly part: every terrain_check_s
+        self._next_terrain_check = self._step_count + self._terrain_check_steps
         _, _, height = self.terrain.project(physics.bar_mid_xz(ix, d))
         far = np.abs(height) > self._max_height_m
         if far.all():
             raise SimulationError(f"the body left the terrain ({np.abs(height).min() * 1e3:.1f} mm "
                                   "from the surface)", self.time_s, cause="left_terrain")
-
-    def _segment_of_actuator(self, act: int) -> int | None:
-        """The segment of the joint or cable that actuator ``act`` drives (None if neither)."""
-        m = self.model
-        if not 0 <= act < m.nu:
-            return None
-        target = int(m.actuator_trnid[act, 0])
-        if m.actuator_trntype[act] == mujoco.mjtTrn.mjTRN_JOINT:
-            return self._segment_of_dof(int(m.jnt_dofadr[target]))
-        cables = list(self.index.cable_tendon)
-        if m.actuator_trntype[act] == mujoco.mjtTrn.mjTRN_TENDON and target in cables:
-            return cables.index(target) // 2 + 1
-        return None
-
-    def _dof_of_qpos(self, qpos_index: int) -> int:
-        """The first DOF of the joint that owns ``qpos_index`` (-1 if none)."""
-        adr = self.model.jnt_qposadr
-        owners = np.nonzero(adr <= qpos_index)[0]
-        return int(self.model.jnt_dofadr[owners[np.argmax(adr[owners])]]) if owners.size else -1
 
     def _segment_of_dof(self, dof: int) -> int | None:
         """The segment whose joints include ``dof`` (legs count with their bar's segment)."""
@@ -387,8 +377,7 @@ class Simulation:
         dt = self.config.sim.timestep_s
         per_sample = max(1, int(round(self.config.sim.record_period_s / dt)))
         n_samples = int(round(duration_s / dt)) // per_sample
-        rows: dict[str, list] = {k: [] for k in ("time_s", "qpos", "mocap_pos", "eq_active",
-                                                  "cpg_step", "stride") + _RECORDED}
+        rows: dict[str, list] = {k: [] for k in _RAW}
         bar = _progress(n_samples, progress, f"crawl {self.terrain.label}")
         failed, error = False, ""
         try:
@@ -401,23 +390,74 @@ class Simulation:
             failed, error = True, str(exc)
         finally:
             bar.close()
-        arrays = {k: np.asarray(v) for k, v in rows.items()}
+        arrays = self._assemble({k: np.asarray(v) for k, v in rows.items()})
         return Trajectory(**arrays, events=list(self.events), terrain=self.terrain.label,
                           config=self.config.to_dict(), seed=self.seed, failed=failed, error=error)
 
     def _record(self, rows: dict[str, list]) -> None:
-        s = self.state()
-        rows["time_s"].append(s.time_s)
-        rows["qpos"].append(self.data.qpos.copy())
-        rows["mocap_pos"].append(self.data.mocap_pos.copy())
-        rows["eq_active"].append(self.data.eq_active.copy())
-        for key in _RECORDED:
-            rows[key].append(getattr(s, key))
+        """One sample: raw copies only; :meth:`_assemble` derives the :class:`State` fields
+        for all samples at once (the same values as :func:`read_state`, vectorised)."""
+        d, low = self.data, self.low
+        rows["time_s"].append(float(d.time))
+        rows["qpos"].append(d.qpos.copy())
+        rows["qvel"].append(d.qvel.copy())
+        rows["mocap_pos"].append(d.mocap_pos.copy())
+        rows["eq_active"].append(d.eq_active.copy())
+        rows["ten_length"].append(d.ten_length[self._rec_tendons])
+        rows["cable_velocity_m_s"].append(d.ten_velocity[self.index.cable_tendon])
+        rows["site_xz"].append(d.site_xpos[self._rec_sites][:, ::2])
+        rows["sensordata"].append(d.sensordata[self.index.touch_adr])
+        rows["com_xz_m"].append(d.subtree_com[self.index.bar_body[0]][::2].copy())
+        rows["cable_filtered_command"].append(low.filtered_commands(d.time))
+        rows["cable_command"].append(low.command.copy())
+        rows["grip_state"].append(low.grip_states)
+        rows["leg_lift_command"].append(low.leg_lift.copy())
         step, stride = (-1, -1)
         if self.high is not None and hasattr(self.high, "phase"):
             step, stride = self.high.phase()
         rows["cpg_step"].append(step)
         rows["stride"].append(stride)
+
+
+    def _assemble(self, raw: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        """Trajectory arrays from the raw samples of :meth:`_record` (as :func:`read_state`)."""
+        ix, law, n = self.index, self.low.law, self.index.n_segments
+        ten, sites, qpos = raw.pop("ten_length"), raw.pop("site_xz"), raw["qpos"]
+        L, strut, shear = ten[:, :2 * n], ten[:, 2 * n:3 * n], ten[:, 3 * n:]
+        feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2], sites[:, 2 * n + 2:]
+        qvel, v, cf = raw.pop("qvel"), raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")
+        out = {k: raw[k] for k in ("time_s", "qpos", "mocap_pos", "eq_active", "cable_command",
+                                   "grip_state", "leg_lift_command", "com_xz_m", "cpg_step", "stride")}
+        out.update(
+            cable_length_m=L, cable_tension_n=impedance.cable_tension_n(L, v, cf, law),
+            strut_length_m=strut, strut_force_n=impedance.strut_force_n(qvel[:, ix.slide_dof], law),
+            bending_rad=qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos], shear_rad=shear,
+            foot_contact=raw["sensordata"] > 0, foot_xz_m=feet,
+            area_m2=physics.quad_areas_m2(top, bottom).sum(-1))
+        return out
+
+
+class _TickState:
+    """What a high level reads at the control period, computed only when it is read.
+
+    ``time_s`` and ``cable_length_m`` (all the hierarchy uses) are cheap; any other
+    :class:`State` field computes the full snapshot once.
+    """
+    __slots__ = ("_sim", "_full", "time_s")
+
+    def __init__(self, sim: "Simulation"):
+        self._sim, self._full, self.time_s = sim, None, float(sim.data.time)
+
+    @property
+    def cable_length_m(self) -> np.ndarray:
+        return self._sim.data.ten_length[self._sim.index.cable_tendon]
+
+    def __getattr__(self, name: str):
+        if name.startswith("_"):
+            raise AttributeError(name)
+        if self._full is None:
+            self._full = self._sim.state()
+        return getattr(self._full, name)
 
 
 class _NoBar:

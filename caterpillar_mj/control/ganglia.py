@@ -24,8 +24,9 @@ from . import impedance
 
 def swing_commands(level1: float, stance_top: float, stance_bottom: float) -> tuple[float, float]:
     """Eq. 7.3-7.4: combine a level-1 command with the stance commands; bounded to [0, 1]."""
-    half = 0.5 * (stance_top - stance_bottom)
-    return float(np.clip(level1 + half, 0.0, 1.0)), float(np.clip(level1 - half, 0.0, 1.0))
+    half = 0.5 * (float(stance_top) - float(stance_bottom))
+    level1 = float(level1)
+    return min(max(level1 + half, 0.0), 1.0), min(max(level1 - half, 0.0), 1.0)
 
 
 def stance_commands(l1_m: float, l2_m: float, target_angle_rad: float, bar_length_m: float,
@@ -66,6 +67,7 @@ class Ganglia:
 
     def reset(self) -> None:
         self.stance = np.full((self.n + 1, 2), self.initial_command)   # rows 1..N used
+        self._cache: tuple | None = None   # (level-1 commands, stance bytes, output)
 
     def on_touchdown(self, leg: int, cable_lengths_m: np.ndarray) -> list[int]:
         """Mode I for the touchdown of leg ``leg``; returns the segments refitted.
@@ -88,14 +90,18 @@ class Ganglia:
 
     def commands(self, level1: Sequence[float | None]) -> np.ndarray:
         """(2N,) cable commands: stance commands, or Mode II where level 1 commands a segment."""
-        out = np.empty(2 * self.n)
+        key = (tuple(level1), self.stance.tobytes())
+        if self._cache is not None and self._cache[:2] == key:
+            return self._cache[2].copy()   # unchanged inputs (most control periods)
+        out = self.stance[1:].tolist()      # plain floats: this runs every control period
         for i in range(1, self.n + 1):
             c = level1[i]
-            s_top, s_bot = self.stance[i]
             if c is None:
-                out[2 * i - 2], out[2 * i - 1] = s_top, s_bot
-            elif self.enabled:
-                out[2 * i - 2], out[2 * i - 1] = swing_commands(c, s_top, s_bot)
+                continue
+            if self.enabled:
+                out[i - 1] = swing_commands(c, *out[i - 1])
             else:
-                out[2 * i - 2] = out[2 * i - 1] = c
-        return out
+                out[i - 1] = (c, c)
+        result = np.array(out, dtype=float).reshape(2 * self.n)
+        self._cache = key + (result,)
+        return result.copy()

@@ -45,5 +45,5 @@ def next_state(state: Grip, lift_command: bool, contact: bool, path_done: bool) 
 
 def cubic_path(start, end, elapsed_s, duration_s: float) -> np.ndarray:
     """h(t) = h0 + (h1 - h0)(3u^2 - 2u^3), u = t / T clipped to [0, 1]: zero end velocities."""
-    u = np.clip(np.asarray(elapsed_s) / duration_s, 0.0, 1.0)
-    return start + (end - start) * (3 * u ** 2 - 2 * u ** 3)
+    u = np.minimum(np.maximum(np.asarray(elapsed_s) / duration_s, 0.0), 1.0)   # = clip, faster
+    return start + (end - start) * (u * u * (3.0 - 2.0 * u))   # 3u^2 - 2u^3, fewer operations

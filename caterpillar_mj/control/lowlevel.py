@@ -12,6 +12,8 @@ between physics steps, so that equality toggles take effect at the next step.
 
 from __future__ import annotations
 
+import math
+
 import mujoco
 import numpy as np
 
@@ -62,6 +64,10 @@ class LowLevelController:
         self._lowered_target_m = -legs.press_m
         self._lifted_target_m = legs.stroke_m
         self._reach_m = legs.reach_m
+        self._shear_gain = -2.0 * self.law.shear_stiffness_n_m_rad   # f = 2M = -2 K_M beta
+        self._law_tendons = np.concatenate([index.cable_tendon, index.shear_tendon])
+        self._law_acts = np.concatenate([index.cable_act, index.shear_act])
+        self._n_law = len(self._law_tendons)
         self.reset(0.0)
 
     # --- state ---------------------------------------------------------------------------
@@ -71,6 +77,7 @@ class LowLevelController:
         self.command = np.full(2 * n, c0)
         self._cf_start = self.command.copy()
         self._t_command = float(time_s)
+        self._update_law_coefficients()
         self.leg_lift = np.zeros(n + 1, dtype=bool)
         self.grip = [Grip.LOCKED] * (n + 1)
         self._leg_from = np.full(n + 1, self._lowered_target_m)
@@ -85,15 +92,51 @@ class LowLevelController:
 
     def set_cable_commands(self, commands, time_s: float) -> None:
         """New cable commands c in [0, 1], (2N,) ordered top/bottom per segment, from ``time_s``."""
+        if (isinstance(commands, np.ndarray) and commands.shape == self.command.shape
+                and (commands == self.command).all()):
+            return   # unchanged (and so valid): the common case at the control period
         commands = validate_commands(commands, self._n_cables, "cable commands")
         if np.array_equal(commands, self.command):
             return
         self._cf_start = self.filtered_commands(time_s)
         self._t_command = float(time_s)
         self.command = commands
+        self._update_law_coefficients()
+
+    def _update_law_coefficients(self) -> None:
+        """Coefficients of the cable law in the filter decay e = exp(-(t - t_c) / tau).
+
+        cf = c + (cf_c - c) e, so K(cf) = k0 + k1 e and L0(cf) = l0 + l1 e, and the elastic
+        tension T = T0 + (k0 + k1 e) (L - l0 - l1 e) = A(e) + B(e) L with A, B quadratic in
+        e. ``_tension_poly`` (3, 6N) holds, for the powers 1, e, e^2, the coefficients of the
+        offsets (-A for the 2N cables, 0 for the N shear tendons) and then of the slopes (-B,
+        and -2 K_M for the shear torque f = 2M = -2 K_M beta): one matrix product gives every
+        coefficient of the callback's linear law ``ctrl = offset + slope * tendon length``.
+        """
+        law, c = self.law, self.command
+        dk = law.stiffness_shrunk_n_m - law.stiffness_relaxed_n_m
+        dl = law.rest_length_relaxed_m - law.rest_length_shrunk_m
+        delta = self._cf_start - c
+        self._k0 = law.stiffness_relaxed_n_m + dk * c
+        self._k1 = dk * delta
+        self._l0 = law.rest_length_relaxed_m - dl * c
+        self._l1 = -dl * delta
+        t0 = law.resting_tension_n
+        k0, k1, l0, l1 = self._k0, self._k1, self._l0, self._l1
+        zero, n = np.zeros_like(k0), self.index.n_segments
+        minus_a = np.stack([-(t0 - k0 * l0), k0 * l1 + k1 * l0, k1 * l1])
+        minus_b = np.stack([-k0, -k1, zero])
+        shear_a = np.zeros((3, n))
+        shear_b = np.zeros((3, n))
+        shear_b[0] = self._shear_gain
+        self._tension_poly = np.concatenate([minus_a, shear_a, minus_b, shear_b], axis=1)
+        self._powers = np.ones(3)
 
     def set_leg_commands(self, lift, time_s: float) -> None:
         """Lift (True) or lower (False) each leg, (N+1,) booleans, from ``time_s``."""
+        if (isinstance(lift, np.ndarray) and lift.dtype == bool and lift.shape == self.leg_lift.shape
+                and (lift == self.leg_lift).all()):
+            return   # unchanged: the common case at the control period
         lift = np.asarray(lift)
         if lift.shape != self.leg_lift.shape:
             raise CommandError(f"leg commands: expected shape {self.leg_lift.shape}, got {lift.shape}")
@@ -111,6 +154,8 @@ class LowLevelController:
         legs = self.config.legs
         elapsed = time_s - self._leg_t0
         target = cubic_path(self._leg_from, self._leg_to, elapsed, legs.move_time_s)
+        if not self._leg_search.any():
+            return target
         searching = self._leg_search & (elapsed > legs.move_time_s)
         if searching.any():
             extra = legs.search_speed_m_s * (elapsed[searching] - legs.move_time_s)
@@ -119,17 +164,29 @@ class LowLevelController:
 
     # --- physics callback ----------------------------------------------------------------
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Element laws, every physics step. Damping C is the tendon/joint damping of the model."""
-        ix, law = self.index, self.law
-        cf = self.filtered_commands(data.time)
-        tension = impedance.cable_elastic_tension_n(data.ten_length[ix.cable_tendon], cf, law)
+        """Element laws, every physics step. Damping C is the tendon/joint damping of the model.
+
+        The same law as :func:`impedance.cable_elastic_tension_n` with the filtered command of
+        :meth:`filtered_commands`, written with few numpy operations (it runs every step).
+        """
+        law = self.law
+        e = math.exp(-max(data.time - self._t_command, 0.0) / law.filter_tau_s)
+        powers = self._powers
+        powers[1], powers[2] = e, e * e
+        coef = powers @ self._tension_poly           # offsets, then slopes (see above)
+        m, n2 = self._n_law, self._n_cables
+        # Cables: -T (elastic tension T in [0, Tmax]); shear tendons: f = 2M = -2 K_M beta
+        # (torque on the fixed tendon beta = (qA - qB)/2; each hinge gets f/2).
+        out = coef[:m] + coef[m:] * data.ten_length[self._law_tendons]
+        minus_t = out[:n2]
+        np.clip(minus_t, -law.max_tension_n, 0.0, out=minus_t)
         # The tendon damping C v acts outside this law; where elastic tension + C v < 0 a slack
-        # cable would push, so cancel that part: the cable stays tension-only.
-        push = np.minimum(tension + law.damping_n_s_m * data.ten_velocity[ix.cable_tendon], 0.0)
-        data.ctrl[ix.cable_act] = push - tension   # a tendon actuator force > 0 lengthens it
-        data.ctrl[ix.strut_act] = law.strut_force_n
-        # Torque on the fixed tendon beta = (qA - qB)/2 is f; each hinge gets f/2 => f = 2M.
-        data.ctrl[ix.shear_act] = 2.0 * impedance.shear_torque_n_m(data.ten_length[ix.shear_tendon], law)
+        # cable would push, so cancel that part: the cable stays tension-only. The actuator
+        # force (> 0 lengthens) min(T + C v, 0) - T is min(C v, -T).
+        np.minimum(law.damping_n_s_m * data.ten_velocity[self.index.cable_tendon], minus_t, out=minus_t)
+        ctrl = data.ctrl
+        ctrl[self._law_acts] = out
+        ctrl[self.index.strut_act] = law.strut_force_n
 
     # --- legs and grips (control period) -----------------------------------------------------
     def initial_grips(self, data: mujoco.MjData) -> None:
@@ -147,11 +204,15 @@ class LowLevelController:
         ix = self.index
         t = data.time
         target = self._leg_target(t)
-        done = (t - self._leg_t0) >= self.config.legs.move_time_s
-        contacts = physics.foot_contacts(ix, data)
+        done = ((t - self._leg_t0) >= self.config.legs.move_time_s).tolist()
+        contacts = physics.foot_contacts(ix, data).tolist()
+        lift = self.leg_lift.tolist()
         touchdowns, liftoffs = [], []
+        locked, lifted = Grip.LOCKED, Grip.LIFTED
         for j, state in enumerate(self.grip):
-            new, touchdown = next_state(state, bool(self.leg_lift[j]), bool(contacts[j]), bool(done[j]))
+            if (state is locked and not lift[j]) or (state is lifted and lift[j]):
+                continue   # no transition possible (the common case)
+            new, touchdown = next_state(state, lift[j], contacts[j], done[j])
             if new == state:
                 continue
             if touchdown:

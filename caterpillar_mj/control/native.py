@@ -110,6 +110,7 @@ class NativeLowLevelController(LowLevelController):
                                    for i in range(1, n + 1) for s in names.CABLE_SIDES])
         self._quad_n = cable_coefficients(config).quadratic_n
         self._fmax = config.cable.max_tension_n
+        self._means: dict[int, tuple[float, float]] = {}   # n_steps -> (mean r^n, mean r^2n)
         super().__init__(config, index, terrain)
 
     def reset(self, time_s: float) -> None:
@@ -123,11 +124,28 @@ class NativeLowLevelController(LowLevelController):
         super().set_cable_commands(commands, time_s)
         self._data.ctrl[self.index.cable_act] = self.command
 
+    def _update_law_coefficients(self) -> None:
+        super()._update_law_coefficients()
+        # quad * mean(cf^2) = P + Q e m1 + W e^2 m2 with cf = c + delta e (mean_square_filtered)
+        c, delta, q = self.command, self._cf_start - self.command, self._quad_n
+        self._msq = (q * c * c, 2.0 * q * c * delta, q * delta * delta)
+
     def advance(self, data: mujoco.MjData, n_steps: int) -> None:
-        """Before ``n_steps`` physics steps: the cf^2 term, as its mean over those steps."""
-        cf0 = self.filtered_commands(data.time)
-        msq = mean_square_filtered(self.command, cf0, n_steps, self._dt_s, self.law.filter_tau_s)
-        data.ctrl[self._quad_act] = np.clip(self._quad_n * msq, -self._fmax, 0.0)
+        """Before ``n_steps`` physics steps: the cf^2 term, as its mean over those steps
+        (= ``quadratic_n * mean_square_filtered(...)``, with the coefficients cached)."""
+        means = self._means.get(n_steps)
+        if means is None:
+            r = math.exp(-self._dt_s / self.law.filter_tau_s)
+            k = max(int(n_steps), 1)
+            m1 = 1.0 if k == 1 else (1.0 - r ** k) / (k * (1.0 - r))
+            m2 = 1.0 if k == 1 else (1.0 - r ** (2 * k)) / (k * (1.0 - r * r))
+            means = self._means[n_steps] = (m1, m2)
+        e = math.exp(-max(data.time - self._t_command, 0.0) / self.law.filter_tau_s)
+        p, q, w = self._msq
+        value = p + q * (e * means[0]) + w * (e * e * means[1])
+        if -self._quad_n > self._fmax:
+            np.clip(value, -self._fmax, 0.0, out=value)
+        data.ctrl[self._quad_act] = value
 
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         raise RuntimeError("the native backend has no physics callback")

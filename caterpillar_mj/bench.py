@@ -1,0 +1,262 @@
+"""Benchmarks (issue 8): every figure measured in one run, interleaved, median of repeats.
+
+The machine is shared and noisy (up to 2x between identical runs, MUJOCO_NOTES.md), so
+absolute speeds are reported but the figures to compare are the *ratios*, each computed
+within one repeat from measurements taken back to back, then the median over repeats.
+
+Measured, per repeat, in this order:
+
+1. ``crawl_callback``: real-time factor (simulated / wall seconds) of the full flat crawl,
+   hierarchy + the Python impedance law in MuJoCo's control callback (``Simulation.run``,
+   recording included; model compilation excluded);
+2. ``bare``: the same (callback-backend) model stepped with ``mj_step`` only, fixed
+   ``ctrl``, no callback, from states of that crawl (restored every ``bare_chunk_s``, so the
+   contacts and grips are those of crawling). Controller overhead = 1 - (1) / (2);
+3. ``crawl_native``: the full crawl with ``controller.backend: native``;
+   ``bare_native``: the native model stepped bare the same way (the cost of the native
+   actuators inside MuJoCo);
+4. ``reference``: dm-control suite ``swimmer6`` stepped with ``Physics.step`` (its own
+   timestep), zero action: a yardstick for this machine;
+5. sweep throughput: ``sweeps/quick.yaml`` with 1 and 2 workers from scratch
+   (:func:`caterpillar_mj.sweep.benchmark_throughput`); issue 5 asks 2 workers <= 0.6 x;
+6. peak memory (max RSS) of one crawl process, measured in a child process.
+
+``caterpillar-mj bench [--quick] [--json FILE]`` prints the table; ``scripts/benchmark.py``
+does the same.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import statistics
+import subprocess
+import sys
+import time
+from typing import Any, Callable
+
+import mujoco
+import numpy as np
+
+from .config import Config, default_config
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+QUICK_SWEEP = ROOT / "sweeps" / "quick.yaml"
+
+
+def _crawl_rtf(config: Config, duration_s: float) -> float:
+    """RTF of ``Simulation.run`` from the initial pose (compilation excluded)."""
+    from .simulation import Simulation
+
+    with Simulation(config, "flat") as sim:
+        t0 = time.perf_counter()
+        traj = sim.run(duration_s)
+        wall = time.perf_counter() - t0
+        if traj.failed:
+            raise RuntimeError(f"benchmark crawl failed: {traj.error}")
+        return duration_s / wall
+
+
+def _snapshots(config: Config, duration_s: float, count: int) -> tuple[mujoco.MjModel, list]:
+    """``count`` copies of the crawl's MjData, spread over ``duration_s`` of crawling."""
+    from .simulation import Simulation
+
+    sim = Simulation(config, "flat")
+    snaps = []
+    every = max(1, int(round(duration_s / count / config.sim.timestep_s)))
+    for _ in range(count):
+        sim.step(every)
+        d = mujoco.MjData(sim.model)
+        mujoco.mj_copyData(d, sim.model, sim.data)
+        snaps.append(d)
+    model = sim.model
+    sim.close()
+    return model, snaps
+
+
+def _bare_rtf(model: mujoco.MjModel, snaps: list, duration_s: float, chunk_s: float) -> float:
+    """RTF of plain ``mj_step`` (no callback, ctrl as left in the snapshots)."""
+    from .control import callback
+
+    dt = model.opt.timestep
+    chunk = max(1, int(round(chunk_s / dt)))
+    total = max(chunk, int(round(duration_s / dt)))
+    work = mujoco.MjData(model)
+    steps, wall, k = 0, 0.0, 0
+    with callback.suspended():
+        while steps < total:
+            mujoco.mj_copyData(work, model, snaps[k % len(snaps)])
+            k += 1
+            n = min(chunk, total - steps)
+            t0 = time.perf_counter()
+            mujoco.mj_step(model, work, nstep=n)
+            wall += time.perf_counter() - t0
+            steps += n
+    return steps * dt / wall
+
+
+def _reference_rtf(duration_s: float) -> tuple[float, float]:
+    """(RTF, steps/s) of dm-control's swimmer6 stepped with zero action."""
+    from dm_control import suite
+
+    from .control import callback
+
+    with callback.suspended():
+        env = suite.load("swimmer", "swimmer6", task_kwargs={"random": 0})
+    physics = env.physics
+    physics.set_control(np.zeros(physics.model.nu))
+    dt = physics.model.opt.timestep
+    n = max(1, int(round(duration_s / dt)))
+    t0 = time.perf_counter()
+    for _ in range(n):
+        physics.step()
+    wall = time.perf_counter() - t0
+    physics.free()
+    return n * dt / wall, n / wall
+
+
+_MEMORY_CHILD = """
+import json, resource, sys
+import caterpillar_mj as cm
+cfg = cm.load_config(overrides=json.loads(sys.argv[2]))
+r = cm.crawl("flat", float(sys.argv[1]), cfg)
+print(json.dumps({"max_rss_kib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss,
+                  "failed": r.trajectory.failed}))
+"""
+
+
+def peak_memory_mib(config: Config, duration_s: float) -> float:
+    """Max RSS (MiB) of a fresh Python process that imports the package and crawls."""
+    overrides = {f"{sec}.{k}": v for sec, vals in config.to_dict().items() for k, v in vals.items()}
+    out = subprocess.run([sys.executable, "-c", _MEMORY_CHILD, str(duration_s), json.dumps(overrides)],
+                         capture_output=True, text=True, check=True, cwd=ROOT)
+    rec = json.loads(out.stdout.strip().splitlines()[-1])
+    return rec["max_rss_kib"] / 1024.0
+
+
+def _median(xs):
+    return float(statistics.median(xs)) if xs else float("nan")
+
+
+def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 10.0,
+              bare_chunk_s: float = 0.5, reference_s: float = 10.0, sweep_repeats: int = 2,
+              sweep_spec: "str | os.PathLike | None" = QUICK_SWEEP, memory_crawl_s: float = 40.0,
+              log: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Run the benchmarks; returns medians, per-repeat values and ratios (see module doc).
+
+    Args:
+        config: model parameters (default ``models/caterpillar.yaml``; its backend is ignored:
+            both are measured).
+        repeats: interleaved repeats of the crawl / bare / reference measurements.
+        crawl_s: simulated seconds per crawl measurement (also the bare stepping span).
+        sweep_repeats: repeats of the 1- vs 2-worker sweep (0 skips it).
+        memory_crawl_s: crawl length of the peak-memory child (0 skips it).
+    """
+    log = log or (lambda s: None)
+    base = config or default_config()
+    cb = base.replace(**{"controller.backend": "callback"})
+    nat = base.replace(**{"controller.backend": "native"})
+    model_cb, snaps_cb = _snapshots(cb, crawl_s, 8)
+    model_nat, snaps_nat = _snapshots(nat, crawl_s, 8)
+    keys = ("crawl_callback", "bare", "crawl_native", "bare_native", "reference")
+    per: dict[str, list[float]] = {k: [] for k in keys}
+    ratios: dict[str, list[float]] = {"overhead_callback": [], "native_vs_bare": [],
+                                      "native_bare_vs_bare": [], "crawl_native_vs_callback": []}
+    ref_steps = []
+    for r in range(repeats):
+        c = _crawl_rtf(cb, crawl_s)
+        b = _bare_rtf(model_cb, snaps_cb, crawl_s, bare_chunk_s)
+        n = _crawl_rtf(nat, crawl_s)
+        bn = _bare_rtf(model_nat, snaps_nat, crawl_s, bare_chunk_s)
+        ref, ref_sps = _reference_rtf(reference_s)
+        for k, v in zip(keys, (c, b, n, bn, ref)):
+            per[k].append(v)
+        ref_steps.append(ref_sps)
+        ratios["overhead_callback"].append(1.0 - c / b)
+        ratios["native_vs_bare"].append(n / b)
+        ratios["native_bare_vs_bare"].append(bn / b)
+        ratios["crawl_native_vs_callback"].append(n / c)
+        log(f"repeat {r + 1}/{repeats}: crawl {c:.1f}x, bare {b:.1f}x, native {n:.1f}x, "
+            f"native bare {bn:.1f}x, swimmer6 {ref:.1f}x real time")
+    result: dict[str, Any] = {
+        "config": {"timestep_s": base.sim.timestep_s, "control_period_s": base.sim.control_period_s,
+                   "contact_timeconst_s": base.sim.contact_timeconst_s,
+                   "integrator": base.sim.integrator, "record_period_s": base.sim.record_period_s},
+        "repeats": repeats, "crawl_s": crawl_s, "cpus": os.cpu_count(),
+        "rtf": {k: _median(v) for k, v in per.items()},
+        "rtf_per_repeat": per,
+        "steps_per_s": {"bare": _median(per["bare"]) / base.sim.timestep_s,
+                        "bare_native": _median(per["bare_native"]) / base.sim.timestep_s,
+                        "reference": _median(ref_steps)},
+        "ratios": {k: _median(v) for k, v in ratios.items()},
+        "ratios_per_repeat": ratios,
+    }
+    if sweep_repeats > 0 and sweep_spec is not None:
+        from .sweep import benchmark_throughput
+
+        walls = {1: [], 2: []}
+        sweep_ratio = []
+        for r in range(sweep_repeats):
+            out = benchmark_throughput(sweep_spec, (1, 2))
+            walls[1].append(out["wall_s"][1])
+            walls[2].append(out["wall_s"][2])
+            sweep_ratio.append(out["wall_s"][2] / out["wall_s"][1])
+            log(f"sweep {r + 1}/{sweep_repeats}: 1 worker {out['wall_s'][1]:.1f} s, "
+                f"2 workers {out['wall_s'][2]:.1f} s")
+        result["sweep"] = {"spec": str(sweep_spec), "runs": out["runs"],
+                           "wall_s_1_worker": _median(walls[1]), "wall_s_2_workers": _median(walls[2]),
+                           "ratio_2_vs_1": _median(sweep_ratio), "ratio_per_repeat": sweep_ratio,
+                           "tables_equal": out["tables_equal"]}
+    if memory_crawl_s > 0:
+        result["peak_memory_mib"] = {
+            "callback": peak_memory_mib(cb, memory_crawl_s),
+            "native": peak_memory_mib(nat, memory_crawl_s), "crawl_s": memory_crawl_s}
+    return result
+
+
+def format_table(res: dict[str, Any]) -> str:
+    """The benchmark as a markdown table (README / docs/performance.md)."""
+    rtf, ratio, cfg = res["rtf"], res["ratios"], res["config"]
+    rows = [
+        ("full crawl, callback backend (hierarchy + Python law)", f"{rtf['crawl_callback']:.1f}x", ""),
+        ("same model, bare mj_step (fixed ctrl, no callback)", f"{rtf['bare']:.1f}x",
+         f"{res['steps_per_s']['bare']:.0f} steps/s"),
+        ("controller overhead of the callback backend, 1 - (1)/(2)",
+         f"{100 * ratio['overhead_callback']:.0f} %", "target <= 25 %"),
+        ("full crawl, native backend", f"{rtf['crawl_native']:.1f}x",
+         f"{ratio['native_vs_bare']:.2f} x bare rate"),
+        ("native model, bare mj_step", f"{rtf['bare_native']:.1f}x",
+         f"{ratio['native_bare_vs_bare']:.2f} x bare rate"),
+        ("reference: dm-control swimmer6, Physics.step", f"{rtf['reference']:.1f}x",
+         f"{res['steps_per_s']['reference']:.0f} steps/s"),
+    ]
+    if "sweep" in res:
+        sw = res["sweep"]
+        rows.append((f"sweep {pathlib.Path(sw['spec']).name} ({sw['runs']} runs), 1 / 2 workers",
+                     f"{sw['wall_s_1_worker']:.1f} s / {sw['wall_s_2_workers']:.1f} s",
+                     f"2 workers = {sw['ratio_2_vs_1']:.2f} x (target <= 0.6)"))
+    if "peak_memory_mib" in res:
+        pm = res["peak_memory_mib"]
+        rows.append((f"peak memory of one {pm['crawl_s']:g} s crawl process (max RSS)",
+                     f"{pm['callback']:.0f} MiB", f"native {pm['native']:.0f} MiB"))
+    head = (f"Timestep {cfg['timestep_s'] * 1e3:g} ms ({cfg['integrator']}), control period "
+            f"{cfg['control_period_s'] * 1e3:g} ms, {res['repeats']} interleaved repeats of "
+            f"{res['crawl_s']:g} s simulated, medians; real-time factor = simulated / wall time.")
+    lines = [head, "", "| measure | value | note |", "|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} |" for a, b, c in rows]
+    return "\n".join(lines)
+
+
+def cli_bench(args) -> int:
+    """``caterpillar-mj bench [--quick] [--json FILE]``."""
+    quick = bool(getattr(args, "quick", False))
+    kwargs = dict(repeats=3, crawl_s=4.0, reference_s=4.0, sweep_repeats=1, memory_crawl_s=10.0) \
+        if quick else {}
+    res = run_bench(log=lambda s: print(s, file=sys.stderr), **kwargs)
+    print(format_table(res))
+    path = getattr(args, "json", None)
+    if path is not None:
+        pathlib.Path(path).write_text(json.dumps(res, indent=2) + "\n")
+        print(f"wrote {path}")
+    return 0

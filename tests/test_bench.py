@@ -1,0 +1,18 @@
+"""Smoke test of the benchmark (issue 8): tiny repeat counts, no timing assertions."""
+
+import json
+
+import caterpillar_mj as cm
+from caterpillar_mj.bench import format_table, run_bench
+
+
+def test_bench_runs_and_reports_ratios():
+    res = run_bench(cm.load_config(), repeats=1, crawl_s=0.2, bare_chunk_s=0.05, reference_s=0.05,
+                    sweep_repeats=0, memory_crawl_s=0.1)
+    for key in ("crawl_callback", "bare", "crawl_native", "bare_native", "reference"):
+        assert res["rtf"][key] > 0
+    assert set(res["ratios"]) >= {"overhead_callback", "native_vs_bare"}
+    assert res["peak_memory_mib"]["callback"] > 10
+    table = format_table(res)
+    assert "controller overhead" in table and "swimmer6" in table
+    json.dumps(res)   # the --json output is plain JSON
