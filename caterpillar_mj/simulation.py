@@ -191,6 +191,8 @@ class Simulation:
                  spec_hook: "Callable[[mujoco.MjSpec], None] | None" = None):
         self.config = config or default_config()
         self.terrain = parse_terrain(terrain)
+        g = self.config.geometry
+        self.terrain.check_fits(g.n_segments * g.strut_length_m)
         self.seed = int(seed)
         self.initial_noise_m = float(initial_noise_m)
         self.model = build_model(self.config, self.terrain, spec_hook)
@@ -288,13 +290,17 @@ class Simulation:
                 self._control_tick()
             k = min(remaining, self.steps_per_control - self._step_count % self.steps_per_control)
             t_before = self.time_s
-            if self._native:   # laws in MuJoCo's actuators: no Python callback
-                self.low.advance(self.data, k)
-                with callback.suspended():
-                    mujoco.mj_step(self.model, self.data, nstep=k)
-            else:
-                with callback.active():
-                    mujoco.mj_step(self.model, self.data, nstep=k)
+            try:
+                if self._native:   # laws in MuJoCo's actuators: no Python callback
+                    self.low.advance(self.data, k)
+                    with callback.suspended():
+                        mujoco.mj_step(self.model, self.data, nstep=k)
+                else:
+                    with callback.active():
+                        mujoco.mj_step(self.model, self.data, nstep=k)
+            except mujoco.FatalError as exc:   # e.g. arena (memory) exhausted mid-step
+                raise SimulationError(f"MuJoCo stopped: {str(exc).splitlines()[0]}", t_before,
+                                      cause="mujoco_error") from None
             self._step_count += k
             remaining -= k
             self._screen(t_before)
@@ -326,11 +332,23 @@ class Simulation:
         (MuJoCo resets the data on bad accelerations, so ``data.time`` is no longer valid).
         """
         d, ix, W = self.data, self.index, mujoco.mjtWarning
-        bad = d.warning[W.mjWARN_BADQACC]
-        if bad.number > 0:
-            seg = self._segment_of_dof(int(bad.lastinfo))
-            raise SimulationError("the simulation diverged (MuJoCo: NaN, Inf or huge acceleration"
-                                  f" at DOF {int(bad.lastinfo)})", t_before, seg, cause="bad_qacc")
+        # MuJoCo resets the data on each of these (so the state now is the initial one).
+        for w, what, cause in ((W.mjWARN_BADQPOS, "position", "nan"),
+                               (W.mjWARN_BADQVEL, "velocity", "nan"),
+                               (W.mjWARN_BADQACC, "acceleration", "bad_qacc")):
+            bad = d.warning[w]
+            if bad.number > 0:
+                info = int(bad.lastinfo)
+                dof = self._dof_of_qpos(info) if w == W.mjWARN_BADQPOS else info
+                raise SimulationError(f"the simulation diverged (MuJoCo: NaN, Inf or huge {what} "
+                                      f"at {'qpos' if w == W.mjWARN_BADQPOS else 'DOF'} {info})",
+                                      t_before, self._segment_of_dof(dof), cause=cause)
+        if d.warning[W.mjWARN_BADCTRL].number > 0:
+            act = int(d.warning[W.mjWARN_BADCTRL].lastinfo)
+            name = mujoco.mj_id2name(self.model, mujoco.mjtObj.mjOBJ_ACTUATOR, act) or str(act)
+            raise SimulationError(f"NaN, Inf or huge control of actuator {name} (MuJoCo zeroed "
+                                  "the controls)", t_before, self._segment_of_actuator(act),
+                                  cause="bad_ctrl")
         for w, what in ((W.mjWARN_CNSTRFULL, "constraint"), (W.mjWARN_CONTACTFULL, "contact")):
             if d.warning[w].number > 0:
                 raise SimulationError(f"MuJoCo's {what} buffer overflowed", t_before, cause="overflow")
@@ -350,6 +368,25 @@ class Simulation:
         if far.all():
             raise SimulationError(f"the body left the terrain ({np.abs(height).min() * 1e3:.1f} mm "
                                   "from the surface)", self.time_s, cause="left_terrain")
+
+    def _segment_of_actuator(self, act: int) -> int | None:
+        """The segment of the joint or cable that actuator ``act`` drives (None if neither)."""
+        m = self.model
+        if not 0 <= act < m.nu:
+            return None
+        target = int(m.actuator_trnid[act, 0])
+        if m.actuator_trntype[act] == mujoco.mjtTrn.mjTRN_JOINT:
+            return self._segment_of_dof(int(m.jnt_dofadr[target]))
+        cables = list(self.index.cable_tendon)
+        if m.actuator_trntype[act] == mujoco.mjtTrn.mjTRN_TENDON and target in cables:
+            return cables.index(target) // 2 + 1
+        return None
+
+    def _dof_of_qpos(self, qpos_index: int) -> int:
+        """The first DOF of the joint that owns ``qpos_index`` (-1 if none)."""
+        adr = self.model.jnt_qposadr
+        owners = np.nonzero(adr <= qpos_index)[0]
+        return int(self.model.jnt_dofadr[owners[np.argmax(adr[owners])]]) if owners.size else -1
 
     def _segment_of_dof(self, dof: int) -> int | None:
         """The segment whose joints include ``dof`` (legs count with their bar's segment)."""
