@@ -27,7 +27,10 @@ Output folder::
     DIR/summary.png        velocity per terrain, and velocity vs slope angle if several
 
 Rerunning a spec skips every run whose file exists (failed runs included: they are
-deterministic); killing a sweep loses at most the runs in flight. A run that diverges
+deterministic); killing a sweep loses at most the runs in flight. On SIGTERM or Ctrl-C the
+local backend stops its worker processes before exiting; after a SIGKILL the workers notice
+that their parent is gone and exit within a second. A rerun removes temporary files left in
+``runs/`` by a writer that was killed (one sweep per output folder at a time). A run that diverges
 (``trajectory.failed``) or raises is recorded with ``status`` ``failed`` / ``error``
 and its message; it does not stop the sweep.
 
@@ -430,6 +433,8 @@ def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike,
         raise SweepSpecError("workers", f"expected a positive integer, got {workers!r}")
     out_dir = pathlib.Path(out_dir)
     (out_dir / RUNS_DIR).mkdir(parents=True, exist_ok=True)
+    for stale in (out_dir / RUNS_DIR).glob(".*.tmp"):   # a writer killed mid-write
+        stale.unlink(missing_ok=True)
 
     todo = []
     for run in spec.runs:
@@ -462,6 +467,31 @@ def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike,
                        time.perf_counter() - t0)
 
 
+def _exit_with_parent(parent_pid: int) -> None:
+    """Worker initializer: exit when the sweep process dies (e.g. SIGKILL), instead of
+    waiting forever for work that will not come."""
+    import threading
+
+    def watch() -> None:
+        while os.getppid() == parent_pid:
+            time.sleep(0.25)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
+
+
+def _stop_workers(pool: concurrent.futures.ProcessPoolExecutor) -> None:
+    """Interrupted: drop the queued runs and stop the running ones now (their results would
+    be lost anyway); finished runs are already on disk."""
+    processes = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes:
+        if process.is_alive():
+            process.terminate()
+    for process in processes:
+        process.join(timeout=5)
+
+
 def _execute_local(runs: Sequence[Run], workers: int, scheduler, finished: Callable) -> None:
     context = multiprocessing.get_context("spawn")
     pending = {run.hash: run for run in runs}
@@ -469,7 +499,8 @@ def _execute_local(runs: Sequence[Run], workers: int, scheduler, finished: Calla
     while pending:
         broken = []
         pool = concurrent.futures.ProcessPoolExecutor(
-            max_workers=min(workers, len(pending)), mp_context=context)
+            max_workers=min(workers, len(pending)), mp_context=context,
+            initializer=_exit_with_parent, initargs=(os.getpid(),))
         try:
             futures = {pool.submit(run_task, run.task()): run for run in pending.values()}
             for future in concurrent.futures.as_completed(futures):
@@ -484,9 +515,7 @@ def _execute_local(runs: Sequence[Run], workers: int, scheduler, finished: Calla
                 finished(run, record)
                 pending.pop(run.hash)
         except BaseException:
-            # Interrupted: drop the queued runs instead of waiting for them (finished runs
-            # are already on disk; the ones in flight are lost).
-            pool.shutdown(wait=False, cancel_futures=True)
+            _stop_workers(pool)
             raise
         pool.shutdown(wait=True)
         if broken:
@@ -697,9 +726,19 @@ def cli_sweep(args) -> int:
         on stderr and in the table's ``status`` column). Bad input raises ``ValueError``
         (exit 2 in the CLI).
     """
+    import signal
+
     spec = load_spec(args.spec)
-    result = run_sweep(spec, args.out, workers=args.workers, backend=args.backend,
-                       scheduler=args.scheduler, progress=True)
+
+    def terminated(signum, frame):   # unwind (stopping the workers) instead of dying at once
+        raise SystemExit(128 + signum)
+
+    previous = signal.signal(signal.SIGTERM, terminated)
+    try:
+        result = run_sweep(spec, args.out, workers=args.workers, backend=args.backend,
+                           scheduler=args.scheduler, progress=True)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     print(f"sweep: {len(spec.runs)} runs: {result.executed} executed, {result.skipped} already "
           f"done, {result.failed} failed ({result.wall_s:.1f} s)")
     print(f"wrote {result.table_path}")
