@@ -20,6 +20,7 @@ from . import physics
 from .builder import build_model
 from .config import Config, default_config
 from .control import callback, impedance
+from .control.legs import Grip
 from .control.lowlevel import LowLevelController
 from .terrain import Terrain, parse_terrain
 
@@ -318,11 +319,13 @@ class Simulation:
     def _screen(self, t_before: float) -> None:
         """Cheap screening after every batch: the full :meth:`_check` runs when MuJoCo raised
         any warning, a position or velocity is not finite, a cable is near its length limit,
-        or the periodic terrain check is due (so a healthy crawl skips most of its cost)."""
+        no foot is locked, or the periodic terrain check is due (so a healthy crawl skips most
+        of its cost, and every cause is still detected within one control period)."""
         d = self.data
         if (d.warning.number.any() or not math.isfinite(float(d.qpos.sum() + d.qvel.sum()))
                 or d.ten_length[self.index.cable_tendon].max() > self._screen_length_m
-                or self._step_count >= self._next_terrain_check):
+                or self._step_count >= self._next_terrain_check
+                or Grip.LOCKED not in self.low.grip):   # free body: may leave the terrain
             self._check(t_before)
 
     def _check(self, t_before: float) -> None:
@@ -360,8 +363,11 @@ class Simulation:
             i = int(np.argmax(lengths)) // 2 + 1
             raise SimulationError(f"cable length {lengths.max() * 1e3:.2f} mm exceeds 3 x the relaxed "
                                   f"rest length", self.time_s, segment=i, cause="cable_overstretch")
-        if self._step_count < self._next_terrain_check:
-            return   # the terrain projection is the costly part: every terrain_check_s
+        if self._step_count < self._next_terrain_check and Grip.LOCKED in self.low.grip:
+            # The terrain projection is the costly part: while a foot is locked (pinned to
+            # the surface, so the body cannot be far from it) only every _TERRAIN_CHECK_S;
+            # with no foot locked every control period.
+            return
         self._next_terrain_check = self._step_count + self._terrain_check_steps
         _, _, height = self.terrain.project(physics.bar_mid_xz(ix, d))
         far = np.abs(height) > self._max_height_m
