@@ -10,8 +10,9 @@ Measured, per repeat, in this order:
    hierarchy + the Python impedance law in MuJoCo's control callback (``Simulation.run``,
    recording included; model compilation excluded);
 2. ``bare``: the same (callback-backend) model stepped with ``mj_step`` only, fixed
-   ``ctrl``, no callback, from states of that crawl (restored every ``bare_chunk_s``, so the
-   contacts and grips are those of crawling). Controller overhead = 1 - (1) / (2);
+   ``ctrl``, no callback: from the crawl's state after every control period (recorded once
+   with ``mj_getState``), the steps of one control period, so the contacts, grips and solver
+   work are exactly the crawl's. Controller overhead = 1 - (1) / (2);
 3. ``crawl_native``: the full crawl with ``controller.backend: native``;
    ``bare_native``: the native model stepped bare the same way (the cost of the native
    actuators inside MuJoCo);
@@ -58,42 +59,40 @@ def _crawl_rtf(config: Config, duration_s: float) -> float:
         return duration_s / wall
 
 
-def _snapshots(config: Config, duration_s: float, count: int) -> tuple[mujoco.MjModel, list]:
-    """``count`` copies of the crawl's MjData, spread over ``duration_s`` of crawling."""
+_STATE = mujoco.mjtState.mjSTATE_INTEGRATION
+
+
+def _tick_states(config: Config, duration_s: float) -> tuple[mujoco.MjModel, np.ndarray, int]:
+    """The crawl's full integration state (``mj_getState``) after every control period."""
     from .simulation import Simulation
 
     sim = Simulation(config, "flat")
-    snaps = []
-    every = max(1, int(round(duration_s / count / config.sim.timestep_s)))
-    for _ in range(count):
-        sim.step(every)
-        d = mujoco.MjData(sim.model)
-        mujoco.mj_copyData(d, sim.model, sim.data)
-        snaps.append(d)
+    spc = sim.steps_per_control
+    size = mujoco.mj_stateSize(sim.model, _STATE)
+    n = max(1, int(round(duration_s / (spc * config.sim.timestep_s))))
+    states = np.empty((n, size))
+    for k in range(n):
+        sim.step(spc)
+        mujoco.mj_getState(sim.model, sim.data, states[k], _STATE)
     model = sim.model
     sim.close()
-    return model, snaps
+    return model, states, spc
 
 
-def _bare_rtf(model: mujoco.MjModel, snaps: list, duration_s: float, chunk_s: float) -> float:
-    """RTF of plain ``mj_step`` (no callback, ctrl as left in the snapshots)."""
+def _bare_rtf(model: mujoco.MjModel, states: np.ndarray, steps_per_state: int) -> float:
+    """RTF of plain ``mj_step``: from each recorded state, the steps of one control period
+    with ``ctrl`` fixed and no callback: the crawl's own physics without any Python."""
     from .control import callback
 
-    dt = model.opt.timestep
-    chunk = max(1, int(round(chunk_s / dt)))
-    total = max(chunk, int(round(duration_s / dt)))
     work = mujoco.MjData(model)
-    steps, wall, k = 0, 0.0, 0
+    wall = 0.0
     with callback.suspended():
-        while steps < total:
-            mujoco.mj_copyData(work, model, snaps[k % len(snaps)])
-            k += 1
-            n = min(chunk, total - steps)
+        for st in states:
+            mujoco.mj_setState(model, work, st, _STATE)
             t0 = time.perf_counter()
-            mujoco.mj_step(model, work, nstep=n)
+            mujoco.mj_step(model, work, nstep=steps_per_state)
             wall += time.perf_counter() - t0
-            steps += n
-    return steps * dt / wall
+    return len(states) * steps_per_state * model.opt.timestep / wall
 
 
 def _reference_rtf(duration_s: float) -> tuple[float, float]:
@@ -140,7 +139,7 @@ def _median(xs):
 
 
 def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 10.0,
-              bare_chunk_s: float = 0.5, reference_s: float = 10.0, sweep_repeats: int = 2,
+              reference_s: float = 10.0, sweep_repeats: int = 2,
               sweep_spec: "str | os.PathLike | None" = QUICK_SWEEP, memory_crawl_s: float = 40.0,
               log: Callable[[str], None] | None = None) -> dict[str, Any]:
     """Run the benchmarks; returns medians, per-repeat values and ratios (see module doc).
@@ -157,8 +156,8 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
     base = config or default_config()
     cb = base.replace(**{"controller.backend": "callback"})
     nat = base.replace(**{"controller.backend": "native"})
-    model_cb, snaps_cb = _snapshots(cb, crawl_s, 8)
-    model_nat, snaps_nat = _snapshots(nat, crawl_s, 8)
+    model_cb, states_cb, spc = _tick_states(cb, crawl_s)
+    model_nat, states_nat, _ = _tick_states(nat, crawl_s)
     keys = ("crawl_callback", "bare", "crawl_native", "bare_native", "reference")
     per: dict[str, list[float]] = {k: [] for k in keys}
     ratios: dict[str, list[float]] = {"overhead_callback": [], "native_vs_bare": [],
@@ -166,9 +165,9 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
     ref_steps = []
     for r in range(repeats):
         c = _crawl_rtf(cb, crawl_s)
-        b = _bare_rtf(model_cb, snaps_cb, crawl_s, bare_chunk_s)
+        b = _bare_rtf(model_cb, states_cb, spc)
         n = _crawl_rtf(nat, crawl_s)
-        bn = _bare_rtf(model_nat, snaps_nat, crawl_s, bare_chunk_s)
+        bn = _bare_rtf(model_nat, states_nat, spc)
         ref, ref_sps = _reference_rtf(reference_s)
         for k, v in zip(keys, (c, b, n, bn, ref)):
             per[k].append(v)

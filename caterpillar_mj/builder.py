@@ -142,13 +142,13 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
         else:
             body = parent.add_body(name=names.bar(j), pos=[s0, 0.0, 0.0])
             body.add_joint(name=names.strut_hinge_posterior(j), type=_joint_type("hinge"),
-                           pos=[-s0, 0, 0], axis=[0, 1, 0])
+                           pos=[-s0, 0, 0], axis=[0, 1, 0], armature=st.hinge_armature_kg_m2)
             body.add_joint(name=names.strut_slide(j), type=_joint_type("slide"), axis=[1, 0, 0],
                            damping=0.0 if native else st.damping_n_s_m,
                            range=[-0.8 * s0, 1.0 * s0],
                            armature=1e-5)
             body.add_joint(name=names.strut_hinge_anterior(j), type=_joint_type("hinge"),
-                           axis=[0, 1, 0])
+                           axis=[0, 1, 0], armature=st.hinge_armature_kg_m2)
         body.mass = m_bar
         body.ipos = [0, 0, 0]
         body.inertia = [i_bar, i_bar, i_axial]
@@ -285,14 +285,15 @@ def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
     """The element laws as ``general`` actuators (see :mod:`control.native`).
 
     Cable (tendon length L, velocity v, filtered command cf = actuator state):
-    force = gain(L) * cf + bias(L, v) + q, with gain = g0 - dK L and
-    bias = -T0 + Kr L0r - Kr L - C v; q is the ``*_quadratic`` direct actuator that
-    carries -dK dL cf^2. Struts: gain 0, bias F_s0 - C v. The shear actuators stay (ctrl
-    0) so both backends share one actuator layout; the torque is the tendon spring.
+    force = gain(L) * cf + bias(L, v) - dK dL (q_slow + q_fast), with gain = g0 - dK L,
+    bias = -T0 + Kr L0r - Kr L - C v; q_slow and q_fast are the states of two more filter
+    actuators on the tendon (time constants tau and tau / 2) whose sum is cf^2. Struts:
+    gain 0, bias F_s0 - C v. The shear actuators stay (ctrl 0) so both backends share the
+    actuator names; the torque is the tendon spring.
     """
     from .control.native import cable_coefficients, cable_quadratic
 
-    n, fmax = config.geometry.n_segments, config.cable.max_tension_n
+    n, tau = config.geometry.n_segments, config.cable.filter_tau_s
     co = cable_coefficients(config)
     A = mujoco.mjtGain, mujoco.mjtBias
     for i in range(1, n + 1):
@@ -305,10 +306,15 @@ def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
                               gainprm=[co.gain0_n, co.gain1_n_m, 0.0] + [0.0] * 7,
                               biastype=A[1].mjBIAS_AFFINE,
                               biasprm=[co.bias0_n, co.bias1_n_m, co.bias2_n_s_m] + [0.0] * 7)
-    for i in range(1, n + 1):
-        for side in names.CABLE_SIDES:
-            spec.add_actuator(name=cable_quadratic(i, side), target=names.cable(i, side),
-                              trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[-fmax, 0.0])
+    for speed, time_constant in (("slow", tau), ("fast", tau / 2)):
+        for i in range(1, n + 1):
+            for side in names.CABLE_SIDES:
+                spec.add_actuator(name=cable_quadratic(i, side, speed), target=names.cable(i, side),
+                                  trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[0.0, 1.0],
+                                  dyntype=mujoco.mjtDyn.mjDYN_FILTEREXACT,
+                                  dynprm=[time_constant] + [0.0] * 9,
+                                  gaintype=A[0].mjGAIN_FIXED,
+                                  gainprm=[co.quadratic_n] + [0.0] * 9)
     for i in range(1, n + 1):
         spec.add_actuator(name=names.strut_slide(i), target=names.strut_slide(i),
                           trntype=mujoco.mjtTrn.mjTRN_JOINT, ctrllimited=False,

@@ -142,6 +142,7 @@ class Strut(_Section):
     """Hydrostatic strut (thesis 7.2.1): constant compression F_s0 minus damping."""
     force_n: float = _pos()                   # F_s0, compression
     damping_n_s_m: float = _f(0.0, None)      # C
+    hinge_armature_kg_m2: float = _f(0.0, 1e-6)   # reflected inertia of each strut-bar hinge
 
 
 @dataclasses.dataclass(frozen=True)

@@ -95,9 +95,9 @@ class HighLevel(Protocol):
 #: Simulation.run checks for leaving the terrain at this period (s), not every control period.
 _TERRAIN_CHECK_S = 0.2
 #: Raw per-sample buffers of Simulation._record.
-_RAW = ("time_s", "qpos", "qvel", "mocap_pos", "eq_active", "ten_length", "cable_velocity_m_s",
-        "site_xz", "sensordata", "com_xz_m", "cable_filtered_command", "cable_command",
-        "grip_state", "leg_lift_command", "cpg_step", "stride")
+_RAW = ("time_s", "qpos", "strut_velocity_m_s", "mocap_pos", "eq_active", "ten_length",
+        "cable_velocity_m_s", "site_xz", "sensordata", "com_xz_m", "cable_filtered_command",
+        "cable_command", "grip_state", "leg_lift_command", "cpg_step", "stride")
 
 _RECORDED = ("cable_length_m", "cable_tension_n", "cable_command", "strut_length_m",
              "strut_force_n", "bending_rad", "shear_rad", "grip_state", "leg_lift_command",
@@ -294,8 +294,11 @@ class Simulation:
             try:
                 if self._native:   # laws in MuJoCo's actuators: no Python callback
                     self.low.advance(self.data, k)
-                    with callback.suspended():
+                    if mujoco.get_mjcb_control() is None:
                         mujoco.mj_step(self.model, self.data, nstep=k)
+                    else:
+                        with callback.suspended():
+                            mujoco.mj_step(self.model, self.data, nstep=k)
                 else:
                     with callback.active():
                         mujoco.mj_step(self.model, self.data, nstep=k)
@@ -443,7 +446,7 @@ class Simulation:
         d, low = self.data, self.low
         rows["time_s"].append(float(d.time))
         rows["qpos"].append(d.qpos.copy())
-        rows["qvel"].append(d.qvel.copy())
+        rows["strut_velocity_m_s"].append(d.qvel[self.index.slide_dof])
         rows["mocap_pos"].append(d.mocap_pos.copy())
         rows["eq_active"].append(d.eq_active.copy())
         rows["ten_length"].append(d.ten_length[self._rec_tendons])
@@ -468,12 +471,12 @@ class Simulation:
         ten, sites, qpos = raw.pop("ten_length"), raw.pop("site_xz"), raw["qpos"]
         L, strut, shear = ten[:, :2 * n], ten[:, 2 * n:3 * n], ten[:, 3 * n:]
         feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2], sites[:, 2 * n + 2:]
-        qvel, v, cf = raw.pop("qvel"), raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")
+        vs, v, cf = raw.pop("strut_velocity_m_s"), raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")
         out = {k: raw[k] for k in ("time_s", "qpos", "mocap_pos", "eq_active", "cable_command",
                                    "grip_state", "leg_lift_command", "com_xz_m", "cpg_step", "stride")}
         out.update(
             cable_length_m=L, cable_tension_n=impedance.cable_tension_n(L, v, cf, law),
-            strut_length_m=strut, strut_force_n=impedance.strut_force_n(qvel[:, ix.slide_dof], law),
+            strut_length_m=strut, strut_force_n=impedance.strut_force_n(vs, law),
             bending_rad=qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos], shear_rad=shear,
             foot_contact=raw["sensordata"] > 0, foot_xz_m=feet,
             area_m2=physics.quad_areas_m2(top, bottom).sum(-1))

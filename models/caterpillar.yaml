@@ -22,6 +22,9 @@ cable:
 strut:
   force_n: 0.08              # [R spec 10] F_s0 = 80 mN (stage-1 root moment -> 13.8 % cable change)
   damping_n_s_m: 0.5         # [S 7.2.2] same C as the cables
+  hinge_armature_kg_m2: 1.0e-9  # [T] ~3 x a bar's own rotational inertia (3.3e-10): keeps the shear
+                                #     mode (explicit K_M spring) stable at a 1 ms step; without it
+                                #     a body hanging from one foot self-excites (docs/performance.md)
 shear:
   stiffness_n_m_rad: 2.0e-4  # [P spec 10] K_M ~ 0.4 x K b^2 / 2
   damping_n_m_s_rad: 1.0e-6  # [T] damping ratio ~0.45 of the shear mode, which no element damps:
@@ -58,11 +61,14 @@ ganglia:
   enabled: true              # [S 7.3.2]
   stance_angle_deg: 90.0     # [S 7.3.2] single-segment target angle
 sim:
-  timestep_s: 5.0e-4         # [T] see README performance study
-  control_period_s: 2.5e-3   # [T] high level, grip and touchdown detection period
+  timestep_s: 1.25e-3        # [T] docs/performance.md: chapter-8 metrics within 0.5 % of a
+                             #     dt/4 reference (up to 2.5 ms passes); a foot holding the body
+                             #     alone drifts 5 um in 5 s (10 um allowed; 1.67 ms: 9.6 um)
+  control_period_s: 1.0e-2   # [T] high level, grip and touchdown detection period (~30 periods
+                             #     per 0.3 s step; docs/performance.md); was 2.5 ms
   settle_time_s: 5.0         # [S 8.2.2] steady state after 5 s
   integrator: implicitfast   # [T] implicit damping of tendons / joints
-  contact_timeconst_s: 1.0e-3  # [P MUJOCO_NOTES] ~2 x timestep for a mm-scale body
+  contact_timeconst_s: 2.5e-3  # [P MUJOCO_NOTES] 2 x timestep (MuJoCo's minimum) for a mm-scale body
   contact_width_m: 1.0e-5    # [P MUJOCO_NOTES] solimp transition width
   gravity_m_s2: 9.81         # [S]
   record_period_s: 0.01      # [P] trajectory sampling

@@ -1,7 +1,7 @@
 <mujoco model="caterpillar_upside_down">
   <compiler angle="radian" inertiafromgeom="false"/>
 
-  <option timestep="0.0005" integrator="implicitfast"/>
+  <option timestep="0.00125" integrator="implicitfast"/>
 
   <statistic meansize="0.001" extent="0.05"/>
 
@@ -12,11 +12,11 @@
   </visual>
 
   <default>
-    <joint solreflimit="0.001" solimplimit="0.95 0.99 1e-05"/>
-    <geom contype="0" conaffinity="0" solref="0.001" solimp="0.95 0.99 1e-05"/>
+    <joint solreflimit="0.0025" solimplimit="0.95 0.99 1e-05"/>
+    <geom contype="0" conaffinity="0" solref="0.0025" solimp="0.95 0.99 1e-05"/>
     <site size="0.0001 0.0001 0.0001" group="3"/>
 
-    <equality solref="0.001" solimp="0.95 0.99 1e-05"/>
+    <equality solref="0.0025" solimp="0.95 0.99 1e-05"/>
 
     <tendon width="0.00012"/>
     <default class="visual">
@@ -50,9 +50,9 @@
       </body>
       <body name="bar_1" pos="0.00445 0 0">
         <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-        <joint name="strut_1_hinge_posterior" pos="-0.00445 0 0" axis="0 1 0"/>
+        <joint name="strut_1_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
         <joint name="strut_1_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-        <joint name="strut_1_hinge_anterior" axis="0 1 0"/>
+        <joint name="strut_1_hinge_anterior" armature="1e-09" axis="0 1 0"/>
         <geom name="bar_1_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
         <site name="bar_1_top" pos="0 0 0.0025"/>
         <site name="bar_1_mid"/>
@@ -66,9 +66,9 @@
         </body>
         <body name="bar_2" pos="0.00445 0 0">
           <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-          <joint name="strut_2_hinge_posterior" pos="-0.00445 0 0" axis="0 1 0"/>
+          <joint name="strut_2_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
           <joint name="strut_2_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-          <joint name="strut_2_hinge_anterior" axis="0 1 0"/>
+          <joint name="strut_2_hinge_anterior" armature="1e-09" axis="0 1 0"/>
           <geom name="bar_2_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
           <site name="bar_2_top" pos="0 0 0.0025"/>
           <site name="bar_2_mid"/>
@@ -82,9 +82,9 @@
           </body>
           <body name="bar_3" pos="0.00445 0 0">
             <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-            <joint name="strut_3_hinge_posterior" pos="-0.00445 0 0" axis="0 1 0"/>
+            <joint name="strut_3_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
             <joint name="strut_3_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-            <joint name="strut_3_hinge_anterior" axis="0 1 0"/>
+            <joint name="strut_3_hinge_anterior" armature="1e-09" axis="0 1 0"/>
             <geom name="bar_3_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
             <site name="bar_3_top" pos="0 0 0.0025"/>
             <site name="bar_3_mid"/>
@@ -98,9 +98,9 @@
             </body>
             <body name="bar_4" pos="0.00445 0 0">
               <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-              <joint name="strut_4_hinge_posterior" pos="-0.00445 0 0" axis="0 1 0"/>
+              <joint name="strut_4_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
               <joint name="strut_4_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-              <joint name="strut_4_hinge_anterior" axis="0 1 0"/>
+              <joint name="strut_4_hinge_anterior" armature="1e-09" axis="0 1 0"/>
               <geom name="bar_4_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
               <site name="bar_4_top" pos="0 0 0.0025"/>
               <site name="bar_4_mid"/>
@@ -114,9 +114,9 @@
               </body>
               <body name="bar_5" pos="0.00445 0 0">
                 <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-                <joint name="strut_5_hinge_posterior" pos="-0.00445 0 0" axis="0 1 0"/>
+                <joint name="strut_5_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
                 <joint name="strut_5_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-                <joint name="strut_5_hinge_anterior" axis="0 1 0"/>
+                <joint name="strut_5_hinge_anterior" armature="1e-09" axis="0 1 0"/>
                 <geom name="bar_5_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
                 <site name="bar_5_top" pos="0 0 0.0025"/>
                 <site name="bar_5_mid"/>
@@ -130,9 +130,9 @@
                 </body>
                 <body name="bar_6" pos="0.00445 0 0">
                   <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-                  <joint name="strut_6_hinge_posterior" pos="-0.00445 0 0" axis="0 1 0"/>
+                  <joint name="strut_6_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
                   <joint name="strut_6_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-                  <joint name="strut_6_hinge_anterior" axis="0 1 0"/>
+                  <joint name="strut_6_hinge_anterior" armature="1e-09" axis="0 1 0"/>
                   <geom name="bar_6_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
                   <site name="bar_6_top" pos="0 0 0.0025"/>
                   <site name="bar_6_mid"/>
@@ -146,9 +146,9 @@
                   </body>
                   <body name="bar_7" pos="0.00445 0 0">
                     <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-                    <joint name="strut_7_hinge_posterior" pos="-0.00445 0 0" axis="0 1 0"/>
+                    <joint name="strut_7_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
                     <joint name="strut_7_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-                    <joint name="strut_7_hinge_anterior" axis="0 1 0"/>
+                    <joint name="strut_7_hinge_anterior" armature="1e-09" axis="0 1 0"/>
                     <geom name="bar_7_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
                     <site name="bar_7_top" pos="0 0 0.0025"/>
                     <site name="bar_7_mid"/>
@@ -162,9 +162,9 @@
                     </body>
                     <body name="bar_8" pos="0.00445 0 0">
                       <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-                      <joint name="strut_8_hinge_posterior" pos="-0.00445 0 0" axis="0 1 0"/>
+                      <joint name="strut_8_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
                       <joint name="strut_8_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-                      <joint name="strut_8_hinge_anterior" axis="0 1 0"/>
+                      <joint name="strut_8_hinge_anterior" armature="1e-09" axis="0 1 0"/>
                       <geom name="bar_8_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
                       <site name="bar_8_top" pos="0 0 0.0025"/>
                       <site name="bar_8_mid"/>

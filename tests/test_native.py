@@ -1,9 +1,12 @@
 """Native backend (issue 8): the element laws as MuJoCo actuators give the callback's crawl.
 
-The two backends differ only in how the cf^2 term of the cable law is applied (held at
-its mean over each batch of physics steps, see control/native.py), so trajectories agree
-closely; the bounds below are ~20x the measured differences (strut lengths 1e-6 m,
-centre of mass 2e-6 m after 10 s; identical event sequences).
+The native actuators apply the callback's law exactly, the cf^2 term included (two more
+filter actuators whose states sum to cf^2, see control/native.py). The backends could
+differ only where a slack cable is being stretched (the callback clips the elastic part of
+the tension before adding damping, the native clamp acts on the sum), which the default
+crawl never reaches: measured after 10 s, strut lengths, centre of mass and feet agree to
+~1e-15 m and the event sequences and times are identical. The bound below (1 nm) leaves
+room for rounding only.
 """
 
 import mujoco
@@ -12,10 +15,10 @@ import pytest
 
 import caterpillar_mj as cm
 from caterpillar_mj.control import impedance
-from caterpillar_mj.control.native import cable_coefficients, mean_square_filtered
+from caterpillar_mj.control.native import quadratic_states
 
-STATE_BOUND_M = 2e-5          # strut lengths, centre of mass, feet after 10 s
-TIME_BOUND_S = 0.011          # event times: at most two 5 ms control periods apart
+STATE_BOUND_M = 1e-9          # strut lengths, centre of mass, feet after 10 s (measured 1e-15)
+TIME_BOUND_S = 1e-9           # event times: the same control periods
 
 
 def _pair(duration_s, overrides=None):
@@ -54,35 +57,38 @@ def test_same_strides_and_stride_length(crawls):
 
 
 def test_actuator_force_is_the_cable_law():
-    """At every step of a shrink, the two cable actuators sum to the callback's law."""
+    """At every physics step of a shrink and a relax (stepped in control periods, as in a
+    crawl), the three cable actuators sum to the callback's law."""
     cfg = cm.load_config(overrides={"controller.backend": "native"})
     with cm.Simulation(cfg, "flat", high_level=None) as sim:
         ix, m, d, low = sim.index, sim.model, sim.data, sim.low
-        cmd = np.full(2 * ix.n_segments, 0.3)
-        cmd[:4] = 1.0
-        sim.set_cable_commands(cmd)
+        quad = np.concatenate([low._slow_act, low._fast_act])
         worst = 0.0
-        for _ in range(200):
-            sim.step(1)
-            mujoco.mj_forward(m, d)
-            L, v = d.ten_length[ix.cable_tendon], d.ten_velocity[ix.cable_tendon]
-            cf = low.filtered_commands(d.time)
-            assert np.allclose(d.act[m.actuator_actadr[ix.cable_act]], cf, atol=1e-12)
-            tension = impedance.cable_tension_n(L, v, cf, low.law)
-            force = d.actuator_force[ix.cable_act] + d.actuator_force[low._quad_act]
-            worst = max(worst, float(np.abs(force + tension).max()))
-        # The cf^2 term is held per control batch: error <= dK dL |d(cf^2)/dt| P / 2.
-        co = cable_coefficients(cfg)
-        p = sim.steps_per_control * cfg.sim.timestep_s
-        bound = abs(co.quadratic_n) * 2 / cfg.cable.filter_tau_s * p / 2
-        assert worst <= bound, (worst, bound)
+        for cmd_value in (1.0, 0.0):
+            cmd = np.full(2 * ix.n_segments, 0.3)
+            cmd[:4] = cmd_value
+            sim.set_cable_commands(cmd)
+            for _ in range(120):
+                mujoco.mj_forward(m, d)    # forces at the current state (ctrl and act as set)
+                L, v = d.ten_length[ix.cable_tendon], d.ten_velocity[ix.cable_tendon]
+                cf = low.filtered_commands(d.time)
+                assert np.allclose(d.act[m.actuator_actadr[ix.cable_act]], cf, atol=1e-12)
+                tension = impedance.cable_tension_n(L, v, cf, low.law)
+                force = d.actuator_force[ix.cable_act] + d.actuator_force[quad].reshape(2, -1).sum(0)
+                worst = max(worst, float(np.abs(force + tension).max()))
+                sim.step(1)
+        assert worst < 1e-12, worst
 
 
-def test_mean_square_filtered_matches_steps():
-    c, cf0, tau, dt, k = np.array([1.0, 0.0]), np.array([0.2, 0.7]), 0.305, 1e-3, 5
-    r = np.exp(-dt / tau)
-    steps = [c + (cf0 - c) * r ** n for n in range(k)]
-    assert np.allclose(mean_square_filtered(c, cf0, k, dt, tau), np.mean(np.square(steps), 0))
+def test_quadratic_filters_sum_to_cf_squared():
+    """cf^2 = (tau filter of c^2 from c^2 + 2ca) + (tau/2 filter of 0 from a^2), a = cf - c."""
+    c, cf0 = np.array([1.0, 0.0, 0.6]), np.array([0.2, 0.7, 0.6])
+    slow, fast = quadratic_states(c, cf0)
+    assert np.allclose(slow + fast, cf0 ** 2)
+    tau, t = 0.305, 0.137
+    e = np.exp(-t / tau)
+    cf = c + (cf0 - c) * e
+    assert np.allclose(c * c + (slow - c * c) * e + fast * e * e, cf ** 2)
 
 
 def test_native_model_layout():
@@ -97,3 +103,4 @@ def test_native_model_layout():
     assert m.actuator_dynprm[act][0] == pytest.approx(cfg.cable.filter_tau_s)
     shear = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TENDON, "shear_3")
     assert m.tendon_stiffness[shear] == pytest.approx(2 * cfg.shear.stiffness_n_m_rad)
+

@@ -246,4 +246,4 @@ class LowLevelController:
 
     @property
     def grip_states(self) -> np.ndarray:
-        return np.array([int(g) for g in self.grip], dtype=np.int8)
+        return np.array(self.grip, dtype=np.int8)   # Grip is an IntEnum
