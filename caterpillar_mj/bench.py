@@ -18,7 +18,7 @@ Measured, per repeat, in this order:
    actuators inside MuJoCo);
 4. ``reference``: dm-control suite ``swimmer6`` stepped with ``Physics.step`` (its own
    timestep), zero action: a yardstick for this machine;
-5. sweep throughput: ``sweeps/quick.yaml`` with 1 and 2 workers from scratch
+5. sweep throughput: :data:`BENCH_SWEEP` (8 crawls of 30 s) with 1 and 2 workers from scratch
    (:func:`caterpillar_mj.sweep.benchmark_throughput`); issue 5 asks 2 workers <= 0.6 x;
 6. peak memory (max RSS) of one crawl process, measured in a child process.
 
@@ -43,7 +43,11 @@ import numpy as np
 from .config import Config, default_config
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-QUICK_SWEEP = ROOT / "sweeps" / "quick.yaml"
+#: The throughput sweep: sweeps/quick.yaml's four terrains, two seeds, 30 s each (8 runs).
+#: quick.yaml itself (6 s runs, ~0.3 s each at the default timestep) measures process start-up,
+#: not throughput.
+BENCH_SWEEP = {"description": "sweep throughput benchmark (bench.py)", "duration_s": 30.0,
+               "seeds": [0, 1], "terrains": ["flat", "incline:angle_deg=30", "vertical", "upside_down"]}
 
 
 def _crawl_rtf(config: Config, duration_s: float) -> float:
@@ -140,7 +144,7 @@ def _median(xs):
 
 def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 10.0,
               reference_s: float = 10.0, sweep_repeats: int = 2,
-              sweep_spec: "str | os.PathLike | None" = QUICK_SWEEP, memory_crawl_s: float = 40.0,
+              sweep_spec: "str | os.PathLike | dict | None" = None, memory_crawl_s: float = 40.0,
               log: Callable[[str], None] | None = None) -> dict[str, Any]:
     """Run the benchmarks; returns medians, per-repeat values and ratios (see module doc).
 
@@ -191,19 +195,26 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
         "ratios": {k: _median(v) for k, v in ratios.items()},
         "ratios_per_repeat": ratios,
     }
-    if sweep_repeats > 0 and sweep_spec is not None:
-        from .sweep import benchmark_throughput
+    if sweep_repeats > 0:
+        from .sweep import benchmark_throughput, parse_spec
+
+        if sweep_spec is None:
+            sweep_spec = BENCH_SWEEP
+        spec = parse_spec(sweep_spec) if isinstance(sweep_spec, dict) else sweep_spec
 
         walls = {1: [], 2: []}
         sweep_ratio = []
         for r in range(sweep_repeats):
-            out = benchmark_throughput(sweep_spec, (1, 2))
+            out = benchmark_throughput(spec, (1, 2))
             walls[1].append(out["wall_s"][1])
             walls[2].append(out["wall_s"][2])
             sweep_ratio.append(out["wall_s"][2] / out["wall_s"][1])
             log(f"sweep {r + 1}/{sweep_repeats}: 1 worker {out['wall_s'][1]:.1f} s, "
                 f"2 workers {out['wall_s'][2]:.1f} s")
-        result["sweep"] = {"spec": str(sweep_spec), "runs": out["runs"],
+        label = (f"{len(sweep_spec['terrains'])} terrains x {len(sweep_spec['seeds'])} seeds x "
+                 f"{sweep_spec['duration_s']:g} s" if isinstance(sweep_spec, dict)
+                 else pathlib.Path(sweep_spec).name)
+        result["sweep"] = {"spec": label, "runs": out["runs"],
                            "wall_s_1_worker": _median(walls[1]), "wall_s_2_workers": _median(walls[2]),
                            "ratio_2_vs_1": _median(sweep_ratio), "ratio_per_repeat": sweep_ratio,
                            "tables_equal": out["tables_equal"]}
@@ -232,7 +243,7 @@ def format_table(res: dict[str, Any]) -> str:
     ]
     if "sweep" in res:
         sw = res["sweep"]
-        rows.append((f"sweep {pathlib.Path(sw['spec']).name} ({sw['runs']} runs), 1 / 2 workers",
+        rows.append((f"sweep of {sw['runs']} crawls ({sw['spec']}), 1 / 2 workers",
                      f"{sw['wall_s_1_worker']:.1f} s / {sw['wall_s_2_workers']:.1f} s",
                      f"2 workers = {sw['ratio_2_vs_1']:.2f} x (target <= 0.6)"))
     if "peak_memory_mib" in res:
@@ -250,8 +261,8 @@ def format_table(res: dict[str, Any]) -> str:
 def cli_bench(args) -> int:
     """``caterpillar-mj bench [--quick] [--json FILE]``."""
     quick = bool(getattr(args, "quick", False))
-    kwargs = dict(repeats=3, crawl_s=4.0, reference_s=4.0, sweep_repeats=1, memory_crawl_s=10.0) \
-        if quick else {}
+    kwargs = dict(repeats=3, crawl_s=4.0, reference_s=4.0, sweep_repeats=1, memory_crawl_s=10.0,
+                  sweep_spec=dict(BENCH_SWEEP, duration_s=10.0)) if quick else {}
     res = run_bench(log=lambda s: print(s, file=sys.stderr), **kwargs)
     print(format_table(res))
     path = getattr(args, "json", None)
