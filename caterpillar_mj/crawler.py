@@ -9,6 +9,8 @@ import os
 import pathlib
 import tempfile
 
+import numpy as np
+
 from .config import Config, default_config
 from .metrics import BIOLOGICAL, METRIC_KEYS, SEGMENT_KEYS, THESIS, compute_metrics
 from .simulation import Simulation, Trajectory
@@ -55,6 +57,14 @@ def crawl(terrain="flat", duration_s: float = 30.0, config: Config | None = None
         progress: show a progress bar.
     """
     config = config or default_config()
+    if not isinstance(config, Config):
+        raise TypeError(f"config: expected a caterpillar_mj.Config (see load_config), got "
+                        f"{type(config).__name__}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed: expected an integer >= 0, got {seed!r}")
+    if (isinstance(duration_s, bool) or not isinstance(duration_s, (int, float, np.number))
+            or not (math.isfinite(duration_s) and duration_s > 0)):
+        raise ValueError(f"duration_s: expected a positive number of seconds, got {duration_s!r}")
     terrain = parse_terrain(terrain)
     with Simulation(config, terrain, seed=seed) as sim:
         traj = sim.run(duration_s, progress=progress)

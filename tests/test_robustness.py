@@ -9,6 +9,7 @@ timesteps, arena sizes) or the state (NaN written into ``qpos`` / ``qvel`` / ``c
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import math
 import warnings
@@ -55,19 +56,39 @@ def _nan_leg_control(sim):
     sim.data.ctrl[sim.index.leg_act[2]] = np.nan
 
 
-# name: (overrides, terrain, high level, prepare, expected cause, segment expected?)
+@functools.lru_cache(maxsize=None)
+def tearing_force_n() -> float:
+    """A strut force that overstretches a cable before MuJoCo diverges (which force does
+    depends on the timestep and the other defaults, so search a few)."""
+    for force in (3.0, 2.0, 5.0, 1.5, 8.0, 1.2):
+        with cm.Simulation(CONFIG.replace(**{"strut.force_n": force})) as sim:
+            try:
+                sim.step(int(round(0.5 / DT)))
+            except SimulationError as exc:
+                if exc.cause == "cable_overstretch":
+                    return force
+    pytest.fail("no strut force overstretched a cable")
+
+
+def _tear():
+    return {"strut.force_n": tearing_force_n()}
+
+
+# name: (overrides (or a function giving them), terrain, high level, prepare, expected cause,
+# segment expected?)
 FORCED = {
     "huge strut force": ({"strut.force_n": 1e6}, "flat", "hierarchy", None, "bad_qacc", True),
     "NaN velocity": ({}, "flat", "hierarchy", _poke("qvel", 7, np.nan), "nan", True),
     "Inf position": ({}, "flat", "hierarchy", _poke("qpos", 7, np.inf), "nan", True),
     "NaN control": ({}, "flat", None, _nan_leg_control, "bad_ctrl", True),
-    "strut force tears a cable": ({"strut.force_n": 5.0}, "flat", "hierarchy", None,
-                                  "cable_overstretch", True),
+    "strut force tears a cable": (_tear, "flat", "hierarchy", None, "cable_overstretch", True),
     "falls off the ceiling": ({}, "upside_down", None, _lift_every_leg, "left_terrain", False),
 }
 
 
 def _make(overrides, terrain, high_level, spec_hook=None):
+    if callable(overrides):
+        overrides = overrides()
     return cm.Simulation(CONFIG.replace(**overrides), terrain, high_level=high_level,
                          spec_hook=spec_hook)
 
@@ -200,14 +221,15 @@ def test_run_reports_the_same_error_as_step():
 
 def test_failed_crawl_is_never_written_as_a_success(tmp_path, capsys):
     """crawl(): the result says failed; the CLI exits 1 and its JSON and trajectory say so."""
-    bad = {"strut.force_n": 5.0}
+    bad = _tear()
     result = cm.crawl("flat", 1.0, config=CONFIG.replace(**bad))
     assert result.trajectory.failed
     doc = result.to_json_dict()
     assert doc["failed"] is True and doc["error"] == result.trajectory.error
 
     out_json, out_npz = tmp_path / "crawl.json", tmp_path / "crawl.npz"
-    rc = cli.main(["crawl", "--duration", "1", "--set", "strut.force_n=5", "--json", str(out_json),
+    rc = cli.main(["crawl", "--duration", "1", "--set", f"strut.force_n={bad['strut.force_n']}",
+                   "--json", str(out_json),
                    "--trajectory", str(out_npz)])
     err = capsys.readouterr().err
     assert rc == 1
@@ -301,7 +323,7 @@ def _count(entry: str, outcome: str) -> None:
     OUTCOMES[entry][outcome] += 1
 
 
-@settings(max_examples=150, deadline=None, derandomize=True, database=None,
+@settings(max_examples=300, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(any_overrides())
 def test_any_config_value_is_refused_by_name_or_runs_cleanly(overrides):
@@ -333,7 +355,7 @@ def test_any_config_value_is_refused_by_name_or_runs_cleanly(overrides):
         _count("config", "ran clean")
 
 
-@settings(max_examples=25, deadline=None, derandomize=True, database=None,
+@settings(max_examples=60, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(plausible_overrides())
 def test_plausible_configs_simulate_without_warnings(overrides):
@@ -365,7 +387,7 @@ def test_plausible_configs_simulate_without_warnings(overrides):
     ({"masses.leg_mass_kg": 5e-4}, "masses.leg_mass_kg"),
     ({"masses.leg_mass_kg": 1e-300}, "masses.leg_mass_kg"),
     ({"sim.timestep_s": 1e-9}, "sim.timestep_s"),                        # 5e8 steps for 0.5 s
-    ({"sim.timestep_s": 0.005}, "sim.control_period_s"),
+    ({"sim.timestep_s": 0.004, "sim.control_period_s": 0.002}, "sim.control_period_s"),
     ({"geometry.n_segments": 2}, "geometry.n_segments"),                 # the CPG needs 4
 ])
 def test_values_that_mujoco_or_the_controller_would_refuse_name_the_field(overrides, field):
@@ -397,7 +419,7 @@ def terrain_strings(draw):
     return name + (sep + body if items or draw(st.booleans()) else "")
 
 
-@settings(max_examples=120, deadline=None, derandomize=True, database=None,
+@settings(max_examples=250, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(terrain_strings())
 def test_any_terrain_string_is_refused_by_name_or_runs_cleanly(text):
@@ -406,7 +428,8 @@ def test_any_terrain_string_is_refused_by_name_or_runs_cleanly(text):
     except TerrainError as exc:
         assert exc.field and str(exc).startswith(exc.field + ":")
         name = text.partition(":")[0].strip()
-        assert exc.field.split(".")[0] in (name, "terrain"), (text, str(exc))
+        assert exc.field == "terrain" or exc.field.startswith(("terrain.", f"{name}.")), (
+            text, str(exc))
         _count("terrain string", "TerrainError")
         return
     assert parse_terrain(terrain.label) == terrain   # the label reads back
@@ -432,7 +455,7 @@ def in_range_terrains(draw):
     return {"name": name, "params": params}
 
 
-@settings(max_examples=20, deadline=None, derandomize=True, database=None,
+@settings(max_examples=40, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(in_range_terrains())
 def test_in_range_terrain_parameters_stand_or_name_the_run_up(spec):
@@ -539,8 +562,70 @@ def test_broken_terrain_files_raise_terrain_error(tmp_path):
     OUTCOMES.setdefault("terrain file", {})["TerrainError"] = n + 1
 
 
+
+
+# --- long runs: the criteria of scripts/long_run.py on a short run --------------------------------
+
+def test_steady_crawl_keeps_stride_and_stance_lengths():
+    """scripts/long_run.py checks 600 s; here the same criteria over 40 s (about 16 strides):
+    every stride within 10 % of the first steady stride, every segment's stance length
+    within 5 % of its first stance."""
+    import importlib.util
+    import pathlib
+
+    path = pathlib.Path(__file__).resolve().parent.parent / "scripts" / "long_run.py"
+    spec = importlib.util.spec_from_file_location("long_run", path)
+    long_run = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(long_run)
+    terrain = parse_terrain("flat")
+    with cm.Simulation(CONFIG, terrain) as sim:
+        traj = sim.run(40.0)
+    assert not traj.failed, traj.error
+    numbers = long_run.stride_stability(traj, terrain, CONFIG.sim.settle_time_s)
+    assert numbers["strides"] >= 12
+    assert 1 - long_run.STRIDE_TOLERANCE <= numbers["stride_rel_min"]
+    assert numbers["stride_rel_max"] <= 1 + long_run.STRIDE_TOLERANCE
+    assert all(len(s) >= 10 for s in numbers["stance_lengths_m"])
+    assert numbers["stance_rel_max"] <= long_run.STANCE_TOLERANCE, numbers["stance_rel_spread"]
+
+
+# --- bad input: the Python API ------------------------------------------------------------------
+
+@pytest.mark.parametrize("kwargs, field", [
+    ({"duration_s": -1.0}, "duration_s"),
+    ({"duration_s": 0}, "duration_s"),
+    ({"duration_s": float("nan")}, "duration_s"),
+    ({"duration_s": float("inf")}, "duration_s"),
+    ({"duration_s": "10"}, "duration_s"),
+    ({"duration_s": True}, "duration_s"),
+    ({"seed": -1}, "seed"),
+    ({"seed": 1.5}, "seed"),
+    ({"seed": "0"}, "seed"),
+    ({"seed": None}, "seed"),
+    ({"terrain": "moon"}, "terrain"),
+    ({"terrain": 42}, "terrain"),
+    ({"terrain": {"name": "incline", "params": {"angle_deg": 91}}}, "incline.angle_deg"),
+    ({"config": {"strut": {"force_n": 1}}}, "config"),
+])
+def test_crawl_api_refuses_bad_arguments_by_name(kwargs, field):
+    args = {"terrain": "flat", "duration_s": 0.1, **kwargs}
+    with pytest.raises((ValueError, TypeError)) as err:
+        cm.crawl(**args)
+    assert str(err.value).startswith(field + ":"), str(err.value)
+    _count("crawl() API", type(err.value).__name__)
+
+
+def test_simulation_run_refuses_bad_durations():
+    with cm.Simulation(CONFIG) as sim:
+        for bad in (-1.0, 0.0, float("nan"), float("inf"), "1"):
+            with pytest.raises(ValueError, match="^duration_s:"):
+                sim.run(bad)
+            _count("Simulation.run()", "ValueError")
+        assert sim.time_s == 0.0, "nothing was simulated"
+
+
 def test_report_outcome_counts(capsys):
-    """Not a check: prints the bad-input outcome counts gathered above (pytest -s)."""
+    """Not a check: prints the bad-input outcome counts gathered in this file (pytest -s)."""
     with capsys.disabled():
         for entry, counts in OUTCOMES.items():
             print(f"\n  bad input via {entry}: {sum(counts.values())} cases: {counts}", end="")
