@@ -160,7 +160,7 @@ class Legs(_Section):
     kp_n_m: float = _pos()                    # position servo stiffness
     kv_n_s_m: float = _f(0.0, None)           # position servo damping
     armature_kg: float = _pos()               # reflected inertia of the lift slide
-    press_m: float = _f(0.0, 1e-3)            # a locked leg's servo target below its touchdown length
+    press_m: float = _f(0.0, 1e-3)            # a lowered leg's servo target below nominal (m)
     reach_m: float = _f(0.0, 5e-3)            # how far a lowering leg may extend past nominal
     search_speed_m_s: float = _pos()          # extension speed after the lowering path
     friction: float = _pos()                  # sliding friction coefficient of a foot

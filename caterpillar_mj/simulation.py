@@ -8,6 +8,7 @@ and passes its commands down. Recording samples a :class:`Trajectory`.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import pathlib
@@ -200,6 +201,7 @@ class Simulation:
         self.data = mujoco.MjData(self.model)
         self.index = physics.ModelIndex.from_model(self.model)
         self._native = self.config.controller.backend == "native"
+        self._dispatching = False   # True while run() holds the callback dispatcher installed
         if self._native:
             from .control.native import NativeLowLevelController
             self.low = NativeLowLevelController(self.config, self.index, self.terrain,
@@ -299,6 +301,8 @@ class Simulation:
                     else:
                         with callback.suspended():
                             mujoco.mj_step(self.model, self.data, nstep=k)
+                elif self._dispatching:   # run() keeps the dispatcher installed
+                    mujoco.mj_step(self.model, self.data, nstep=k)
                 else:
                     with callback.active():
                         mujoco.mj_step(self.model, self.data, nstep=k)
@@ -426,15 +430,21 @@ class Simulation:
         rows: dict[str, list] = {k: [] for k in _RAW}
         bar = _progress(n_samples, progress, f"crawl {self.terrain.label}")
         failed, error = False, ""
+        # Install the control dispatcher once for the whole run, not once per control period
+        # (nothing here compiles a model, which a Python callback would forbid).
+        dispatching = contextlib.nullcontext() if self._native else callback.active()
         try:
-            self._record(rows)
-            for _ in range(n_samples):
-                self.step(per_sample)
+            with dispatching:
+                self._dispatching = not self._native
                 self._record(rows)
-                bar.update(1)
+                for _ in range(n_samples):
+                    self.step(per_sample)
+                    self._record(rows)
+                    bar.update(1)
         except SimulationError as exc:
             failed, error = True, str(exc)
         finally:
+            self._dispatching = False
             bar.close()
         arrays = self._assemble({k: np.asarray(v) for k, v in rows.items()})
         return Trajectory(**arrays, events=list(self.events), terrain=self.terrain.label,

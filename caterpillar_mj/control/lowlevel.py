@@ -68,6 +68,7 @@ class LowLevelController:
         self._law_tendons = np.concatenate([index.cable_tendon, index.shear_tendon])
         self._law_acts = np.concatenate([index.cable_act, index.shear_act])
         self._n_law = len(self._law_tendons)
+        self._bound = None   # the MjData whose views _bind cached
         self.reset(0.0)
 
     # --- state ---------------------------------------------------------------------------
@@ -84,6 +85,9 @@ class LowLevelController:
         self._leg_to = np.full(n + 1, self._lowered_target_m)
         self._leg_t0 = np.full(n + 1, float(time_s))
         self._leg_search = np.zeros(n + 1, dtype=bool)
+        # Since this time no leg path moves and the leg ctrl is final (update_legs may skip
+        # the legs); inf: not known to be still
+        self._legs_still_from_s = math.inf
 
     def filtered_commands(self, time_s: float) -> np.ndarray:
         """Filtered commands cf at ``time_s`` (2N,)."""
@@ -148,6 +152,7 @@ class LowLevelController:
             self._leg_to[changed] = np.where(lift[changed], self._lifted_target_m, self._lowered_target_m)
             self._leg_t0[changed] = time_s
             self._leg_search[changed] = ~lift[changed]
+            self._legs_still_from_s = math.inf
             self.leg_lift = lift
 
     def _leg_target(self, time_s: float) -> np.ndarray:
@@ -167,26 +172,60 @@ class LowLevelController:
         """Element laws, every physics step. Damping C is the tendon/joint damping of the model.
 
         The same law as :func:`impedance.cable_elastic_tension_n` with the filtered command of
-        :meth:`filtered_commands`, written with few numpy operations (it runs every step).
+        :meth:`filtered_commands`, written with few numpy operations, all into preallocated
+        buffers and views of ``data`` (it runs every step; each operation costs ~1 us here).
         """
-        law = self.law
-        e = math.exp(-max(data.time - self._t_command, 0.0) / law.filter_tau_s)
+        if data is not self._bound:
+            self._bind(model, data)
+        dt = data.time - self._t_command
+        e = math.exp(-dt * self._inv_tau) if dt > 0.0 else 1.0
         powers = self._powers
-        powers[1], powers[2] = e, e * e
-        coef = powers @ self._tension_poly           # offsets, then slopes (see above)
-        m, n2 = self._n_law, self._n_cables
+        powers[1] = e
+        powers[2] = e * e
+        np.dot(powers, self._tension_poly, out=self._coef)    # offsets, then slopes (see above)
         # Cables: -T (elastic tension T in [0, Tmax]); shear tendons: f = 2M = -2 K_M beta
         # (torque on the fixed tendon beta = (qA - qB)/2; each hinge gets f/2).
-        out = coef[:m] + coef[m:] * data.ten_length[self._law_tendons]
-        minus_t = out[:n2]
-        np.clip(minus_t, -law.max_tension_n, 0.0, out=minus_t)
+        out, minus_t, damping = self._out, self._minus_t, self._damping_force
+        np.multiply(self._slope, self._ten_length[self._law_tendons], out=out)
+        out += self._offset
         # The tendon damping C v acts outside this law; where elastic tension + C v < 0 a slack
         # cable would push, so cancel that part: the cable stays tension-only. The actuator
-        # force (> 0 lengthens) min(T + C v, 0) - T is min(C v, -T).
-        np.minimum(law.damping_n_s_m * data.ten_velocity[self.index.cable_tendon], minus_t, out=minus_t)
-        ctrl = data.ctrl
-        ctrl[self._law_acts] = out
-        ctrl[self.index.strut_act] = law.strut_force_n
+        # force (> 0 lengthens) min(T + C v, 0) - T is min(C v, -T), with T clamped to
+        # [0, Tmax]. MuJoCo clamps the cable actuators' ctrl to [-Tmax, 0] (their ctrlrange),
+        # and since clamp(min(a, b)) = min(clamp(a), clamp(b)), writing min(C v, -T) unclamped
+        # gives exactly the same force with two operations fewer.
+        np.multiply(self._ten_velocity[self._cable_tendons], self._damping, out=damping)
+        np.minimum(minus_t, damping, out=minus_t)
+        self._ctrl[self._law_acts] = out
+        self._ctrl[self._strut_acts] = self._strut_force
+
+    def _bind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Cache the views of ``data`` and the buffers the callback writes into.
+
+        Raises:
+            ValueError: the cable actuators do not clamp ``ctrl`` to [-Tmax, 0], which the
+                law relies on (see :meth:`__call__`).
+        """
+        law, m, n2 = self.law, self._n_law, self._n_cables
+        acts = self.index.cable_act
+        clamped = (not model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CLAMPCTRL
+                   and model.actuator_ctrllimited[acts].all()
+                   and np.allclose(model.actuator_ctrlrange[acts], [-law.max_tension_n, 0.0]))
+        if not clamped:
+            raise ValueError("cable actuators must clamp ctrl to [-cable.max_tension_n, 0] "
+                             "(ctrlrange, clampctrl enabled): the callback law relies on it")
+        self._bound = data
+        self._ten_length, self._ten_velocity, self._ctrl = data.ten_length, data.ten_velocity, data.ctrl
+        self._cable_tendons = self.index.cable_tendon
+        self._strut_acts = self.index.strut_act
+        self._strut_force = law.strut_force_n
+        self._inv_tau = 1.0 / law.filter_tau_s
+        self._damping = law.damping_n_s_m
+        self._coef = np.empty(2 * m)
+        self._offset, self._slope = self._coef[:m], self._coef[m:]
+        self._out = np.empty(m)
+        self._minus_t = self._out[:n2]
+        self._damping_force = np.empty(n2)
 
     # --- legs and grips (control period) -----------------------------------------------------
     def initial_grips(self, data: mujoco.MjData) -> None:
@@ -203,12 +242,16 @@ class LowLevelController:
         """
         ix = self.index
         t = data.time
+        touchdowns, liftoffs = [], []
+        locked, lifted = Grip.LOCKED, Grip.LIFTED
+        lift = self.leg_lift.tolist()
+        if t >= self._legs_still_from_s and all(
+                (state is locked and not up) or (state is lifted and up)
+                for state, up in zip(self.grip, lift)):
+            return touchdowns, liftoffs   # every leg at rest in a state it keeps: nothing to do
         target = self._leg_target(t)
         done = ((t - self._leg_t0) >= self.config.legs.move_time_s).tolist()
         contacts = physics.foot_contacts(ix, data).tolist()
-        lift = self.leg_lift.tolist()
-        touchdowns, liftoffs = [], []
-        locked, lifted = Grip.LOCKED, Grip.LIFTED
         for j, state in enumerate(self.grip):
             if (state is locked and not lift[j]) or (state is lifted and lift[j]):
                 continue   # no transition possible (the common case)
@@ -223,6 +266,10 @@ class LowLevelController:
                 liftoffs.append(j)
             self.grip[j] = new
         data.ctrl[ix.leg_act] = target
+        # Every path ended (the targets just written are final) and no leg searches or locked
+        # now: the legs stay as they are until a command or a lock changes a path.
+        still = all(done) and not touchdowns and not self._leg_search.any()
+        self._legs_still_from_s = t if still else math.inf
         return touchdowns, liftoffs
 
     def _lock(self, data: mujoco.MjData, j: int) -> None:
@@ -243,6 +290,7 @@ class LowLevelController:
         self._leg_to[j] = self._lowered_target_m
         self._leg_t0[j] = float(data.time)
         self._leg_search[j] = False
+        self._legs_still_from_s = math.inf
 
     @property
     def grip_states(self) -> np.ndarray:
