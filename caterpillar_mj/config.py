@@ -19,15 +19,13 @@ from typing import Any, Mapping, Sequence
 
 import yaml
 
+from .errors import FieldError
+
 DEFAULTS_PATH = pathlib.Path(__file__).resolve().parent.parent / "models" / "caterpillar.yaml"
 
 
-class ConfigError(ValueError):
+class ConfigError(FieldError):
     """A configuration value is missing, unknown, of the wrong type or out of range."""
-
-    def __init__(self, field: str, message: str):
-        self.field = field
-        super().__init__(f"{field}: {message}" if field else message)
 
 
 _YAML11_FLOAT = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")

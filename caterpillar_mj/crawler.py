@@ -12,7 +12,7 @@ import tempfile
 import numpy as np
 
 from .config import Config, default_config
-from .metrics import BIOLOGICAL, METRIC_KEYS, SEGMENT_KEYS, THESIS, compute_metrics
+from .metrics import BIOLOGICAL, THESIS, compute_metrics
 from .simulation import Simulation, Trajectory
 from .terrain import parse_terrain
 

@@ -9,7 +9,7 @@ import xml.sax.saxutils as su
 
 from .builder import build_spec
 from .config import Config, DEFAULTS_PATH, default_config
-from .terrain import TERRAINS, Terrain, parse_terrain
+from .terrain import TERRAINS
 
 MODELS_DIR = DEFAULTS_PATH.parent
 ROBOT_FILE = "caterpillar.xml"

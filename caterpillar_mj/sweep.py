@@ -62,6 +62,7 @@ import traceback
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
 from .config import Config, ConfigError, from_dict, load_config
+from .errors import FieldError
 from .metrics import METRIC_KEYS
 from .terrain import Terrain, TerrainError, parse_terrain
 
@@ -76,12 +77,8 @@ BACKENDS = ("local", "dask")
 MAX_POOL_RESTARTS = 2
 
 
-class SweepSpecError(ValueError):
+class SweepSpecError(FieldError):
     """A sweep spec is not valid; ``field`` names the offending key."""
-
-    def __init__(self, field: str, message: str):
-        self.field = field
-        super().__init__(f"{field}: {message}")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -29,13 +29,11 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from .errors import FieldError
 
-class TerrainError(ValueError):
+
+class TerrainError(FieldError):
     """A terrain name or parameter is not valid."""
-
-    def __init__(self, field: str, message: str):
-        self.field = field
-        super().__init__(f"{field}: {message}")
 
 
 @dataclasses.dataclass(frozen=True)

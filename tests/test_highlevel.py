@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import caterpillar_mj as cm
-from caterpillar_mj import geometry, names
+from caterpillar_mj import geometry
 from caterpillar_mj.control import impedance
 from caterpillar_mj.control.cpg import CentralPatternGenerator, Kind, end_leg, step_table
 from caterpillar_mj.control.ganglia import Ganglia, stance_commands, swing_commands
@@ -105,8 +105,8 @@ def test_ganglia_two_segment_average():
 
 
 def _grip_force(sim) -> float:
-    d, m = sim.data, sim.model
     """Sum of |grip| and |contact| constraint forces on the feet (N)."""
+    d = sim.data
     rows = np.isin(d.efc_type, [mujoco.mjtConstraint.mjCNSTR_EQUALITY,
                                 mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL,
                                 mujoco.mjtConstraint.mjCNSTR_CONTACT_ELLIPTIC])
