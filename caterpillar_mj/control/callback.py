@@ -43,24 +43,21 @@ class _Dispatcher:
         return data._address in self._controllers
 
     @contextlib.contextmanager
-    def active(self) -> Iterator[None]:
+    def installed(self, fn: "ControlFn | None") -> Iterator[None]:
+        """``fn`` (or no callback) in MuJoCo's slot for a ``with`` block; the previous after."""
         with self._lock:
             previous = mujoco.get_mjcb_control()
-            mujoco.set_mjcb_control(self)
+            mujoco.set_mjcb_control(fn)
             try:
                 yield
             finally:
                 mujoco.set_mjcb_control(previous)
 
-    @contextlib.contextmanager
-    def suspended(self) -> Iterator[None]:
-        with self._lock:
-            previous = mujoco.get_mjcb_control()
-            mujoco.set_mjcb_control(None)
-            try:
-                yield
-            finally:
-                mujoco.set_mjcb_control(previous)
+    def active(self) -> contextlib.AbstractContextManager[None]:
+        return self.installed(self)
+
+    def suspended(self) -> contextlib.AbstractContextManager[None]:
+        return self.installed(None)
 
 
 _DISPATCHER = _Dispatcher()
