@@ -96,9 +96,13 @@ class HighLevel(Protocol):
 #: Simulation.run checks for leaving the terrain at this period (s), not every control period.
 _TERRAIN_CHECK_S = 0.2
 #: Raw per-sample buffers of Simulation._record.
-_RAW = ("time_s", "qpos", "strut_velocity_m_s", "mocap_pos", "eq_active", "ten_length",
-        "cable_velocity_m_s", "site_xz", "sensordata", "com_xz_m", "cable_filtered_command",
-        "cable_command", "grip_state", "leg_lift_command", "cpg_step", "stride")
+_RAW = ("state", "ten_length", "cable_velocity_m_s", "site_xz", "sensordata", "com_xz_m",
+        "cable_filtered_command", "cable_command", "grip_state", "leg_lift_command", "cpg_step",
+        "stride")
+# One mj_getState call records these, concatenated in this order (MuJoCo's mjtState order).
+_RECORDED_STATE = (mujoco.mjtState.mjSTATE_TIME | mujoco.mjtState.mjSTATE_QPOS
+                   | mujoco.mjtState.mjSTATE_QVEL | mujoco.mjtState.mjSTATE_EQ_ACTIVE
+                   | mujoco.mjtState.mjSTATE_MOCAP_POS)
 
 _RECORDED = ("cable_length_m", "cable_tension_n", "cable_command", "strut_length_m",
              "strut_force_n", "bending_rad", "shear_rad", "grip_state", "leg_lift_command",
@@ -201,6 +205,7 @@ class Simulation:
         self.data = mujoco.MjData(self.model)
         self.index = physics.ModelIndex.from_model(self.model)
         self._native = self.config.controller.backend == "native"
+        self._state_size = mujoco.mj_stateSize(self.model, _RECORDED_STATE)
         self._dispatching = False   # True while run() holds the callback dispatcher installed
         if self._native:
             from .control.native import NativeLowLevelController
@@ -454,11 +459,9 @@ class Simulation:
         """One sample: raw copies only; :meth:`_assemble` derives the :class:`State` fields
         for all samples at once (the same values as :func:`read_state`, vectorised)."""
         d, low = self.data, self.low
-        rows["time_s"].append(float(d.time))
-        rows["qpos"].append(d.qpos.copy())
-        rows["strut_velocity_m_s"].append(d.qvel[self.index.slide_dof])
-        rows["mocap_pos"].append(d.mocap_pos.copy())
-        rows["eq_active"].append(d.eq_active.copy())
+        state = np.empty(self._state_size)   # time, qpos, qvel, eq_active, mocap_pos
+        mujoco.mj_getState(self.model, d, state, _RECORDED_STATE)
+        rows["state"].append(state)
         rows["ten_length"].append(d.ten_length[self._rec_tendons])
         rows["cable_velocity_m_s"].append(d.ten_velocity[self.index.cable_tendon])
         rows["site_xz"].append(d.site_xpos[self._rec_sites][:, ::2])
@@ -477,8 +480,15 @@ class Simulation:
 
     def _assemble(self, raw: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         """Trajectory arrays from the raw samples of :meth:`_record` (as :func:`read_state`)."""
-        ix, law, n = self.index, self.low.law, self.index.n_segments
-        ten, sites, qpos = raw.pop("ten_length"), raw.pop("site_xz"), raw["qpos"]
+        ix, law, n, m = self.index, self.low.law, self.index.n_segments, self.model
+        state = raw.pop("state").reshape(-1, self._state_size)
+        bounds = np.cumsum([1, m.nq, m.nv, m.neq])
+        raw["time_s"], qpos, qvel, eq, mocap = np.split(state, bounds, axis=1)
+        raw["time_s"], raw["qpos"] = raw["time_s"][:, 0], qpos
+        raw["strut_velocity_m_s"] = qvel[:, ix.slide_dof]
+        raw["eq_active"] = eq.astype(self.data.eq_active.dtype)
+        raw["mocap_pos"] = mocap.reshape(len(state), m.nmocap, 3)
+        ten, sites = raw.pop("ten_length"), raw.pop("site_xz")
         L, strut, shear = ten[:, :2 * n], ten[:, 2 * n:3 * n], ten[:, 3 * n:]
         feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2], sites[:, 2 * n + 2:]
         vs, v, cf = raw.pop("strut_velocity_m_s"), raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")

@@ -81,6 +81,7 @@ class LowLevelController:
         self._update_law_coefficients()
         self.leg_lift = np.zeros(n + 1, dtype=bool)
         self.grip = [Grip.LOCKED] * (n + 1)
+        self._grip_cache = None   # (grip list, its int8 array) of the last grip_states
         self._leg_from = np.full(n + 1, self._lowered_target_m)
         self._leg_to = np.full(n + 1, self._lowered_target_m)
         self._leg_t0 = np.full(n + 1, float(time_s))
@@ -294,4 +295,7 @@ class LowLevelController:
 
     @property
     def grip_states(self) -> np.ndarray:
-        return np.array(self.grip, dtype=np.int8)   # Grip is an IntEnum
+        """Grip state per leg (:class:`Grip` values), (N+1,) int8."""
+        if self._grip_cache is None or self._grip_cache[0] != self.grip:
+            self._grip_cache = (list(self.grip), np.array(self.grip, dtype=np.int8))
+        return self._grip_cache[1].copy()
