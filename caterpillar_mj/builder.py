@@ -171,11 +171,11 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
 
     for i in range(1, n + 1):
         for side in names.CABLE_SIDES:
-            t = spec.add_tendon(name=names.cable(i, side), rgba=list(_RGBA_CABLE),
-                                damping=0.0 if native else cab.damping_n_s_m)
-            if native:   # tension only, the sum of both cable actuators (control.native)
-                t.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
-                t.actfrcrange = [-cab.max_tension_n, 0.0]
+            # The damping C v is part of the cable actuator(s) (both backends), so that the
+            # tendon's actuator force range makes the whole cable force tension-only.
+            t = spec.add_tendon(name=names.cable(i, side), rgba=list(_RGBA_CABLE))
+            t.actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            t.actfrcrange = [-cab.max_tension_n, 0.0]
             t.wrap_site(names.bar_site(i - 1, side))
             t.wrap_site(names.bar_site(i, side))
         t = spec.add_tendon(name=names.strut_tendon(i), rgba=list(_RGBA_STRUT), width=0.2e-3)
@@ -266,12 +266,21 @@ def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
 
 
 def _callback_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
-    """``motor`` actuators whose ``ctrl`` (a force, N or N m) the Python law writes."""
+    """Actuators whose ``ctrl`` (a force, N or N m) the Python law writes.
+
+    A cable's force is ``ctrl - C v``: ``ctrl`` = -T, the elastic tension the callback
+    computes, clamped by the ctrlrange to T in [0, Tmax]; the damping -C v is the affine
+    velocity bias (integrated implicitly by ``implicitfast``); the tendon's
+    ``actuatorfrcrange`` [-Tmax, 0] keeps the sum tension-only.
+    """
     n, fmax = config.geometry.n_segments, config.cable.max_tension_n
     for i in range(1, n + 1):
         for side in names.CABLE_SIDES:
             spec.add_actuator(name=names.cable(i, side), target=names.cable(i, side),
-                              trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[-fmax, 0.0])
+                              trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[-fmax, 0.0],
+                              gaintype=mujoco.mjtGain.mjGAIN_FIXED, gainprm=[1.0] + [0.0] * 9,
+                              biastype=mujoco.mjtBias.mjBIAS_AFFINE,
+                              biasprm=[0.0, 0.0, -config.cable.damping_n_s_m] + [0.0] * 7)
     for i in range(1, n + 1):
         spec.add_actuator(name=names.strut_slide(i), target=names.strut_slide(i),
                           trntype=mujoco.mjtTrn.mjTRN_JOINT,

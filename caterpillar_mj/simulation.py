@@ -90,7 +90,11 @@ class HighLevel(Protocol):
 
     def update(self, state: State, touchdowns: Sequence[int],
                liftoffs: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
-        """Return (cable commands (2N,) in [0, 1], leg lift commands (N+1,) bool)."""
+        """Return (cable commands (2N,) in [0, 1], leg lift commands (N+1,) bool).
+
+        Returning the very tuple object of the previous call means "unchanged" (the
+        simulation then skips applying it); return a new tuple after changing any array.
+        """
 
 
 #: Simulation.run checks for leaving the terrain at this period (s), not every control period.
@@ -206,6 +210,9 @@ class Simulation:
         self.index = physics.ModelIndex.from_model(self.model)
         self._native = self.config.controller.backend == "native"
         self._state_size = mujoco.mj_stateSize(self.model, _RECORDED_STATE)
+        # Views into MjData (its arrays never move): warning counts, qpos, qvel, tendon lengths
+        self._screen_views = (self.data.warning.number, self.data.qpos, self.data.qvel,
+                              self.data.ten_length)
         self._dispatching = False   # True while run() holds the callback dispatcher installed
         if self._native:
             from .control.native import NativeLowLevelController
@@ -251,6 +258,8 @@ class Simulation:
             mujoco.mj_forward(self.model, self.data)
         self.low.initial_grips(self.data)
         state = self.state()
+        self._last_high_output = None
+        self._phase = getattr(self.high, "phase", None)   # (CPG step, stride) for the record
         if self.high is not None:
             cables, legs = self.high.reset(state)
             self.low.set_cable_commands(cables, self.data.time)
@@ -292,12 +301,13 @@ class Simulation:
         """Advance ``n`` physics steps; the control period runs whenever it falls due."""
         if self._closed:
             raise RuntimeError("simulation is closed")
-        remaining = int(n)
+        remaining, per_control = int(n), self.steps_per_control
         while remaining > 0:
-            if self._step_count % self.steps_per_control == 0:
+            phase = self._step_count % per_control
+            if phase == 0:
                 self._control_tick()
-            k = min(remaining, self.steps_per_control - self._step_count % self.steps_per_control)
-            t_before = self.time_s
+            k = min(remaining, per_control - phase)
+            t_before = self.data.time
             try:
                 if self._native:   # laws in MuJoCo's actuators: no Python callback
                     self.low.advance(self.data, k)
@@ -320,22 +330,25 @@ class Simulation:
 
     def _control_tick(self) -> None:
         touchdowns, liftoffs = self.low.update_legs(self.data)
-        t = self.time_s
-        self.events.extend((t, "touchdown", j) for j in touchdowns)
-        self.events.extend((t, "liftoff", j) for j in liftoffs)
+        t = float(self.data.time)
+        if touchdowns or liftoffs:
+            self.events.extend((t, "touchdown", j) for j in touchdowns)
+            self.events.extend((t, "liftoff", j) for j in liftoffs)
         if self.high is not None:
-            cables, legs = self.high.update(_TickState(self), touchdowns, liftoffs)
-            self.low.set_cable_commands(cables, t)
-            self.low.set_leg_commands(legs, t)
+            out = self.high.update(_TickState(self), touchdowns, liftoffs)
+            if out is not self._last_high_output:   # the same tuple object: unchanged
+                self._last_high_output = out
+                self.low.set_cable_commands(out[0], t)
+                self.low.set_leg_commands(out[1], t)
 
     def _screen(self, t_before: float) -> None:
         """Cheap screening after every batch: the full :meth:`_check` runs when MuJoCo raised
         any warning, a position or velocity is not finite, a cable is near its length limit,
         no foot is locked, or the periodic terrain check is due (so a healthy crawl skips most
         of its cost, and every cause is still detected within one control period)."""
-        d = self.data
-        if (d.warning.number.any() or not math.isfinite(float(d.qpos.sum() + d.qvel.sum()))
-                or d.ten_length[self.index.cable_tendon].max() > self._screen_length_m
+        warnings, qpos, qvel, lengths = self._screen_views
+        if (warnings.any() or not math.isfinite(qpos.sum() + qvel.sum())
+                or lengths[self.index.cable_tendon].max() > self._screen_length_m
                 or self._step_count >= self._next_terrain_check
                 or Grip.LOCKED not in self.low.grip):   # free body: may leave the terrain
             self._check(t_before)
@@ -458,24 +471,24 @@ class Simulation:
     def _record(self, rows: dict[str, list]) -> None:
         """One sample: raw copies only; :meth:`_assemble` derives the :class:`State` fields
         for all samples at once (the same values as :func:`read_state`, vectorised)."""
-        d, low = self.data, self.low
+        d, low, ix = self.data, self.low, self.index
         state = np.empty(self._state_size)   # time, qpos, qvel, eq_active, mocap_pos
         mujoco.mj_getState(self.model, d, state, _RECORDED_STATE)
-        rows["state"].append(state)
-        rows["ten_length"].append(d.ten_length[self._rec_tendons])
-        rows["cable_velocity_m_s"].append(d.ten_velocity[self.index.cable_tendon])
-        rows["site_xz"].append(d.site_xpos[self._rec_sites][:, ::2])
-        rows["sensordata"].append(d.sensordata[self.index.touch_adr])
-        rows["com_xz_m"].append(d.subtree_com[self.index.bar_body[0]][::2].copy())
-        rows["cable_filtered_command"].append(low.filtered_commands(d.time))
-        rows["cable_command"].append(low.command.copy())
-        rows["grip_state"].append(low.grip_states)
-        rows["leg_lift_command"].append(low.leg_lift.copy())
-        step, stride = (-1, -1)
-        if self.high is not None and hasattr(self.high, "phase"):
-            step, stride = self.high.phase()
-        rows["cpg_step"].append(step)
-        rows["stride"].append(stride)
+        phase = self._phase() if self._phase is not None else (-1, -1)
+        for key, value in (
+                ("state", state),
+                ("ten_length", d.ten_length[self._rec_tendons]),
+                ("cable_velocity_m_s", d.ten_velocity[ix.cable_tendon]),
+                ("site_xz", d.site_xpos[self._rec_sites][:, ::2]),
+                ("sensordata", d.sensordata[ix.touch_adr]),
+                ("com_xz_m", d.subtree_com[ix.bar_body[0]][::2].copy()),
+                ("cable_filtered_command", low.filtered_commands(d.time)),
+                ("cable_command", low.command.copy()),
+                ("grip_state", low.grip_states),
+                ("leg_lift_command", low.leg_lift.copy()),
+                ("cpg_step", phase[0]),
+                ("stride", phase[1])):
+            rows[key].append(value)
 
 
     def _assemble(self, raw: dict[str, np.ndarray]) -> dict[str, np.ndarray]:

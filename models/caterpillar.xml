@@ -213,11 +213,11 @@
   </worldbody>
 
   <tendon>
-    <spatial name="cable_1_top" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_1_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_0_top"/>
       <site site="bar_1_top"/>
     </spatial>
-    <spatial name="cable_1_bottom" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_1_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_0_bottom"/>
       <site site="bar_1_bottom"/>
     </spatial>
@@ -229,11 +229,11 @@
       <joint joint="strut_1_hinge_posterior" coef="0.5"/>
       <joint joint="strut_1_hinge_anterior" coef="-0.5"/>
     </fixed>
-    <spatial name="cable_2_top" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_2_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_1_top"/>
       <site site="bar_2_top"/>
     </spatial>
-    <spatial name="cable_2_bottom" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_2_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_1_bottom"/>
       <site site="bar_2_bottom"/>
     </spatial>
@@ -245,11 +245,11 @@
       <joint joint="strut_2_hinge_posterior" coef="0.5"/>
       <joint joint="strut_2_hinge_anterior" coef="-0.5"/>
     </fixed>
-    <spatial name="cable_3_top" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_3_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_2_top"/>
       <site site="bar_3_top"/>
     </spatial>
-    <spatial name="cable_3_bottom" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_3_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_2_bottom"/>
       <site site="bar_3_bottom"/>
     </spatial>
@@ -261,11 +261,11 @@
       <joint joint="strut_3_hinge_posterior" coef="0.5"/>
       <joint joint="strut_3_hinge_anterior" coef="-0.5"/>
     </fixed>
-    <spatial name="cable_4_top" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_4_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_3_top"/>
       <site site="bar_4_top"/>
     </spatial>
-    <spatial name="cable_4_bottom" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_4_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_3_bottom"/>
       <site site="bar_4_bottom"/>
     </spatial>
@@ -277,11 +277,11 @@
       <joint joint="strut_4_hinge_posterior" coef="0.5"/>
       <joint joint="strut_4_hinge_anterior" coef="-0.5"/>
     </fixed>
-    <spatial name="cable_5_top" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_5_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_4_top"/>
       <site site="bar_5_top"/>
     </spatial>
-    <spatial name="cable_5_bottom" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_5_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_4_bottom"/>
       <site site="bar_5_bottom"/>
     </spatial>
@@ -293,11 +293,11 @@
       <joint joint="strut_5_hinge_posterior" coef="0.5"/>
       <joint joint="strut_5_hinge_anterior" coef="-0.5"/>
     </fixed>
-    <spatial name="cable_6_top" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_6_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_5_top"/>
       <site site="bar_6_top"/>
     </spatial>
-    <spatial name="cable_6_bottom" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_6_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_5_bottom"/>
       <site site="bar_6_bottom"/>
     </spatial>
@@ -309,11 +309,11 @@
       <joint joint="strut_6_hinge_posterior" coef="0.5"/>
       <joint joint="strut_6_hinge_anterior" coef="-0.5"/>
     </fixed>
-    <spatial name="cable_7_top" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_7_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_6_top"/>
       <site site="bar_7_top"/>
     </spatial>
-    <spatial name="cable_7_bottom" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_7_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_6_bottom"/>
       <site site="bar_7_bottom"/>
     </spatial>
@@ -325,11 +325,11 @@
       <joint joint="strut_7_hinge_posterior" coef="0.5"/>
       <joint joint="strut_7_hinge_anterior" coef="-0.5"/>
     </fixed>
-    <spatial name="cable_8_top" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_8_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_7_top"/>
       <site site="bar_8_top"/>
     </spatial>
-    <spatial name="cable_8_bottom" damping="0.5" rgba="0.85 0.15 0.15 1" springlength="0.00445">
+    <spatial name="cable_8_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
       <site site="bar_7_bottom"/>
       <site site="bar_8_bottom"/>
     </spatial>
@@ -356,22 +356,22 @@
   </equality>
 
   <actuator>
-    <general name="cable_1_top" tendon="cable_1_top" ctrlrange="-0.5 0"/>
-    <general name="cable_1_bottom" tendon="cable_1_bottom" ctrlrange="-0.5 0"/>
-    <general name="cable_2_top" tendon="cable_2_top" ctrlrange="-0.5 0"/>
-    <general name="cable_2_bottom" tendon="cable_2_bottom" ctrlrange="-0.5 0"/>
-    <general name="cable_3_top" tendon="cable_3_top" ctrlrange="-0.5 0"/>
-    <general name="cable_3_bottom" tendon="cable_3_bottom" ctrlrange="-0.5 0"/>
-    <general name="cable_4_top" tendon="cable_4_top" ctrlrange="-0.5 0"/>
-    <general name="cable_4_bottom" tendon="cable_4_bottom" ctrlrange="-0.5 0"/>
-    <general name="cable_5_top" tendon="cable_5_top" ctrlrange="-0.5 0"/>
-    <general name="cable_5_bottom" tendon="cable_5_bottom" ctrlrange="-0.5 0"/>
-    <general name="cable_6_top" tendon="cable_6_top" ctrlrange="-0.5 0"/>
-    <general name="cable_6_bottom" tendon="cable_6_bottom" ctrlrange="-0.5 0"/>
-    <general name="cable_7_top" tendon="cable_7_top" ctrlrange="-0.5 0"/>
-    <general name="cable_7_bottom" tendon="cable_7_bottom" ctrlrange="-0.5 0"/>
-    <general name="cable_8_top" tendon="cable_8_top" ctrlrange="-0.5 0"/>
-    <general name="cable_8_bottom" tendon="cable_8_bottom" ctrlrange="-0.5 0"/>
+    <general name="cable_1_top" tendon="cable_1_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_1_bottom" tendon="cable_1_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_2_top" tendon="cable_2_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_2_bottom" tendon="cable_2_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_3_top" tendon="cable_3_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_3_bottom" tendon="cable_3_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_4_top" tendon="cable_4_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_4_bottom" tendon="cable_4_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_5_top" tendon="cable_5_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_5_bottom" tendon="cable_5_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_6_top" tendon="cable_6_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_6_bottom" tendon="cable_6_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_7_top" tendon="cable_7_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_7_bottom" tendon="cable_7_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_8_top" tendon="cable_8_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_8_bottom" tendon="cable_8_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
     <general name="strut_1_slide" joint="strut_1_slide" ctrlrange="0 0.8"/>
     <general name="strut_2_slide" joint="strut_2_slide" ctrlrange="0 0.8"/>
     <general name="strut_3_slide" joint="strut_3_slide" ctrlrange="0 0.8"/>

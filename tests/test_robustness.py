@@ -60,7 +60,7 @@ def _nan_leg_control(sim):
 def tearing_force_n() -> float:
     """A strut force that overstretches a cable before MuJoCo diverges (which force does
     depends on the timestep and the other defaults, so search a few)."""
-    for force in (3.0, 2.0, 5.0, 1.5, 8.0, 1.2):
+    for force in np.round(np.arange(1.2, 3.0, 0.05), 2).tolist():
         with cm.Simulation(CONFIG.replace(**{"strut.force_n": force})) as sim:
             try:
                 sim.step(int(round(0.5 / DT)))

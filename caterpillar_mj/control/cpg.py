@@ -14,6 +14,7 @@ both cables; ``None`` while the segment is in stance) and a lift command per leg
 from __future__ import annotations
 
 import dataclasses
+import math
 import enum
 from typing import Sequence
 
@@ -149,6 +150,21 @@ class CentralPatternGenerator:
             if time_s - stride.start_s > self.params.watchdog_s and (
                     not self.stalled or self.stalled[-1][1:] != (stride.number, stride.step)):
                 self.stalled.append((time_s, stride.number, stride.step))
+
+    def quiet_until_s(self) -> float:
+        """A time (s) before which :meth:`update` without touchdowns changes nothing: no timed
+        action falls due, no watchdog report, no first stride (conservative by 2 ns)."""
+        if not self.started:
+            return self.start_s - 1e-12 - 1e-9
+        until, freq = math.inf, self.modulation.frequency_scale
+        for stride in self.strides:
+            pending = [act.time_s for k, act in enumerate(self.table[stride.step - 1])
+                       if k not in stride.done]
+            if pending:
+                until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
+            if not self.stalled or self.stalled[-1][1:] != (stride.number, stride.step):
+                until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
+        return until
 
     def _new_stride(self, time_s: float) -> None:
         number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1

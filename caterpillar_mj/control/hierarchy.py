@@ -40,17 +40,29 @@ class HighLevelController:
     def reset(self, state) -> tuple[np.ndarray, np.ndarray]:
         self.cpg.reset()
         self.ganglia.reset()
+        self._last = None   # (modulation, quiet-until time, output) of the last update
         return self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
 
     def update(self, state, touchdowns: Sequence[int], liftoffs: Sequence[int] = ()
                ) -> tuple[np.ndarray, np.ndarray]:
-        """One control period: touchdowns end swings and refit stance; then level-1 actions."""
+        """One control period: touchdowns end swings and refit stance; then level-1 actions.
+
+        Between touchdowns most periods change nothing (the CPG's actions are timed within
+        steps): then the previous output tuple itself is returned, which
+        :class:`~caterpillar_mj.simulation.Simulation` takes as "unchanged".
+        """
+        mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
+        last = self._last
+        if (last is not None and not touchdowns and state.time_s < last[1] and last[0] == mod):
+            return last[2]
         for leg in touchdowns:
             if 1 <= leg <= self.cpg.n:
                 self.cpg.end_swing(leg)
             self.ganglia.on_touchdown(leg, state.cable_length_m)
         self.cpg.update(state.time_s, touchdowns)
-        return self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
+        out = self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
+        self._last = (mod, self.cpg.quiet_until_s(), out)
+        return out
 
     def phase(self) -> tuple[int, int]:
         """(CPG step, stride number) of the newest stride."""

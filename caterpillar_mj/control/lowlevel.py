@@ -68,6 +68,7 @@ class LowLevelController:
         self._law_tendons = np.concatenate([index.cable_tendon, index.shear_tendon])
         self._law_acts = np.concatenate([index.cable_act, index.shear_act])
         self._n_law = len(self._law_tendons)
+        self._leg_act_list = index.leg_act.tolist()
         self._bound = None   # the MjData whose views _bind cached
         self.reset(0.0)
 
@@ -86,9 +87,7 @@ class LowLevelController:
         self._leg_to = np.full(n + 1, self._lowered_target_m)
         self._leg_t0 = np.full(n + 1, float(time_s))
         self._leg_search = np.zeros(n + 1, dtype=bool)
-        # Since this time no leg path moves and the leg ctrl is final (update_legs may skip
-        # the legs); inf: not known to be still
-        self._legs_still_from_s = math.inf
+        self._moving_legs = set(range(n + 1))   # legs whose path ctrl must follow (update_legs)
 
     def filtered_commands(self, time_s: float) -> np.ndarray:
         """Filtered commands cf at ``time_s`` (2N,)."""
@@ -153,7 +152,7 @@ class LowLevelController:
             self._leg_to[changed] = np.where(lift[changed], self._lifted_target_m, self._lowered_target_m)
             self._leg_t0[changed] = time_s
             self._leg_search[changed] = ~lift[changed]
-            self._legs_still_from_s = math.inf
+            self._moving_legs.update(changed.tolist())
             self.leg_lift = lift
 
     def _leg_target(self, time_s: float) -> np.ndarray:
@@ -186,17 +185,12 @@ class LowLevelController:
         np.dot(powers, self._tension_poly, out=self._coef)    # offsets, then slopes (see above)
         # Cables: -T (elastic tension T in [0, Tmax]); shear tendons: f = 2M = -2 K_M beta
         # (torque on the fixed tendon beta = (qA - qB)/2; each hinge gets f/2).
-        out, minus_t, damping = self._out, self._minus_t, self._damping_force
+        out = self._out
         np.multiply(self._slope, self._ten_length[self._law_tendons], out=out)
         out += self._offset
-        # The tendon damping C v acts outside this law; where elastic tension + C v < 0 a slack
-        # cable would push, so cancel that part: the cable stays tension-only. The actuator
-        # force (> 0 lengthens) min(T + C v, 0) - T is min(C v, -T), with T clamped to
-        # [0, Tmax]. MuJoCo clamps the cable actuators' ctrl to [-Tmax, 0] (their ctrlrange),
-        # and since clamp(min(a, b)) = min(clamp(a), clamp(b)), writing min(C v, -T) unclamped
-        # gives exactly the same force with two operations fewer.
-        np.multiply(self._ten_velocity[self._cable_tendons], self._damping, out=damping)
-        np.minimum(minus_t, damping, out=minus_t)
+        # MuJoCo does the rest (builder._callback_element_actuators): the ctrlrange clamps -T
+        # to T in [0, Tmax], the actuator's velocity bias adds the damping -C v, and the
+        # tendon's actuator force range keeps T + C v tension-only.
         self._ctrl[self._law_acts] = out
         self._ctrl[self._strut_acts] = self._strut_force
 
@@ -204,29 +198,30 @@ class LowLevelController:
         """Cache the views of ``data`` and the buffers the callback writes into.
 
         Raises:
-            ValueError: the cable actuators do not clamp ``ctrl`` to [-Tmax, 0], which the
-                law relies on (see :meth:`__call__`).
+            ValueError: the cable actuators are not as the law relies on (see
+                :meth:`__call__`): ctrl clamped to [-Tmax, 0], damping -C v as their velocity
+                bias, the tendon force range [-Tmax, 0].
         """
-        law, m, n2 = self.law, self._n_law, self._n_cables
-        acts = self.index.cable_act
-        clamped = (not model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CLAMPCTRL
-                   and model.actuator_ctrllimited[acts].all()
-                   and np.allclose(model.actuator_ctrlrange[acts], [-law.max_tension_n, 0.0]))
-        if not clamped:
-            raise ValueError("cable actuators must clamp ctrl to [-cable.max_tension_n, 0] "
-                             "(ctrlrange, clampctrl enabled): the callback law relies on it")
+        law, m = self.law, self._n_law
+        acts, tendons, tmax = self.index.cable_act, self.index.cable_tendon, law.max_tension_n
+        as_built = (not model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CLAMPCTRL
+                    and model.actuator_ctrllimited[acts].all()
+                    and np.allclose(model.actuator_ctrlrange[acts], [-tmax, 0.0])
+                    and np.allclose(model.actuator_biasprm[acts, 2], -law.damping_n_s_m)
+                    and model.tendon_actfrclimited[tendons].all()
+                    and np.allclose(model.tendon_actfrcrange[tendons], [-tmax, 0.0]))
+        if not as_built:
+            raise ValueError("cable actuators and tendons are not as builder.build_spec makes "
+                             "them (ctrlrange and tendon actuatorfrcrange [-cable.max_tension_n, "
+                             "0], velocity bias -cable.damping_n_s_m): the callback law relies on it")
         self._bound = data
-        self._ten_length, self._ten_velocity, self._ctrl = data.ten_length, data.ten_velocity, data.ctrl
-        self._cable_tendons = self.index.cable_tendon
+        self._ten_length, self._ctrl = data.ten_length, data.ctrl
         self._strut_acts = self.index.strut_act
         self._strut_force = law.strut_force_n
         self._inv_tau = 1.0 / law.filter_tau_s
-        self._damping = law.damping_n_s_m
         self._coef = np.empty(2 * m)
         self._offset, self._slope = self._coef[:m], self._coef[m:]
         self._out = np.empty(m)
-        self._minus_t = self._out[:n2]
-        self._damping_force = np.empty(n2)
 
     # --- legs and grips (control period) -----------------------------------------------------
     def initial_grips(self, data: mujoco.MjData) -> None:
@@ -238,25 +233,29 @@ class LowLevelController:
     def update_legs(self, data: mujoco.MjData) -> tuple[list[int], list[int]]:
         """Advance every leg's grip state machine; write leg targets and grip toggles.
 
+        Only legs on a path (moving, searching, or just arrived) get a new target; the
+        others keep their final one in ``ctrl``. The targets are those of
+        :meth:`_leg_target`, computed per leg with the same operations.
+
         Returns:
             (touchdowns, lift-offs): leg indices that locked / released in this period.
         """
         ix = self.index
         t = data.time
+        if self._moving_legs:
+            self._write_moving_targets(data.ctrl, t)
         touchdowns, liftoffs = [], []
         locked, lifted = Grip.LOCKED, Grip.LIFTED
         lift = self.leg_lift.tolist()
-        if t >= self._legs_still_from_s and all(
-                (state is locked and not up) or (state is lifted and up)
-                for state, up in zip(self.grip, lift)):
-            return touchdowns, liftoffs   # every leg at rest in a state it keeps: nothing to do
-        target = self._leg_target(t)
-        done = ((t - self._leg_t0) >= self.config.legs.move_time_s).tolist()
-        contacts = physics.foot_contacts(ix, data).tolist()
+        contacts = None
         for j, state in enumerate(self.grip):
-            if (state is locked and not lift[j]) or (state is lifted and lift[j]):
+            up = lift[j]
+            if (state is locked and not up) or (state is lifted and up):
                 continue   # no transition possible (the common case)
-            new, touchdown = next_state(state, lift[j], contacts[j], done[j])
+            if contacts is None:
+                contacts = physics.foot_contacts(ix, data).tolist()
+            done = (t - self._leg_t0[j]) >= self.config.legs.move_time_s
+            new, touchdown = next_state(state, up, contacts[j], done)
             if new == state:
                 continue
             if touchdown:
@@ -266,12 +265,24 @@ class LowLevelController:
                 data.eq_active[ix.grip_eq[j]] = 0
                 liftoffs.append(j)
             self.grip[j] = new
-        data.ctrl[ix.leg_act] = target
-        # Every path ended (the targets just written are final) and no leg searches or locked
-        # now: the legs stay as they are until a command or a lock changes a path.
-        still = all(done) and not touchdowns and not self._leg_search.any()
-        self._legs_still_from_s = t if still else math.inf
         return touchdowns, liftoffs
+
+    def _write_moving_targets(self, ctrl: np.ndarray, t: float) -> None:
+        """ctrl of every leg on a path = its :meth:`_leg_target` at ``t``; a leg whose path
+        has ended (and that does not search) leaves the set after this final write."""
+        legs, acts = self.config.legs, self._leg_act_list
+        duration = legs.move_time_s
+        for j in list(self._moving_legs):
+            elapsed = t - float(self._leg_t0[j])
+            u = min(max(elapsed / duration, 0.0), 1.0)
+            start, end = float(self._leg_from[j]), float(self._leg_to[j])
+            target = start + (end - start) * (u * u * (3.0 - 2.0 * u))
+            if self._leg_search[j]:
+                if elapsed > duration:
+                    target = max(end - legs.search_speed_m_s * (elapsed - duration), -self._reach_m)
+            elif u >= 1.0:
+                self._moving_legs.discard(j)
+            ctrl[acts[j]] = target
 
     def _lock(self, data: mujoco.MjData, j: int) -> None:
         ix = self.index
@@ -291,7 +302,7 @@ class LowLevelController:
         self._leg_to[j] = self._lowered_target_m
         self._leg_t0[j] = float(data.time)
         self._leg_search[j] = False
-        self._legs_still_from_s = math.inf
+        self._moving_legs.add(j)
 
     @property
     def grip_states(self) -> np.ndarray:
