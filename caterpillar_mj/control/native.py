@@ -25,8 +25,8 @@
   every physics step, so nothing is approximated and nothing runs between commands;
 * tension only: the tendon's ``actuatorfrcrange = [-Tmax, 0]`` clamps the *sum* of the
   three cable actuators, damping included (the spec law: F <= 0 on F0 + K (L0 - L) - C v;
-  the callback clips the elastic part to [0, Tmax] first, which differs only for a slack
-  cable being stretched or at Tmax);
+  the callback backend has the same tendon range and also clamps the elastic part to
+  [0, Tmax] with its ctrlrange, which differs only for a slack cable being stretched);
 * each strut as a ``general`` actuator with gain 0 and bias ``F_s0 - C v``;
 * the internal torque as the stiffness ``2 K_M`` of the fixed shear tendon.
 
