@@ -220,12 +220,34 @@ def test_resumes_after_losing_a_run(local_sweep, small_spec, tmp_path):
 
 
 def test_dask_backend_gives_the_same_table(local_sweep, small_spec, tmp_path, monkeypatch):
-    pytest.importorskip("dask.distributed")
     monkeypatch.chdir(tmp_path)   # MUJOCO_LOG.TXT of the diverging runs goes here
     out, first = local_sweep
     result = run_sweep(small_spec, tmp_path / "dask", workers=2, backend="dask", progress=False)
     assert result.executed == 4
     assert result.table_path.read_bytes() == first.table_path.read_bytes()
+
+
+def test_threads_backend_gives_the_same_table(local_sweep, small_spec, tmp_path, monkeypatch):
+    """In-process threads: callback-backend runs take turns on MuJoCo's one control-callback
+    slot, diverging runs included, and give the process backend's table byte for byte."""
+    monkeypatch.chdir(tmp_path)
+    out, first = local_sweep
+    result = run_sweep(small_spec, tmp_path / "threads", workers=2, backend="threads",
+                       progress=False)
+    assert result.executed == 4
+    assert result.table_path.read_bytes() == first.table_path.read_bytes()
+
+
+def test_threads_backend_runs_native_crawls_like_processes(tmp_path):
+    """Native-backend runs (the case threads are for) give the process backend's table."""
+    spec = sweep.parse_spec({"duration_s": 2.0, "seeds": [0, 1], "terrains": ["flat"],
+                             "overrides": {"sim.settle_time_s": 0.5,
+                                           "controller.backend": "native"}})
+    tables = [run_sweep(spec, tmp_path / backend, workers=2, backend=backend,
+                        progress=False).table_path.read_bytes()
+              for backend in ("local", "threads")]
+    assert tables[0] == tables[1]
+    assert b",ok," in tables[0]
 
 
 def test_worker_exception_is_recorded():
