@@ -23,12 +23,12 @@ setup: $(BIN)/caterpillar-mj
 system-deps:
 	@bash scripts/install_system_deps.sh
 
-crawl: setup system-deps
+crawl: system-deps setup
 	mkdir -p $(OUT)
 	$(BIN)/caterpillar-mj crawl --terrain flat --duration $(DURATION) --json $(OUT)/crawl.json \
 	  --plots $(OUT)/plots --video $(OUT)/crawl.mp4 --progress
 
-test: setup system-deps
+test: system-deps setup
 	bash scripts/run_tests.sh $(BIN)/python
 
 models: setup
