@@ -59,8 +59,8 @@ class LowLevelController:
         legs = config.legs
         # Leg slide: 0 is the nominal (lowered) length, +stroke lifted, down to -reach extended.
         # A lowering leg follows the cubic path to -press in move_time_s, then keeps extending
-        # at search_speed until it touches or reaches -reach; a locked leg holds its length
-        # at touchdown, pressed by `press` (kp * press ~ the body weight per leg).
+        # at search_speed until it touches or reaches -reach; a leg that locks returns from its
+        # touchdown length to -press along the cubic path (kp * press ~ the body weight per leg).
         self._lowered_target_m = -legs.press_m
         self._lifted_target_m = legs.stroke_m
         self._reach_m = legs.reach_m
@@ -169,11 +169,13 @@ class LowLevelController:
 
     # --- physics callback ----------------------------------------------------------------
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """Element laws, every physics step. Damping C is the tendon/joint damping of the model.
+        """Element laws, every physics step: ``ctrl`` of the cable, shear and strut actuators.
 
-        The same law as :func:`impedance.cable_elastic_tension_n` with the filtered command of
-        :meth:`filtered_commands`, written with few numpy operations, all into preallocated
-        buffers and views of ``data`` (it runs every step; each operation costs ~1 us here).
+        Cables get -T, the elastic tension of :func:`impedance.cable_elastic_tension_n` at the
+        filtered command of :meth:`filtered_commands`; the model adds the damping -C v (cable
+        actuator velocity bias, strut joint damping) and the clamps (see :meth:`_bind`).
+        Written with four numpy operations into preallocated buffers and views of ``data``:
+        it runs every step, and each operation costs ~0.7 us there.
         """
         if data is not self._bound:
             self._bind(model, data)
