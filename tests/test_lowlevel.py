@@ -66,7 +66,7 @@ def test_equilibrium_shape_independent_of_stiffness(config):
 
 def test_callback_applies_the_cable_law(config):
     """Spec section 2 / thesis 7.2: each cable actuator pulls with T = F_s0/2 + K(cf)(L - L0(cf))
-    (damping is the tendon damping), each strut pushes with F_s0."""
+    (damping -C v is the cable actuator's velocity bias), each strut pushes with F_s0."""
     with ex.SegmentRig(ex.segment_config(config)) as rig:
         rig.sim.set_cable_commands([0.7, 0.1])
         rig.run(0.1)
