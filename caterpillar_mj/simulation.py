@@ -224,6 +224,7 @@ class Simulation:
             from .control.hierarchy import HighLevelController
             high_level = HighLevelController(self.config)
         self.high = high_level
+        self._phase = getattr(self.high, "phase", None)   # (CPG step, stride) for the record
         dt = self.config.sim.timestep_s
         self.steps_per_control = max(1, int(round(self.config.sim.control_period_s / dt)))
         # "left the terrain": every bar midpoint farther than this from the surface (m)
@@ -259,7 +260,6 @@ class Simulation:
         self.low.initial_grips(self.data)
         state = self.state()
         self._last_high_output = None
-        self._phase = getattr(self.high, "phase", None)   # (CPG step, stride) for the record
         if self.high is not None:
             cables, legs = self.high.reset(state)
             self.low.set_cable_commands(cables, self.data.time)

@@ -147,9 +147,12 @@ class CentralPatternGenerator:
                     self._advance(stride, time_s)
         for stride in self.strides:
             self._execute(stride, time_s)
-            if time_s - stride.start_s > self.params.watchdog_s and (
-                    not self.stalled or self.stalled[-1][1:] != (stride.number, stride.step)):
+            if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
                 self.stalled.append((time_s, stride.number, stride.step))
+
+    def _reported(self, stride: _Stride) -> bool:
+        """The watchdog already reported this stride's current step."""
+        return bool(self.stalled) and self.stalled[-1][1:] == (stride.number, stride.step)
 
     def quiet_until_s(self) -> float:
         """A time (s) before which :meth:`update` without touchdowns changes nothing: no timed
@@ -162,7 +165,7 @@ class CentralPatternGenerator:
                        if k not in stride.done]
             if pending:
                 until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
-            if not self.stalled or self.stalled[-1][1:] != (stride.number, stride.step):
+            if not self._reported(stride):
                 until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
         return until
 

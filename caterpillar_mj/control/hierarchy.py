@@ -32,6 +32,7 @@ class HighLevelController:
                                impedance.ElementLaw.from_config(config),
                                config.ganglia.stance_angle_deg, config.cpg.stance_command,
                                config.ganglia.enabled)
+        self._last = None   # (modulation, quiet-until time, output) of the last update
 
     @property
     def modulation(self):
@@ -40,7 +41,7 @@ class HighLevelController:
     def reset(self, state) -> tuple[np.ndarray, np.ndarray]:
         self.cpg.reset()
         self.ganglia.reset()
-        self._last = None   # (modulation, quiet-until time, output) of the last update
+        self._last = None
         return self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
 
     def update(self, state, touchdowns: Sequence[int], liftoffs: Sequence[int] = ()

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import enum
 
-import numpy as np
-
 
 class Grip(enum.IntEnum):
     """Leg states of Fig. 7.4."""
@@ -43,7 +41,9 @@ def next_state(state: Grip, lift_command: bool, contact: bool, path_done: bool) 
     return (Grip.LOWERING, False) if not lift_command else (state, False)
 
 
-def cubic_path(start, end, elapsed_s, duration_s: float) -> np.ndarray:
-    """h(t) = h0 + (h1 - h0)(3u^2 - 2u^3), u = t / T clipped to [0, 1]: zero end velocities."""
-    u = np.minimum(np.maximum(np.asarray(elapsed_s) / duration_s, 0.0), 1.0)   # = clip, faster
+def cubic_path(start: float, end: float, elapsed_s: float, duration_s: float) -> float:
+    """h(t) = h0 + (h1 - h0)(3u^2 - 2u^3), u = t / T clipped to [0, 1]: zero end velocities.
+
+    Plain floats: one leg at a time, at the control period."""
+    u = min(max(elapsed_s / duration_s, 0.0), 1.0)
     return start + (end - start) * (u * u * (3.0 - 2.0 * u))   # 3u^2 - 2u^3, fewer operations

@@ -82,7 +82,6 @@ class LowLevelController:
         self._update_law_coefficients()
         self.leg_lift = np.zeros(n + 1, dtype=bool)
         self.grip = [Grip.LOCKED] * (n + 1)
-        self._grip_cache = None   # (grip list, its int8 array) of the last grip_states
         self._leg_from = np.full(n + 1, self._lowered_target_m)
         self._leg_to = np.full(n + 1, self._lowered_target_m)
         self._leg_t0 = np.full(n + 1, float(time_s))
@@ -121,12 +120,9 @@ class LowLevelController:
         dk = law.stiffness_shrunk_n_m - law.stiffness_relaxed_n_m
         dl = law.rest_length_relaxed_m - law.rest_length_shrunk_m
         delta = self._cf_start - c
-        self._k0 = law.stiffness_relaxed_n_m + dk * c
-        self._k1 = dk * delta
-        self._l0 = law.rest_length_relaxed_m - dl * c
-        self._l1 = -dl * delta
+        k0, k1 = law.stiffness_relaxed_n_m + dk * c, dk * delta
+        l0, l1 = law.rest_length_relaxed_m - dl * c, -dl * delta
         t0 = law.resting_tension_n
-        k0, k1, l0, l1 = self._k0, self._k1, self._l0, self._l1
         zero, n = np.zeros_like(k0), self.index.n_segments
         minus_a = np.stack([-(t0 - k0 * l0), k0 * l1 + k1 * l0, k1 * l1])
         minus_b = np.stack([-k0, -k1, zero])
@@ -134,7 +130,6 @@ class LowLevelController:
         shear_b = np.zeros((3, n))
         shear_b[0] = self._shear_gain
         self._tension_poly = np.concatenate([minus_a, shear_a, minus_b, shear_b], axis=1)
-        self._powers = np.ones(3)
 
     def set_leg_commands(self, lift, time_s: float) -> None:
         """Lift (True) or lower (False) each leg, (N+1,) booleans, from ``time_s``."""
@@ -145,27 +140,24 @@ class LowLevelController:
         if lift.shape != self.leg_lift.shape:
             raise CommandError(f"leg commands: expected shape {self.leg_lift.shape}, got {lift.shape}")
         lift = lift.astype(bool)
-        changed = np.flatnonzero(lift != self.leg_lift)
-        if changed.size:
-            now = self._leg_target(time_s)
-            self._leg_from[changed] = now[changed]
-            self._leg_to[changed] = np.where(lift[changed], self._lifted_target_m, self._lowered_target_m)
-            self._leg_t0[changed] = time_s
-            self._leg_search[changed] = ~lift[changed]
-            self._moving_legs.update(changed.tolist())
-            self.leg_lift = lift
+        changed = np.flatnonzero(lift != self.leg_lift).tolist()
+        for j in changed:
+            self._leg_from[j] = self._leg_target(j, time_s)
+            self._leg_to[j] = self._lifted_target_m if lift[j] else self._lowered_target_m
+            self._leg_t0[j] = time_s
+            self._leg_search[j] = not lift[j]
+        self._moving_legs.update(changed)
+        self.leg_lift = lift
 
-    def _leg_target(self, time_s: float) -> np.ndarray:
+    def _leg_target(self, j: int, time_s: float) -> float:
+        """Servo target of leg ``j`` at ``time_s`` (m): its cubic path, then, for a lowering
+        leg past the path, extending at ``search_speed_m_s`` down to ``-reach_m``."""
         legs = self.config.legs
-        elapsed = time_s - self._leg_t0
-        target = cubic_path(self._leg_from, self._leg_to, elapsed, legs.move_time_s)
-        if not self._leg_search.any():
-            return target
-        searching = self._leg_search & (elapsed > legs.move_time_s)
-        if searching.any():
-            extra = legs.search_speed_m_s * (elapsed[searching] - legs.move_time_s)
-            target[searching] = np.maximum(self._leg_to[searching] - extra, -self._reach_m)
-        return target
+        elapsed = time_s - float(self._leg_t0[j])
+        end = float(self._leg_to[j])
+        if self._leg_search[j] and elapsed > legs.move_time_s:
+            return max(end - legs.search_speed_m_s * (elapsed - legs.move_time_s), -self._reach_m)
+        return cubic_path(float(self._leg_from[j]), end, elapsed, legs.move_time_s)
 
     # --- physics callback ----------------------------------------------------------------
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -221,6 +213,7 @@ class LowLevelController:
         self._strut_acts = self.index.strut_act
         self._strut_force = law.strut_force_n
         self._inv_tau = 1.0 / law.filter_tau_s
+        self._powers = np.ones(3)   # 1, e, e^2
         self._coef = np.empty(2 * m)
         self._offset, self._slope = self._coef[:m], self._coef[m:]
         self._out = np.empty(m)
@@ -230,14 +223,13 @@ class LowLevelController:
         """Lock every foot where it stands (call after ``mj_forward``)."""
         for j in range(self.index.n_segments + 1):
             self._lock(data, j)
-        data.ctrl[self.index.leg_act] = self._leg_target(data.time)
+        self._write_moving_targets(data.ctrl, data.time)
 
     def update_legs(self, data: mujoco.MjData) -> tuple[list[int], list[int]]:
         """Advance every leg's grip state machine; write leg targets and grip toggles.
 
-        Only legs on a path (moving, searching, or just arrived) get a new target; the
-        others keep their final one in ``ctrl``. The targets are those of
-        :meth:`_leg_target`, computed per leg with the same operations.
+        Only legs on a path (moving, searching, or just arrived) get a new target
+        (:meth:`_leg_target`); the others keep their final one in ``ctrl``.
 
         Returns:
             (touchdowns, lift-offs): leg indices that locked / released in this period.
@@ -272,19 +264,11 @@ class LowLevelController:
     def _write_moving_targets(self, ctrl: np.ndarray, t: float) -> None:
         """ctrl of every leg on a path = its :meth:`_leg_target` at ``t``; a leg whose path
         has ended (and that does not search) leaves the set after this final write."""
-        legs, acts = self.config.legs, self._leg_act_list
-        duration = legs.move_time_s
+        acts, duration = self._leg_act_list, self.config.legs.move_time_s
         for j in list(self._moving_legs):
-            elapsed = t - float(self._leg_t0[j])
-            u = min(max(elapsed / duration, 0.0), 1.0)
-            start, end = float(self._leg_from[j]), float(self._leg_to[j])
-            target = start + (end - start) * (u * u * (3.0 - 2.0 * u))
-            if self._leg_search[j]:
-                if elapsed > duration:
-                    target = max(end - legs.search_speed_m_s * (elapsed - duration), -self._reach_m)
-            elif u >= 1.0:
+            ctrl[acts[j]] = self._leg_target(j, t)
+            if not self._leg_search[j] and t - float(self._leg_t0[j]) >= duration:
                 self._moving_legs.discard(j)
-            ctrl[acts[j]] = target
 
     def _lock(self, data: mujoco.MjData, j: int) -> None:
         ix = self.index
@@ -309,6 +293,4 @@ class LowLevelController:
     @property
     def grip_states(self) -> np.ndarray:
         """Grip state per leg (:class:`Grip` values), (N+1,) int8."""
-        if self._grip_cache is None or self._grip_cache[0] != self.grip:
-            self._grip_cache = (list(self.grip), np.array(self.grip, dtype=np.int8))
-        return self._grip_cache[1].copy()
+        return np.array(self.grip, dtype=np.int8)   # Grip is an IntEnum
