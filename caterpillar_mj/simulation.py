@@ -496,15 +496,13 @@ class Simulation:
         ix, law, n, m = self.index, self.low.law, self.index.n_segments, self.model
         state = raw.pop("state").reshape(-1, self._state_size)
         bounds = np.cumsum([1, m.nq, m.nv, m.neq])
-        raw["time_s"], qpos, qvel, eq, mocap = np.split(state, bounds, axis=1)
-        raw["time_s"], raw["qpos"] = raw["time_s"][:, 0], qpos
-        raw["strut_velocity_m_s"] = qvel[:, ix.slide_dof]
-        raw["eq_active"] = eq.astype(self.data.eq_active.dtype)
-        raw["mocap_pos"] = mocap.reshape(len(state), m.nmocap, 3)
+        time, qpos, qvel, eq, mocap = np.split(state, bounds, axis=1)
+        raw.update(time_s=time[:, 0], qpos=qpos, eq_active=eq.astype(self.data.eq_active.dtype),
+                   mocap_pos=mocap.reshape(len(state), m.nmocap, 3))
         ten, sites = raw.pop("ten_length"), raw.pop("site_xz")
         L, strut, shear = ten[:, :2 * n], ten[:, 2 * n:3 * n], ten[:, 3 * n:]
         feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2], sites[:, 2 * n + 2:]
-        vs, v, cf = raw.pop("strut_velocity_m_s"), raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")
+        vs, v, cf = qvel[:, ix.slide_dof], raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")
         out = {k: raw[k] for k in ("time_s", "qpos", "mocap_pos", "eq_active", "cable_command",
                                    "grip_state", "leg_lift_command", "com_xz_m", "cpg_step", "stride")}
         out.update(
