@@ -28,7 +28,7 @@ from typing import Callable
 import mujoco
 import numpy as np
 
-from . import names
+from . import laws, mjcb, names
 from .config import Config, default_config
 from .terrain import Terrain, parse_terrain
 
@@ -300,10 +300,8 @@ def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
     gain 0, bias F_s0 - C v. The shear actuators stay (ctrl 0) so both backends share the
     actuator names; the torque is the tendon spring.
     """
-    from .control.native import cable_coefficients, cable_quadratic
-
     n, tau = config.geometry.n_segments, config.cable.filter_tau_s
-    co = cable_coefficients(config)
+    co = laws.cable_coefficients(laws.ElementLaw.from_config(config))
     A = mujoco.mjtGain, mujoco.mjtBias
     for i in range(1, n + 1):
         for side in names.CABLE_SIDES:
@@ -318,7 +316,7 @@ def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
     for speed, time_constant in (("slow", tau), ("fast", tau / 2)):
         for i in range(1, n + 1):
             for side in names.CABLE_SIDES:
-                spec.add_actuator(name=cable_quadratic(i, side, speed), target=names.cable(i, side),
+                spec.add_actuator(name=names.cable_quadratic(i, side, speed), target=names.cable(i, side),
                                   trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[0.0, 1.0],
                                   dyntype=mujoco.mjtDyn.mjDYN_FILTEREXACT,
                                   dynprm=[time_constant] + [0.0] * 9,
@@ -370,10 +368,8 @@ def _cameras(spec: mujoco.MjSpec, rot: np.ndarray, root_pos: np.ndarray) -> None
 def build_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
               robot_only: bool = False) -> str:
     """MJCF text of the model (byte-identical for the same inputs)."""
-    from .control import callback  # to_xml compiles: no Python callback may run meanwhile
-
     spec = build_spec(config, terrain, robot_only)
-    with callback.suspended():
+    with mjcb.suspended():   # to_xml compiles: no Python callback may run meanwhile
         return spec.to_xml()
 
 
@@ -385,10 +381,8 @@ def build_model(config: Config | None = None, terrain: "str | Terrain" = "flat",
         spec_hook: optional function that edits the ``MjSpec`` before compilation
             (experiments use it, e.g. to hold the posterior bar by deleting the root joints).
     """
-    from .control import callback  # compilation must not run under a Python callback
-
     spec = build_spec(config, terrain)
     if spec_hook is not None:
         spec_hook(spec)
-    with callback.suspended():
+    with mjcb.suspended():   # compilation must not run under a Python callback
         return spec.compile()

@@ -43,6 +43,11 @@ def cable(i: int, side: str) -> str:
     return f"cable_{i}_{side}"
 
 
+def cable_quadratic(i: int, side: str, speed: str) -> str:
+    """Filter actuator (``speed`` ``slow`` or ``fast``) carrying the cf^2 term of a native cable."""
+    return f"{cable(i, side)}_quadratic_{speed}"
+
+
 def shear(i: int) -> str:
     """Fixed tendon beta_i = (q_posterior - q_anterior) / 2 carrying the internal torque."""
     return f"shear_{i}"

@@ -1,7 +1,7 @@
 """Native backend (issue 8): the element laws as MuJoCo actuators give the callback's crawl.
 
 The native actuators apply the callback's law exactly, the cf^2 term included (two more
-filter actuators whose states sum to cf^2, see control/native.py). The backends could
+filter actuators whose states sum to cf^2, see caterpillar_mj/laws.py and control/native.py). The backends could
 differ only where a slack cable is being stretched (the callback clips the elastic part of
 the tension before adding damping, the native clamp acts on the sum), which the default
 crawl never reaches: measured after 10 s, strut lengths, centre of mass and feet agree to
@@ -15,7 +15,7 @@ import pytest
 
 import caterpillar_mj as cm
 from caterpillar_mj.control import impedance
-from caterpillar_mj.control.native import quadratic_states
+from caterpillar_mj.laws import quadratic_states
 
 STATE_BOUND_M = 1e-9          # strut lengths, centre of mass, feet after 10 s (measured 1e-15)
 TIME_BOUND_S = 1e-9           # event times: the same control periods

@@ -171,7 +171,7 @@ def _truth_time(overrides, terrain, high, prepare, predicate, max_s=1.0):
     """First time ``predicate(sim)`` holds, stepping one physics step at a time with the
     guard switched off (the same physics: one mj_step at a time is bit-identical)."""
     with _make(overrides, terrain, high) as sim:
-        sim._check = lambda t_before: None
+        sim.core.check = lambda t_before: None
         if prepare:
             prepare(sim)
         while sim.time_s < max_s:
@@ -182,6 +182,7 @@ def _truth_time(overrides, terrain, high, prepare, predicate, max_s=1.0):
 
 
 def _cable_overstretched(sim):
+    # the limit itself, independent of the guard's constant
     return bool(np.any(sim.data.ten_length[sim.index.cable_tendon]
                        > 3.0 * CONFIG.cable.rest_length_relaxed_m))
 
@@ -190,7 +191,7 @@ def _off_the_terrain(sim):
     from caterpillar_mj import physics
 
     _, _, h = sim.terrain.project(physics.bar_mid_xz(sim.index, sim.data))
-    return bool(np.all(np.abs(h) > sim._max_height_m))
+    return bool(np.all(np.abs(h) > sim.core.max_height_m))
 
 
 @pytest.mark.parametrize("name, predicate", [("strut force tears a cable", _cable_overstretched),

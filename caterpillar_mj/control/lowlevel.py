@@ -1,7 +1,7 @@
 """The low level: impedance cables, hydrostatic struts, internal torque, legs and grips.
 
 :class:`LowLevelController` is called by MuJoCo at every physics step (through
-:mod:`control.callback`) and applies the element laws of :mod:`impedance`. The
+:mod:`caterpillar_mj.mjcb`) and applies the element laws of :mod:`caterpillar_mj.laws`. The
 command filter is integrated exactly from the time of the last command change,
 so the callback is a pure function of ``data.time`` and the state: it may run
 any number of times per step (``mj_forward``, RK4) without side effects.
@@ -17,10 +17,9 @@ import math
 import mujoco
 import numpy as np
 
-from .. import physics
+from .. import laws, physics
 from ..config import Config
 from ..terrain import Terrain
-from . import impedance
 from .legs import Grip, cubic_path, next_state
 
 
@@ -53,7 +52,7 @@ class LowLevelController:
         self.config = config
         self.index = index
         self.terrain = terrain
-        self.law = impedance.ElementLaw.from_config(config)
+        self.law = laws.ElementLaw.from_config(config)
         n = index.n_segments
         self._n_cables = 2 * n
         legs = config.legs
@@ -90,7 +89,7 @@ class LowLevelController:
 
     def filtered_commands(self, time_s: float) -> np.ndarray:
         """Filtered commands cf at ``time_s`` (2N,)."""
-        return impedance.filtered_command(self.command, self._cf_start, time_s - self._t_command,
+        return laws.filtered_command(self.command, self._cf_start, time_s - self._t_command,
                                           self.law.filter_tau_s)
 
     def set_cable_commands(self, commands, time_s: float) -> None:
@@ -107,25 +106,15 @@ class LowLevelController:
         self._update_law_coefficients()
 
     def _update_law_coefficients(self) -> None:
-        """Coefficients of the cable law in the filter decay e = exp(-(t - t_c) / tau).
+        """Coefficients of the callback's linear law ``ctrl = offset + slope * tendon length``
+        for the powers 1, e, e^2 of the filter decay (:func:`laws.decay_polynomial`).
 
-        cf = c + (cf_c - c) e, so K(cf) = k0 + k1 e and L0(cf) = l0 + l1 e, and the elastic
-        tension T = T0 + (k0 + k1 e) (L - l0 - l1 e) = A(e) + B(e) L with A, B quadratic in
-        e. ``_tension_poly`` (3, 6N) holds, for the powers 1, e, e^2, the coefficients of the
-        offsets (-A for the 2N cables, 0 for the N shear tendons) and then of the slopes (-B,
-        and -2 K_M for the shear torque f = 2M = -2 K_M beta): one matrix product gives every
-        coefficient of the callback's linear law ``ctrl = offset + slope * tendon length``.
+        ``_tension_poly`` (3, 6N) holds the offsets (-A for the 2N cables, 0 for the N shear
+        tendons), then the slopes (-B, and -2 K_M for the shear torque f = 2M = -2 K_M beta):
+        one matrix product per step gives every coefficient.
         """
-        law, c = self.law, self.command
-        dk = law.stiffness_shrunk_n_m - law.stiffness_relaxed_n_m
-        dl = law.rest_length_relaxed_m - law.rest_length_shrunk_m
-        delta = self._cf_start - c
-        k0, k1 = law.stiffness_relaxed_n_m + dk * c, dk * delta
-        l0, l1 = law.rest_length_relaxed_m - dl * c, -dl * delta
-        t0 = law.resting_tension_n
-        zero, n = np.zeros_like(k0), self.index.n_segments
-        minus_a = np.stack([-(t0 - k0 * l0), k0 * l1 + k1 * l0, k1 * l1])
-        minus_b = np.stack([-k0, -k1, zero])
+        minus_a, minus_b = laws.decay_polynomial(self.command, self._cf_start, self.law)
+        n = self.index.n_segments
         shear_a = np.zeros((3, n))
         shear_b = np.zeros((3, n))
         shear_b[0] = self._shear_gain
@@ -163,7 +152,7 @@ class LowLevelController:
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Element laws, every physics step: ``ctrl`` of the cable, shear and strut actuators.
 
-        Cables get -T, the elastic tension of :func:`impedance.cable_elastic_tension_n` at the
+        Cables get -T, the elastic tension of :func:`laws.cable_elastic_tension_n` at the
         filtered command of :meth:`filtered_commands`; the model adds the damping -C v (cable
         actuator velocity bias, strut joint damping) and the clamps (see :meth:`_bind`).
         Written with four numpy operations into preallocated buffers and views of ``data``:

@@ -1,6 +1,7 @@
 """Native backend: the element laws as MuJoCo actuators; Python writes commands only.
 
-``controller.backend: native`` builds (see ``builder._native_element_actuators``):
+``controller.backend: native`` builds (see ``builder._native_element_actuators``; the
+coefficients come from :func:`caterpillar_mj.laws.cable_coefficients`):
 
 * each cable as a ``general`` actuator on its tendon with ``filterexact`` dynamics
   (time constant tau = ``cable.filter_tau_s``): ``ctrl`` is the command c in [0, 1], the
@@ -35,52 +36,14 @@ Legs and grips are handled as in the callback backend, at the control period.
 
 from __future__ import annotations
 
-import dataclasses
-
 import mujoco
 import numpy as np
 
 from .. import names, physics
 from ..config import Config
+from ..laws import quadratic_states
 from ..terrain import Terrain
 from .lowlevel import LowLevelController
-
-
-def cable_quadratic(i: int, side: str, speed: str) -> str:
-    """Name of a filter actuator (``speed`` ``slow`` or ``fast``) of the cf^2 term of a cable."""
-    return f"{names.cable(i, side)}_quadratic_{speed}"
-
-
-@dataclasses.dataclass(frozen=True)
-class CableCoefficients:
-    """Affine gain / bias of a native cable actuator (force > 0 lengthens the tendon).
-
-    force = (gain0 + gain1 L) cf + bias0 + bias1 L + bias2 v + quadratic_n * cf^2
-    """
-    gain0_n: float
-    gain1_n_m: float
-    bias0_n: float
-    bias1_n_m: float
-    bias2_n_s_m: float
-    quadratic_n: float
-
-
-def cable_coefficients(config: Config) -> CableCoefficients:
-    """Coefficients of the cable law of :mod:`impedance` for the native actuators."""
-    c = config.cable
-    t0 = 0.5 * config.strut.force_n
-    kr, dk = c.stiffness_relaxed_n_m, c.stiffness_shrunk_n_m - c.stiffness_relaxed_n_m
-    l0r, dl = c.rest_length_relaxed_m, c.rest_length_relaxed_m - c.rest_length_shrunk_m
-    return CableCoefficients(gain0_n=dk * l0r - kr * dl, gain1_n_m=-dk,
-                             bias0_n=-t0 + kr * l0r, bias1_n_m=-kr,
-                             bias2_n_s_m=-c.damping_n_s_m, quadratic_n=-dk * dl)
-
-
-def quadratic_states(command: np.ndarray, filtered: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Start values (slow, fast) of the cf^2 filters after a command change to ``command``
-    from the filter state ``filtered``: c^2 + 2 c a and a^2 with a = cf - c (sum = cf^2)."""
-    a = filtered - command
-    return command * command + 2.0 * command * a, a * a
 
 
 class NativeLowLevelController(LowLevelController):
@@ -100,7 +63,7 @@ class NativeLowLevelController(LowLevelController):
                              "with controller.backend: native")
         n = index.n_segments
         ids = {speed: np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR,
-                                                  cable_quadratic(i, s, speed))
+                                                  names.cable_quadratic(i, s, speed))
                                 for i in range(1, n + 1) for s in names.CABLE_SIDES])
                for speed in ("slow", "fast")}
         self._slow_act, self._fast_act = ids["slow"], ids["fast"]
@@ -128,9 +91,6 @@ class NativeLowLevelController(LowLevelController):
         ctrl[self._fast_act] = 0.0
         act[self._slow_adr] = slow
         act[self._fast_adr] = fast
-
-    def advance(self, data: mujoco.MjData, n_steps: int) -> None:
-        """Nothing to do between commands (kept for the simulation's stepping loop)."""
 
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         raise RuntimeError("the native backend has no physics callback")
