@@ -1,4 +1,4 @@
-"""Determinism (issue 9): the same config and seed give bit-identical trajectories across
+"""Determinism: the same config and seed give bit-identical trajectories across
 two runs, across processes, and across the three entry points: the CLI
 (``caterpillar-mj crawl --trajectory/--json``), the Python API (``caterpillar_mj.crawl``)
 and the dm-control suite (``caterpillar_mj.suite``, hierarchy mode, zero action).
@@ -98,6 +98,30 @@ def test_suite_matches_the_api_bit_for_bit(api_crawl):
     a = suite.load("crawl", task_kwargs={"random": 3, "config": CONFIG, "time_limit": 1.0})
     b = suite.load("crawl", task_kwargs={"random": 3, "config": CONFIG, "time_limit": 1.0})
     np.testing.assert_array_equal(_suite_run(a, 0.5)[1], _suite_run(b, 0.5)[1])
+
+
+def test_suite_native_backend_matches_the_api():
+    """With ``controller.backend: native`` the suite runs on the same core as the API: the
+    zero-action crawl task follows ``caterpillar_mj.crawl`` for 20 s (positions within 1e-9 m;
+    in practice bit-identical). The comparison can fail: the suite's default initial noise
+    (0.02 mm) moves the trajectory by far more."""
+    import caterpillar_mj.suite as suite
+
+    duration_s = 20.0
+    native = cm.load_config(overrides={"controller.backend": "native"})
+    env = suite.load("crawl", task_kwargs={"random": 0, "config": native,
+                                           "time_limit": duration_s + 1.0})
+    env.task.initial_noise_m = 0.0
+    times, qpos = _suite_run(env, duration_s)
+    traj = cm.crawl("flat", duration_s, config=native, seed=0).trajectory
+    idx = np.searchsorted(times, traj.time_s - 1e-12)
+    np.testing.assert_array_equal(times[idx], traj.time_s)
+    assert np.abs(qpos[idx] - traj.qpos).max() <= 1e-9
+    assert traj.qpos[-1, 0] - traj.qpos[0, 0] > 0.02, "the native crawl should progress"
+    env.physics.free()
+    noisy = suite.load("crawl", task_kwargs={"random": 0, "config": native, "time_limit": 2.0})
+    times, qpos = _suite_run(noisy, 1.0)
+    assert np.abs(qpos[-1] - traj.qpos[np.searchsorted(traj.time_s, times[-1] - 1e-12)]).max() > 1e-7
 
 
 def test_suite_model_is_the_simulation_model():

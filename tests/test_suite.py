@@ -16,7 +16,7 @@ from dm_control import suite as dm_suite
 from dm_env import specs, test_utils
 
 from caterpillar_mj import gl, names
-from caterpillar_mj.control import callback
+from caterpillar_mj import mjcb as callback
 from caterpillar_mj.control.legs import Grip
 
 TASKS = ("crawl", "climb_incline", "climb_vertical", "crawl_curved", "crawl_upside_down")
@@ -163,7 +163,7 @@ def test_same_seed_same_episode_other_seed_other_start(task):
     assert not np.array_equal(o1["strut_length"], o2["strut_length"])
     # ~0.02 mm perturbation of the 4.45 mm stance length.
     dev = o1["strut_length"] - CONFIG.geometry.strut_length_m
-    assert 0 < np.abs(dev).max() < 5 * cs.caterpillar.INITIAL_NOISE_M + 1e-4
+    assert 0 < np.abs(dev).max() < 5 * cs.task.INITIAL_NOISE_M + 1e-4
 
 
 def test_observation_arrays_are_fresh():
@@ -198,8 +198,10 @@ def test_environments_share_no_state():
     assert mujoco.get_mjcb_control() is None   # the slot is restored after every step
 
 
-def test_physics_copy_has_its_own_controller():
-    env = make(mode="direct", seed=0)
+@pytest.mark.parametrize("backend", ["callback", "native"])
+def test_physics_copy_has_its_own_controller(backend):
+    config = caterpillar_mj.load_config(overrides={"controller.backend": backend})
+    env = make(mode="direct", seed=0, config=config)
     env.reset()
     policy = random_policy(env, 0)
     for _ in range(40):
@@ -207,7 +209,9 @@ def test_physics_copy_has_its_own_controller():
     phys = env.physics
     twin = phys.copy()
     assert isinstance(twin, cs.Physics) and twin.low is not phys.low
-    assert callback.is_registered(twin.data.ptr) and callback.is_registered(phys.data.ptr)
+    native = backend == "native"   # the native law is MuJoCo's: nothing registered
+    assert callback.is_registered(twin.data.ptr) is (not native)
+    assert callback.is_registered(phys.data.ptr) is (not native)
     phys.step(10)
     twin.step(10)
     np.testing.assert_array_equal(twin.data.qpos, phys.data.qpos)
@@ -217,6 +221,8 @@ def test_physics_copy_has_its_own_controller():
     phys.step(200)
     twin.step(200)
     np.testing.assert_array_equal(twin.low.command, command)
+    if native:   # the copy's commands live in its own ctrl
+        np.testing.assert_array_equal(twin.data.ctrl[twin.model_index.cable_act], command)
     assert np.abs(twin.strut_lengths() - phys.strut_lengths()).max() > 1e-5
     ptr = twin.data.ptr
     twin.free()
@@ -421,10 +427,13 @@ def test_reference_policy_crawls_in_direct_mode(thesis_crawl):
 # --- documentation ------------------------------------------------------------------------------
 
 def test_docs_table_every_action_and_observation():
+    """The tables live in docs/suite.md only; every key the environment has is in them."""
     text = DOCS.read_text()
-    doc = cs.caterpillar.__doc__
-    for key in OBS_KEYS + CPG_KEYS + ("frequency", "amplitude", "cable_i_top", "leg_j_lift"):
-        assert f"``{key}``" in doc, key
+    env = make("crawl", "hierarchy")
+    keys = list(env.observation_spec()) + env.action_spec().name.split("\t")
+    direct = make("crawl", "direct").action_spec().name.split("\t")
+    assert {"cable_1_top", "leg_0_lift"} <= set(direct)
+    for key in keys + ["cable_i_top", "leg_j_lift"]:
         assert f"`{key}`" in text, key
     for task in TASKS:
         assert f"`{task}`" in text, task

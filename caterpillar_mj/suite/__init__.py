@@ -11,7 +11,7 @@ env = suite.load("caterpillar", "climb_incline")                 # after the imp
 
 Tasks: ``crawl``, ``climb_incline``, ``climb_vertical``, ``crawl_curved``,
 ``crawl_upside_down`` (:data:`SUITE`). Actions, observations, reward and termination
-are tabled in :mod:`caterpillar_mj.suite.caterpillar`.
+are tabled in ``docs/suite.md``.
 
 Registration with dm-control is a convenience: dm-control has no public API for
 third-party domains, so importing this package adds the domain to the private
@@ -28,7 +28,7 @@ import warnings
 
 from dm_control import suite as _dm_suite
 
-from . import caterpillar
+from . import caterpillar, physics, reference, task
 from .caterpillar import (ACTION_MODES, ActionError, Caterpillar, Physics, SUITE, SurfaceState,
                           make_environment, reference_policy, validate_action)
 

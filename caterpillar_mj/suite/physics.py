@@ -1,0 +1,296 @@
+"""The caterpillar's dm-control ``Physics``: the simulation core behind dm-control's API.
+
+:class:`Physics` wraps the same :class:`caterpillar_mj.core.Core` as
+:class:`caterpillar_mj.Simulation` (model compilation, the low level of either backend, the
+reset sequence, the control tick and the divergence guard), so the same config and seed
+give bit-identical trajectories through both. It adds dm-control's lifetime rules
+(copies, reloads, pickling) and read-only accessors for the task.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import weakref
+
+import mujoco as _mujoco
+import numpy as np
+from dm_control import mujoco
+
+from .. import mjcb
+from .. import physics as views
+from ..config import Config, default_config
+from ..control.legs import Grip
+from ..control.lowlevel import LowLevelController
+from ..core import Core, SimulationError, State
+from ..terrain import Terrain, parse_terrain
+
+_STATE_SIG = _mujoco.mjtState.mjSTATE_INTEGRATION
+
+
+@dataclasses.dataclass(frozen=True)
+class SurfaceState:
+    """The body relative to the terrain surface (SI units).
+
+    Attributes:
+        s_m: arc length along the surface of the centre of mass's nearest surface point.
+        height_m: signed distance of the centre of mass from the surface (> 0 body side).
+        velocity_m_s: ds/dt of the centre of mass.
+        orientation_rad: mean over bars of the angle from the local surface tangent to the
+            bar's anterior axis (> 0: toward the surface normal).
+    """
+    s_m: float
+    height_m: float
+    velocity_m_s: float
+    orientation_rad: float
+
+
+class Physics(mujoco.Physics):
+    """dm-control physics of the caterpillar, with its simulation core.
+
+    Build it with :meth:`from_config`. The low level (cable impedance, strut pressure,
+    internal torque, leg servos, grips) belongs to the physics: with the callback backend it
+    runs in MuJoCo's control callback at every step, with the native backend it is MuJoCo's
+    actuators, so ``physics.step()`` alone already applies the element laws; commands come
+    from the task through :attr:`core`. Pickling keeps only the ``MjData`` (as in
+    dm-control): an unpickled physics has no core.
+
+    Attributes:
+        core: the :class:`caterpillar_mj.core.Core` bound to this physics's ``MjData`` (None
+            for a physics made from bare XML).
+        model_index: element ids of the model (:class:`caterpillar_mj.physics.ModelIndex`).
+        failure: the :class:`caterpillar_mj.SimulationError` of a failed step (the state was
+            rolled back to before that step), or None; cleared by :meth:`reset`.
+    """
+
+    core: Core | None = None
+    model_index: views.ModelIndex | None = None
+    failure: SimulationError | None = None
+    _finalizer: weakref.finalize | None = None
+
+    @property
+    def config(self) -> Config | None:
+        """Model parameters (None without a core)."""
+        return self.core.config if self.core is not None else None
+
+    @property
+    def terrain(self) -> Terrain | None:
+        """The surface (None without a core)."""
+        return self.core.terrain if self.core is not None else None
+
+    @property
+    def low(self) -> LowLevelController | None:
+        """The low-level controller of the core (None without a core)."""
+        return self.core.low if self.core is not None else None
+
+    # --- construction and lifetime -----------------------------------------------------------
+    @classmethod
+    def from_config(cls, config: Config | None = None, terrain: "str | Terrain" = "flat"
+                    ) -> "Physics":
+        """Compile the model of ``config`` on ``terrain`` and attach a fresh core, at rest.
+
+        The model is compiled from the ``MjSpec`` (as :class:`caterpillar_mj.Simulation` does),
+        not from its MJCF text: the text rounds numbers (inertias to 6 digits), and the same
+        config and seed must give bit-identical trajectories here and there.
+
+        Args:
+            config: model parameters (default: the package's ``caterpillar.yaml``).
+            terrain: terrain string or Terrain.
+        """
+        config = config or default_config()
+        terrain = parse_terrain(terrain)
+        model = Core.compile(config, terrain)
+        physics = cls.from_model(mujoco.wrapper.MjModel(model))
+        # No trailing mj_step1: the control tick then reads the same (one physics step old)
+        # derived quantities as Simulation's, e.g. a foot's position when its grip locks, so
+        # both give bit-identical trajectories. Set it True for fresh ones.
+        physics.legacy_step = False
+        physics._attach(Core(config, terrain, physics.model.ptr, physics.data.ptr,
+                             index=physics.model_index))
+        physics.reset()
+        return physics
+
+    @classmethod
+    def from_xml_string(cls, xml_string, assets=None) -> "Physics":
+        """Compile with no Python control callback installed (MuJoCo refuses otherwise).
+
+        A physics made this way has no core until :meth:`from_config` is used instead: its
+        :meth:`step` raises.
+        """
+        with mjcb.suspended():
+            return super().from_xml_string(xml_string, assets=assets)
+
+    @classmethod
+    def from_xml_path(cls, file_path) -> "Physics":
+        """Compile with no Python control callback installed (see :meth:`from_xml_string`)."""
+        with mjcb.suspended():
+            return super().from_xml_path(file_path)
+
+    def reload_from_xml_string(self, xml_string, assets=None) -> None:
+        """Recompile with no Python callback installed; the core is detached."""
+        with mjcb.suspended():
+            super().reload_from_xml_string(xml_string, assets=assets)
+
+    def _reload_from_data(self, data) -> None:
+        # New MjData (construction, copy, reload, unpickling): the old core goes.
+        self._detach()
+        super()._reload_from_data(data)
+        self.model_index = views.ModelIndex.from_model(self.model.ptr)
+        self._state_buffer = np.empty(_mujoco.mj_stateSize(self.model.ptr, _STATE_SIG))
+        self.failure = None
+
+    def _attach(self, core: Core) -> None:
+        self._detach()
+        self.core = core
+        # Unregister when this physics goes away, even without free(). The finalizer holds
+        # the core (and so the MjData): its address cannot be reused before it unregisters.
+        self._finalizer = weakref.finalize(self, core.close)
+
+    def _detach(self) -> None:
+        if self._finalizer is not None:
+            self._finalizer()
+        self._finalizer = None
+        self.core = None
+
+    def copy(self, share_model: bool = False) -> "Physics":
+        """An independent copy: its own ``MjData`` and its own copy of the controller state.
+
+        The task's high level is not part of the physics and is not copied.
+        """
+        new = super().copy(share_model=share_model)
+        new.legacy_step = self.legacy_step
+        if self.core is not None:
+            new._attach(self.core.copy_to(new.model.ptr, new.data.ptr))
+        new.failure = self.failure
+        return new
+
+    def free(self) -> None:
+        """Detach the core, then free the MuJoCo structures (dm-control)."""
+        self._detach()
+        super().free()
+
+    # --- reset and stepping ------------------------------------------------------------------
+    def reset(self, keyframe_id=None) -> None:
+        """Back to the model's initial pose with the low level at rest, every foot locked."""
+        super().reset(keyframe_id)
+        self.failure = None
+        if self.core is not None:
+            self.core.reset_controller()
+
+    def reset_controller(self) -> None:
+        """Low level to rest at the current pose: stance commands, legs lowered and every
+        foot locked where it stands (:meth:`Core.reset_controller`). Call after editing ``qpos``.
+        """
+        self._require_core().reset_controller()
+
+    def step(self, nstep: int = 1) -> None:
+        """Advance ``nstep`` physics steps (:meth:`Core.step`: the element laws apply).
+
+        With ``legacy_step`` (False for a physics from :meth:`from_config`, so that it matches
+        :class:`caterpillar_mj.Simulation` bit for bit) a trailing ``mj_step1`` brings position-
+        and velocity-dependent fields up to date. Every step is a full ``mj_step``, so grip
+        toggles and anchors set between steps take effect at the next step, exactly as in
+        :class:`caterpillar_mj.Simulation`.
+
+        A failed step (the core's divergence guard: MuJoCo warning, non-finite state,
+        overstretched cable, body off the terrain) does not raise: the state goes back to
+        before this call (unless that state was itself non-finite: then it stays as MuJoCo's
+        automatic reset left it) and :attr:`failure` records why, for the task to end the
+        episode.
+
+        Raises:
+            RuntimeError: no core is attached.
+            SimulationError: stepping after a failure, before :meth:`reset`.
+        """
+        core = self._require_core()
+        if self.failure is not None:
+            raise SimulationError(f"physics failed earlier ({self.failure}); call reset()",
+                                  float(self.data.time), cause="failed")
+        m, d = self.model.ptr, self.data.ptr
+        _mujoco.mj_getState(m, d, self._state_buffer, _STATE_SIG)
+        try:
+            core.step(nstep)
+            if self.legacy_step:
+                with mjcb.suspended() if core.native else mjcb.active():
+                    _mujoco.mj_step1(m, d)
+        except SimulationError as failure:
+            self.failure = failure
+            # Roll back to the last good state; a state that was already non-finite (edited
+            # by hand) stays as MuJoCo's automatic reset left it.
+            if np.all(np.isfinite(self._state_buffer)):
+                _mujoco.mj_setState(m, d, self._state_buffer, _STATE_SIG)
+            with mjcb.suspended():
+                _mujoco.mj_forward(m, d)
+
+    def _require_core(self) -> Core:
+        if self.core is None:
+            raise RuntimeError("this caterpillar Physics has no simulation core: "
+                               "build it with Physics.from_config(config, terrain)")
+        return self.core
+
+    # --- read-only accessors -------------------------------------------------------------------
+    @property
+    def n_segments(self) -> int:
+        """N, the number of segments."""
+        return self.model_index.n_segments
+
+    def snapshot(self) -> State:
+        """The caterpillar's :class:`caterpillar_mj.State` (SI units, fresh arrays)."""
+        return self._require_core().state()
+
+    def cable_lengths(self) -> np.ndarray:
+        """Cable lengths (2N,) in m, ordered cable_1_top, cable_1_bottom, ..."""
+        return views.cable_lengths_m(self.model_index, self.data.ptr)
+
+    def strut_lengths(self) -> np.ndarray:
+        """Strut lengths (N,) in m."""
+        return views.strut_lengths_m(self.model_index, self.data.ptr)
+
+    def foot_contacts(self) -> np.ndarray:
+        """(N+1,) bool: foot j touches the terrain."""
+        return views.foot_contacts(self.model_index, self.data.ptr)
+
+    def grips_locked(self) -> np.ndarray:
+        """(N+1,) bool: leg j's grip is locked."""
+        return self._require_core().low.grip_states == int(Grip.LOCKED)
+
+    def centre_of_mass_velocity(self) -> np.ndarray:
+        """Velocity of the whole caterpillar's centre of mass, world (x, z) in m/s."""
+        m, d = self.model.ptr, self.data.ptr
+        _mujoco.mj_subtreeVel(m, d)   # derived from cvel; writes only subtree_linvel/angmom
+        return d.subtree_linvel[self.model_index.bar_body[0]][[0, 2]].copy()
+
+    def surface_state(self) -> SurfaceState:
+        """Position, velocity and orientation of the body along the terrain surface."""
+        ix, d = self.model_index, self.data.ptr
+        com = views.centre_of_mass_xz(ix, d)
+        points = np.vstack([com[None], views.bar_mid_xz(ix, d)])
+        s, _, height = self.terrain.project(points)
+        angle, curvature = _surface_angle_and_curvature(self.terrain, s)
+        # The bar's anterior axis is its body x axis; its angle in the x-z plane is -pitch.
+        rel = _wrap(-views.bar_pitch_rad(ix, d) - angle[1:])
+        tangent = np.array([math.cos(angle[0]), math.sin(angle[0])])
+        # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning
+        # toward the body) moves along the surface at v_t / (1 - k h).
+        scale = max(1.0 - float(curvature[0] * height[0]), 0.1)
+        velocity = float(self.centre_of_mass_velocity() @ tangent / scale)
+        return SurfaceState(float(s[0]), float(height[0]), velocity, float(rel.mean()))
+
+
+def _wrap(angle: np.ndarray) -> np.ndarray:
+    """Angles to [-pi, pi)."""
+    return (angle + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def _surface_angle_and_curvature(terrain: Terrain, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Tangent angle (rad, CCW from +x) and signed curvature (1/m) of the surface at arc lengths s.
+
+    Past the ends of the modelled surface the first / last (straight) piece continues.
+    """
+    lengths = np.array([p.length_m for p in terrain.pieces])
+    starts = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
+    k = np.clip(np.searchsorted(starts, s, side="right") - 1, 0, len(lengths) - 1)
+    a0 = np.array([terrain.pieces[i].start_angle_rad for i in k])
+    kappa = np.array([terrain.pieces[i].curvature_1_m for i in k])
+    ds = np.clip(s - starts[k], 0.0, lengths[k])
+    return a0 + kappa * ds, kappa

@@ -1,0 +1,304 @@
+"""The caterpillar's dm-control ``Task``: actions, observations, reward and termination.
+
+The tables (actions, observations, reward terms, termination rules) are in
+``docs/suite.md``; this module implements them.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+
+import numpy as np
+from dm_control.suite import base
+from dm_control.utils import rewards
+from dm_env import specs
+
+from .. import names
+from ..control.hierarchy import HighLevelController
+from ..control.legs import Grip
+from ..core import State
+from ..metrics import THESIS
+from .physics import Physics, SurfaceState
+
+ACTION_MODES = ("hierarchy", "direct")
+
+#: Full reward from this velocity along the surface (m/s): 77 % of the thesis model's
+#: 1.94 mm/s (Table 8.1), so that the reference crawl earns it without tuning.
+TARGET_VELOCITY_M_S = 1.5e-3
+THESIS_VELOCITY_M_S = THESIS["velocity_m_s"]
+
+#: Standard deviation of the initial strut-length perturbation (m): 0.02 mm, 0.45 % of
+#: the 4.45 mm stance length; enough to make episodes differ, too small to disturb the gait.
+INITIAL_NOISE_M = 2.0e-5
+
+#: An episode ends when no foot has been locked for this long (s). Free fall for 0.05 s
+#: drops a body 12 mm (2.5 bar lengths); random leg commands release every foot at once
+#: for one control period now and then (each re-locks at the next touchdown), which
+#: must not end the episode.
+UNLOCKED_GRACE_S = 0.05
+#: ... or when the centre of mass is farther than this many bar lengths from the surface
+#: (the ``detached`` rule of :mod:`caterpillar_mj.metrics`).
+DETACH_BAR_LENGTHS = 3.0
+
+# Hierarchy-mode action -> modulation (cpg.Modulation documents these ranges).
+_FREQUENCY_BASE = 2.0          # frequency_scale = 2 ** a: 0.5 .. 2
+_AMPLITUDE_GAIN = 0.5          # amplitude_scale = 1 + a / 2: 0.5 .. 1.5
+_UPRIGHT_BOUND_RAD = 0.35      # ~20 degrees: the bend of a crawling body stays well inside
+
+
+
+class ActionError(ValueError):
+    """An action has the wrong shape or a non-numeric / non-finite entry."""
+
+
+class Caterpillar(base.Task):
+    """Crawl along the terrain as fast as the thesis model, or faster.
+
+    Args:
+        action_mode: ``"hierarchy"`` (the action modulates the CPG and ganglia) or
+            ``"direct"`` (the action is the cable and leg commands).
+        random: seed or ``numpy.random.RandomState``; the task's only source of randomness.
+        initial_noise_m: standard deviation of the initial strut-length perturbation (m).
+        target_velocity_m_s: velocity along the surface that earns the full reward (m/s).
+
+    Attributes:
+        termination_reason: why the episode ended (or, on the time limit's last step, should
+            have ended) early; "" otherwise.
+        reward_terms: the latest reward and the logged shaping terms, each in [0, 1].
+        touchdowns, liftoffs: legs that locked / released at the latest control tick.
+        high: the task's :class:`HighLevelController` (hierarchy mode; None in direct mode).
+    """
+
+    def __init__(self, action_mode: str = "hierarchy", random=None,
+                 initial_noise_m: float = INITIAL_NOISE_M,
+                 target_velocity_m_s: float = TARGET_VELOCITY_M_S):
+        if action_mode not in ACTION_MODES:
+            raise ValueError(f"action_mode: {action_mode!r} is not one of "
+                             f"{', '.join(ACTION_MODES)}")
+        if not (math.isfinite(initial_noise_m) and initial_noise_m >= 0):
+            raise ValueError(f"initial_noise_m: must be a finite length >= 0 m, "
+                             f"got {initial_noise_m!r}")
+        if not (math.isfinite(target_velocity_m_s) and target_velocity_m_s > 0):
+            raise ValueError(f"target_velocity_m_s: must be > 0 m/s, got {target_velocity_m_s!r}")
+        super().__init__(random=random)
+        self.action_mode = action_mode
+        self.initial_noise_m = float(initial_noise_m)
+        self.target_velocity_m_s = float(target_velocity_m_s)
+        self.high: HighLevelController | None = None
+        self.termination_reason = ""
+        self.reward_terms: dict[str, float] = {}
+        self.touchdowns: list[int] = []
+        self.liftoffs: list[int] = []
+        self._unlocked_since: float | None = None
+        self._measured = None   # (physics id, time, qpos, state, surface) of the latest step
+        self._spec: tuple[int, specs.BoundedArray] | None = None
+
+    @property
+    def visualize_reward(self) -> bool:
+        return False
+
+    @visualize_reward.setter
+    def visualize_reward(self, value) -> None:
+        if not isinstance(value, bool):
+            raise ValueError(f"visualize_reward: expected a boolean, got {value!r}")
+        if value:
+            raise ValueError("visualize_reward: the caterpillar model has no reward materials "
+                             "(its tasks are tagged no_reward_visualization)")
+
+    # --- episode -------------------------------------------------------------------------------
+    def initialize_episode(self, physics: Physics) -> None:
+        """Perturb the strut lengths, re-lock every foot and start the high level."""
+        core = physics._require_core()
+        core.perturb_struts(self.random, self.initial_noise_m)
+        core.reset_controller()
+        self.termination_reason = ""
+        self.touchdowns, self.liftoffs = [], []
+        self._unlocked_since = None
+        self._measured = None
+        if self.action_mode == "hierarchy":
+            self.high = HighLevelController(physics.config)
+            core.start(self.high)
+        else:
+            self.high = None
+        super().initialize_episode(physics)   # calls after_step
+
+    def action_spec(self, physics: Physics) -> specs.BoundedArray:
+        """See the action tables of ``docs/suite.md``."""
+        n = physics.n_segments
+        if self._spec is None or self._spec[0] != n:
+            if self.action_mode == "hierarchy":
+                labels, lo, hi = ["frequency", "amplitude"], -1.0, 1.0
+            else:
+                labels = [names.cable(i, side)
+                          for i in range(1, n + 1) for side in names.CABLE_SIDES]
+                labels += [names.leg_lift(j) for j in range(n + 1)]
+                lo, hi = 0.0, 1.0
+            shape = (len(labels),)
+            # Full-shape bounds, like dm-control's MuJoCo action specs.
+            spec = specs.BoundedArray(shape, np.float64, np.full(shape, lo), np.full(shape, hi),
+                                      name="\t".join(labels))
+            self._spec = (n, spec)
+        return self._spec[1]
+
+    def before_step(self, action, physics: Physics) -> None:
+        """One control period, the core's control tick (as in ``Simulation``): legs and grips,
+        then the commands of the hierarchy (modulated by the action) or of the action."""
+        spec = self.action_spec(physics)
+        a = validate_action(action, spec)
+        core = physics._require_core()
+        if self.action_mode == "hierarchy":
+            self.high.modulation.frequency_scale = _FREQUENCY_BASE ** float(a[0])
+            self.high.modulation.amplitude_scale = 1.0 + _AMPLITUDE_GAIN * float(a[1])
+            self.touchdowns, self.liftoffs = core.tick(self.high)
+        else:
+            n = physics.n_segments
+            self.touchdowns, self.liftoffs = core.tick()
+            core.apply(a[:2 * n], a[2 * n:] > 0.5)
+
+    def after_step(self, physics: Physics) -> None:
+        """Measure once per step: state, surface state, reward terms and termination reason.
+
+        The reason is recorded here, not in :meth:`get_termination`, so that a failure on
+        the last step of the time limit (where dm-control does not ask) is recorded too.
+        """
+        state, surface = self._measure(physics, refresh=True)
+        locked = state.grip_state == int(Grip.LOCKED)
+        if locked.any():
+            self._unlocked_since = None
+        elif self._unlocked_since is None:
+            self._unlocked_since = state.time_s
+        self.reward_terms = {
+            "velocity": float(rewards.tolerance(
+                surface.velocity_m_s, bounds=(self.target_velocity_m_s, float("inf")),
+                margin=self.target_velocity_m_s, value_at_margin=0.0, sigmoid="linear")),
+            "upright": float(rewards.tolerance(
+                surface.orientation_rad, bounds=(-_UPRIGHT_BOUND_RAD, _UPRIGHT_BOUND_RAD),
+                margin=_UPRIGHT_BOUND_RAD)),
+            "grip": float(locked.mean()),
+            "effort": float(np.mean(state.cable_filtered_command)),
+        }
+        if not self.termination_reason:
+            self.termination_reason = self._termination_reason(physics, state, surface)
+
+    def _termination_reason(self, physics: Physics, state: State, surface: SurfaceState) -> str:
+        if physics.failure is not None:
+            return f"simulation failed: {physics.failure}"
+        t = state.time_s
+        unlocked_s = t - self._unlocked_since if self._unlocked_since is not None else 0.0
+        if unlocked_s >= UNLOCKED_GRACE_S - 1e-12:
+            return f"detached: no foot locked for {unlocked_s:.3f} s (t = {t:.4f} s)"
+        limit = DETACH_BAR_LENGTHS * physics.config.geometry.bar_length_m
+        if abs(surface.height_m) > limit:
+            return (f"detached: centre of mass {surface.height_m * 1e3:.2f} mm from the surface "
+                    f"(limit {limit * 1e3:.1f} mm, t = {t:.4f} s)")
+        return ""
+
+    def _measure(self, physics: Physics, refresh: bool = False) -> tuple[State, SurfaceState]:
+        d = physics.data.ptr
+        cached = self._measured
+        if (refresh or cached is None or cached[0] != id(physics) or cached[1] != d.time
+                or not np.array_equal(cached[2], d.qpos)):
+            cached = (id(physics), d.time, d.qpos.copy(), physics.snapshot(),
+                      physics.surface_state())
+            self._measured = cached
+        return cached[3], cached[4]
+
+    def get_observation(self, physics: Physics) -> collections.OrderedDict:
+        """See the observation table of ``docs/suite.md``."""
+        state, surface = self._measure(physics)
+        f = lambda x: np.array(x, dtype=np.float64)
+        obs = collections.OrderedDict()
+        obs["cable_length"] = f(state.cable_length_m)
+        obs["cable_velocity"] = f(state.cable_velocity_m_s)
+        obs["cable_tension"] = f(state.cable_tension_n)
+        obs["cable_command"] = f(state.cable_filtered_command)
+        obs["strut_length"] = f(state.strut_length_m)
+        obs["bending"] = f(state.bending_rad)
+        obs["shear"] = f(state.shear_rad)
+        obs["foot_contact"] = f(state.foot_contact)
+        obs["grip_state"] = f(state.grip_state)
+        obs["orientation"] = f([surface.orientation_rad])
+        obs["velocity"] = f([surface.velocity_m_s])
+        obs["height"] = f([surface.height_m])
+        if self.action_mode == "hierarchy":
+            step, phase = _cpg_step_and_phase(self.high, state.time_s)
+            obs["cpg_step"] = f([step])
+            obs["cpg_phase"] = f([phase])
+        return obs
+
+    def get_reward(self, physics: Physics) -> float:
+        """``reward_terms["velocity"]``: clip(velocity / target velocity, 0, 1)."""
+        if not self.reward_terms:
+            self.after_step(physics)
+        return self.reward_terms["velocity"]
+
+    def get_termination(self, physics: Physics) -> float | None:
+        """0.0 once ``termination_reason`` is set (body detached or physics failed), else None."""
+        if not self.reward_terms:   # called before any step was measured
+            self.after_step(physics)
+        return 0.0 if self.termination_reason else None
+
+
+def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
+    """(step, time within the step scaled by the frequency scale) of the newest stride."""
+    if high is None or not high.cpg.strides:   # before the first episode or stride
+        return 0, 0.0
+    cpg = high.cpg
+    stride = cpg.strides[-1]
+    return stride.step, (time_s - stride.start_s) * high.modulation.frequency_scale
+
+
+def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
+    """``action`` as a float array clipped to ``spec``'s bounds.
+
+    Raises:
+        ActionError: wrong shape, a non-numeric entry or a non-finite entry (named by the
+            spec's entry names); nothing has been changed.
+    """
+    labels = spec.name.split("\t")
+    layout = ", ".join(labels) if len(labels) <= 4 else f"{labels[0]} .. {labels[-1]}"
+    try:
+        arr = np.asarray(action, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ActionError(f"action: expected {spec.shape[0]} numbers ({layout}), "
+                          f"got {action!r}") from None
+    if arr.shape != spec.shape:
+        raise ActionError(f"action: expected shape {spec.shape} ({layout}), got shape {arr.shape}")
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        which = ", ".join(f"{labels[i]}={arr[i]}" for i in bad)
+        raise ActionError(f"action: entries must be finite, got {which}")
+    return np.clip(arr, spec.minimum, spec.maximum)
+
+
+def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
+    """(step, time within the step scaled by the frequency scale) of the newest stride."""
+    if high is None or not high.cpg.strides:   # before the first episode or stride
+        return 0, 0.0
+    cpg = high.cpg
+    stride = cpg.strides[-1]
+    return stride.step, (time_s - stride.start_s) * high.modulation.frequency_scale
+
+
+def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
+    """``action`` as a float array clipped to ``spec``'s bounds.
+
+    Raises:
+        ActionError: wrong shape, a non-numeric entry or a non-finite entry (named by the
+            spec's entry names); nothing has been changed.
+    """
+    labels = spec.name.split("\t")
+    layout = ", ".join(labels) if len(labels) <= 4 else f"{labels[0]} .. {labels[-1]}"
+    try:
+        arr = np.asarray(action, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ActionError(f"action: expected {spec.shape[0]} numbers ({layout}), "
+                          f"got {action!r}") from None
+    if arr.shape != spec.shape:
+        raise ActionError(f"action: expected shape {spec.shape} ({layout}), got shape {arr.shape}")
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        which = ", ".join(f"{labels[i]}={arr[i]}" for i in bad)
+        raise ActionError(f"action: entries must be finite, got {which}")
+    return np.clip(arr, spec.minimum, spec.maximum)
