@@ -7,9 +7,13 @@ import pathlib
 import tempfile
 import xml.sax.saxutils as su
 
-from .builder import build_spec
+import mujoco
+import numpy as np
+
+from . import mjcb, names
+from .builder import build_spec, initial_root_pose
 from .config import Config, DEFAULTS_PATH, default_config
-from .terrain import TERRAINS
+from .terrain import TERRAINS, Terrain, parse_terrain
 
 MODELS_DIR = DEFAULTS_PATH.parent
 ROBOT_FILE = "caterpillar.xml"
@@ -27,27 +31,57 @@ def _atomic_write(path: pathlib.Path, text: str) -> None:
         raise
 
 
-def flat_scene_xml(robot_file: str = ROBOT_FILE) -> str:
-    """``scene_flat.xml``: the robot file plus a ground plane and a light."""
-    spec = build_spec(terrain="flat")
-    plane = spec.geom("terrain_0")
+def _fmt(values, digits: int = 12) -> str:
+    """Numbers for MJCF attributes (rounding noise below 1e-15 written as 0)."""
+    return " ".join(f"{float(v) if abs(v) > 1e-15 else 0.0:.{digits}g}" for v in values)
+
+
+def scene_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
+              robot_file: str = ROBOT_FILE) -> str:
+    """``scene_<terrain>.xml``: the robot file included, plus what the terrain needs.
+
+    The scene adds the terrain geoms, a light and, where the body does not start where the
+    robot file places it (on flat ground at the origin), a keyframe ``start`` whose root
+    joint values (``root_x``, ``root_z``, ``root_pitch``) put it on the terrain's run-up:
+    load it with ``mujoco.mj_resetDataKeyframe(model, data, 0)``. After that reset the body
+    stands exactly as in the model that :func:`caterpillar_mj.build_model` compiles for the
+    same terrain (the simulation's own model; a test checks it).
+    """
+    config = config or default_config()
+    terrain = parse_terrain(terrain)
+    spec = build_spec(config, terrain)
+    robot = build_spec(config, "flat", robot_only=True)
+    lines = [f'<mujoco model="caterpillar_{terrain.name}">',
+             f"  <include file={su.quoteattr(robot_file)}/>", "  <worldbody>"]
     light = spec.light("sun")
-    return (
-        '<mujoco model="caterpillar_flat">\n'
-        f'  <include file={su.quoteattr(robot_file)}/>\n'
-        "  <worldbody>\n"
-        f'    <light name="sun" pos="{light.pos[0]:g} 0 {light.pos[2]:g}" dir="0 0 -1" '
-        'directional="true" castshadow="false" diffuse="0.8 0.8 0.8"/>\n'
-        f'    <geom name="terrain_0" type="plane" size="0 0 {plane.size[2]:g}" contype="0" '
-        f'conaffinity="1" condim="3" rgba="{" ".join(f"{v:g}" for v in plane.rgba)}"/>\n'
-        "  </worldbody>\n"
-        "</mujoco>\n"
-    )
+    lines.append(f'    <light name="sun" pos="{_fmt(light.pos)}" dir="{_fmt(light.dir)}" '
+                 'directional="true" castshadow="false" diffuse="0.8 0.8 0.8"/>')
+    k = 0
+    while (geom := spec.geom(names.terrain_geom(k))) is not None:
+        kind = "plane" if geom.type == mujoco.mjtGeom.mjGEOM_PLANE else "box"
+        where = "" if kind == "plane" else f' pos="{_fmt(geom.pos)}" quat="{_fmt(geom.quat)}"'
+        lines.append(f'    <geom name="{names.terrain_geom(k)}" type="{kind}"{where} '
+                     f'size="{_fmt(geom.size)}" contype="{geom.contype}" '
+                     f'conaffinity="{geom.conaffinity}" condim="{geom.condim}" '
+                     f'rgba="{_fmt(geom.rgba, 6)}"/>')
+        k += 1
+    lines.append("  </worldbody>")
+    (x0, z0), pitch0 = initial_root_pose(config, parse_terrain("flat"))
+    (x1, z1), pitch1 = initial_root_pose(config, terrain)
+    root = np.array([x1 - x0, z1 - z0, pitch1 - pitch0])
+    if np.abs(root).max() > 0:
+        with mjcb.suspended():
+            nq = robot.compile().nq
+        qpos = np.zeros(nq)
+        qpos[:3] = root   # root_x, root_z, root_pitch are the first joints of bar_0
+        lines += ["  <keyframe>", f'    <key name="start" qpos="{_fmt(qpos)}"/>', "  </keyframe>"]
+    lines.append("</mujoco>")
+    return "\n".join(lines) + "\n"
 
 
 def write_models(config: Config | None = None, out: str | os.PathLike | None = None) -> list[pathlib.Path]:
-    """Write ``caterpillar.xml`` (robot only), ``scene_flat.xml`` (includes it) and one
-    standalone ``scene_<terrain>.xml`` per other terrain (default parameters).
+    """Write ``caterpillar.xml`` (robot only) and one ``scene_<terrain>.xml`` per terrain
+    (default parameters), each of which includes the robot file (:func:`scene_xml`).
 
     Returns:
         The paths written.
@@ -56,11 +90,10 @@ def write_models(config: Config | None = None, out: str | os.PathLike | None = N
     out = pathlib.Path(out) if out is not None else MODELS_DIR
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    files = {ROBOT_FILE: build_spec(config, "flat", robot_only=True).to_xml(),
-             "scene_flat.xml": flat_scene_xml()}
+    with mjcb.suspended():   # to_xml compiles
+        files = {ROBOT_FILE: build_spec(config, "flat", robot_only=True).to_xml()}
     for name in TERRAINS:
-        if name != "flat":
-            files[f"scene_{name}.xml"] = build_spec(config, name).to_xml()
+        files[f"scene_{name}.xml"] = scene_xml(config, name)
     for fname, text in files.items():
         path = out / fname
         _atomic_write(path, text)

@@ -1,604 +1,103 @@
 <mujoco model="caterpillar_curved">
-  <compiler angle="radian" inertiafromgeom="false"/>
-
-  <option timestep="0.00125" integrator="implicitfast"/>
-
-  <statistic meansize="0.001" extent="0.05"/>
-
-  <visual>
-    <global offwidth="1280" offheight="960"/>
-    <quality shadowsize="0"/>
-    <map znear="0.001"/>
-  </visual>
-
-  <default>
-    <joint solreflimit="0.0025" solimplimit="0.95 0.99 1e-05"/>
-    <geom contype="0" conaffinity="0" solref="0.0025" solimp="0.95 0.99 1e-05"/>
-    <site size="0.0001 0.0001 0.0001" group="3"/>
-
-    <equality solref="0.0025" solimp="0.95 0.99 1e-05"/>
-
-    <tendon width="0.00012"/>
-    <default class="visual">
-      <geom group="1"/>
-    </default>
-    <default class="foot">
-      <geom contype="1" gap="0.0001" rgba="0.1 0.6 0.1 1"/>
-    </default>
-  </default>
-
+  <include file="caterpillar.xml"/>
   <worldbody>
-    <geom name="terrain_0" size="0.025 0.01 0.001" pos="0.025 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_1" size="0.000362852 0.01 0.001" pos="0.0503528 0 -0.000996048" quat="0.999984 0 -0.00569126 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_2" size="0.000362852 0.01 0.001" pos="0.0510583 0 -0.000979985" quat="0.999854 0 -0.017073 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_3" size="0.000362852 0.01 0.001" pos="0.0517632 0 -0.000947868" quat="0.999595 0 -0.0284526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_4" size="0.000362852 0.01 0.001" pos="0.0524673 0 -0.000899712" quat="0.999207 0 -0.0398285 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_5" size="0.000362852 0.01 0.001" pos="0.05317 0 -0.000835542" quat="0.998688 0 -0.0511992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_6" size="0.000362852 0.01 0.001" pos="0.0538711 0 -0.000755393" quat="0.998041 0 -0.0625633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_7" size="0.000362852 0.01 0.001" pos="0.0545702 0 -0.000659306" quat="0.997264 0 -0.0739193 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_8" size="0.000362852 0.01 0.001" pos="0.0552669 0 -0.00054733" quat="0.996358 0 -0.0852657 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_9" size="0.000362852 0.01 0.001" pos="0.0559609 0 -0.000419523" quat="0.995323 0 -0.0966011 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_10" size="0.000362852 0.01 0.001" pos="0.0566518 0 -0.000275952" quat="0.994159 0 -0.107924 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_11" size="0.000362852 0.01 0.001" pos="0.0573392 0 -0.000116692" quat="0.992866 0 -0.119233 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_12" size="0.000362852 0.01 0.001" pos="0.0580229 0 5.81766e-05" quat="0.991445 0 -0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_13" size="0.000362852 0.01 0.001" pos="0.0587024 0 0.000248562" quat="0.989895 0 -0.141803 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_14" size="0.000362852 0.01 0.001" pos="0.0593774 0 0.000454365" quat="0.988217 0 -0.153061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_15" size="0.000362852 0.01 0.001" pos="0.0600475 0 0.000675479" quat="0.986411 0 -0.164299 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_16" size="0.000362852 0.01 0.001" pos="0.0607124 0 0.00091179" quat="0.984477 0 -0.175516 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_17" size="0.000362852 0.01 0.001" pos="0.0613718 0 0.00116318" quat="0.982415 0 -0.18671 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_18" size="0.000362852 0.01 0.001" pos="0.0620252 0 0.00142951" quat="0.980226 0 -0.19788 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_19" size="0.000362852 0.01 0.001" pos="0.0626725 0 0.00171064" quat="0.97791 0 -0.209025 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_20" size="0.000362852 0.01 0.001" pos="0.0633132 0 0.00200644" quat="0.975468 0 -0.220142 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_21" size="0.000362852 0.01 0.001" pos="0.0639469 0 0.00231674" quat="0.972899 0 -0.231231 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_22" size="0.000362852 0.01 0.001" pos="0.0645735 0 0.00264139" quat="0.970204 0 -0.24229 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_23" size="0.000362852 0.01 0.001" pos="0.0651925 0 0.00298022" quat="0.967383 0 -0.253318 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_24" size="0.000362852 0.01 0.001" pos="0.0657878 0 0.00331494" quat="0.967383 0 -0.253318 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_25" size="0.000362852 0.01 0.001" pos="0.0663668 0 0.0036319" quat="0.970204 0 -0.24229 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_26" size="0.000362852 0.01 0.001" pos="0.0669529 0 0.00393561" quat="0.972899 0 -0.231231 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_27" size="0.000362852 0.01 0.001" pos="0.0675458 0 0.00422589" quat="0.975468 0 -0.220142 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_28" size="0.000362852 0.01 0.001" pos="0.0681452 0 0.0045026" quat="0.97791 0 -0.209025 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_29" size="0.000362852 0.01 0.001" pos="0.0687506 0 0.0047656" quat="0.980226 0 -0.19788 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_30" size="0.000362852 0.01 0.001" pos="0.0693619 0 0.00501474" quat="0.982415 0 -0.18671 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_31" size="0.000362852 0.01 0.001" pos="0.0699788 0 0.00524991" quat="0.984477 0 -0.175516 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_32" size="0.000362852 0.01 0.001" pos="0.0706008 0 0.00547097" quat="0.986411 0 -0.164299 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_33" size="0.000362852 0.01 0.001" pos="0.0712277 0 0.00567782" quat="0.988217 0 -0.153061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_34" size="0.000362852 0.01 0.001" pos="0.0718591 0 0.00587035" quat="0.989895 0 -0.141803 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_35" size="0.000362852 0.01 0.001" pos="0.0724948 0 0.00604845" quat="0.991445 0 -0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_36" size="0.000362852 0.01 0.001" pos="0.0731343 0 0.00621203" quat="0.992866 0 -0.119233 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_37" size="0.000362852 0.01 0.001" pos="0.0737774 0 0.00636102" quat="0.994159 0 -0.107924 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_38" size="0.000362852 0.01 0.001" pos="0.0744237 0 0.00649533" quat="0.995323 0 -0.0966011 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_39" size="0.000362852 0.01 0.001" pos="0.0750729 0 0.00661489" quat="0.996358 0 -0.0852657 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_40" size="0.000362852 0.01 0.001" pos="0.0757247 0 0.00671964" quat="0.997264 0 -0.0739193 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_41" size="0.000362852 0.01 0.001" pos="0.0763787 0 0.00680953" quat="0.998041 0 -0.0625633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_42" size="0.000362852 0.01 0.001" pos="0.0770345 0 0.0068845" quat="0.998688 0 -0.0511992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_43" size="0.000362852 0.01 0.001" pos="0.0776919 0 0.00694453" quat="0.999207 0 -0.0398285 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_44" size="0.000362852 0.01 0.001" pos="0.0783505 0 0.00698958" quat="0.999595 0 -0.0284526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_45" size="0.000362852 0.01 0.001" pos="0.07901 0 0.00701963" quat="0.999854 0 -0.017073 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_46" size="0.000362852 0.01 0.001" pos="0.0796699 0 0.00703465" quat="0.999984 0 -0.00569126 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_47" size="0.000362852 0.01 0.001" pos="0.0803301 0 0.00703465" quat="0.999984 0 0.00569126 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_48" size="0.000362852 0.01 0.001" pos="0.08099 0 0.00701963" quat="0.999854 0 0.017073 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_49" size="0.000362852 0.01 0.001" pos="0.0816495 0 0.00698958" quat="0.999595 0 0.0284526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_50" size="0.000362852 0.01 0.001" pos="0.0823081 0 0.00694453" quat="0.999207 0 0.0398285 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_51" size="0.000362852 0.01 0.001" pos="0.0829655 0 0.0068845" quat="0.998688 0 0.0511992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_52" size="0.000362852 0.01 0.001" pos="0.0836213 0 0.00680953" quat="0.998041 0 0.0625633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_53" size="0.000362852 0.01 0.001" pos="0.0842753 0 0.00671964" quat="0.997264 0 0.0739193 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_54" size="0.000362852 0.01 0.001" pos="0.0849271 0 0.00661489" quat="0.996358 0 0.0852657 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_55" size="0.000362852 0.01 0.001" pos="0.0855763 0 0.00649533" quat="0.995323 0 0.0966011 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_56" size="0.000362852 0.01 0.001" pos="0.0862226 0 0.00636102" quat="0.994159 0 0.107924 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_57" size="0.000362852 0.01 0.001" pos="0.0868657 0 0.00621203" quat="0.992866 0 0.119233 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_58" size="0.000362852 0.01 0.001" pos="0.0875052 0 0.00604845" quat="0.991445 0 0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_59" size="0.000362852 0.01 0.001" pos="0.0881409 0 0.00587035" quat="0.989895 0 0.141803 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_60" size="0.000362852 0.01 0.001" pos="0.0887723 0 0.00567782" quat="0.988217 0 0.153061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_61" size="0.000362852 0.01 0.001" pos="0.0893992 0 0.00547097" quat="0.986411 0 0.164299 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_62" size="0.000362852 0.01 0.001" pos="0.0900212 0 0.00524991" quat="0.984477 0 0.175516 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_63" size="0.000362852 0.01 0.001" pos="0.0906381 0 0.00501474" quat="0.982415 0 0.18671 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_64" size="0.000362852 0.01 0.001" pos="0.0912494 0 0.0047656" quat="0.980226 0 0.19788 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_65" size="0.000362852 0.01 0.001" pos="0.0918548 0 0.0045026" quat="0.97791 0 0.209025 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_66" size="0.000362852 0.01 0.001" pos="0.0924542 0 0.00422589" quat="0.975468 0 0.220142 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_67" size="0.000362852 0.01 0.001" pos="0.0930471 0 0.00393561" quat="0.972899 0 0.231231 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_68" size="0.000362852 0.01 0.001" pos="0.0936332 0 0.0036319" quat="0.970204 0 0.24229 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_69" size="0.000362852 0.01 0.001" pos="0.0942122 0 0.00331494" quat="0.967383 0 0.253318 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_70" size="0.000362852 0.01 0.001" pos="0.0948075 0 0.00298022" quat="0.967383 0 0.253318 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_71" size="0.000362852 0.01 0.001" pos="0.0954265 0 0.00264139" quat="0.970204 0 0.24229 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_72" size="0.000362852 0.01 0.001" pos="0.0960531 0 0.00231674" quat="0.972899 0 0.231231 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_73" size="0.000362852 0.01 0.001" pos="0.0966868 0 0.00200644" quat="0.975468 0 0.220142 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_74" size="0.000362852 0.01 0.001" pos="0.0973275 0 0.00171064" quat="0.97791 0 0.209025 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_75" size="0.000362852 0.01 0.001" pos="0.0979748 0 0.00142951" quat="0.980226 0 0.19788 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_76" size="0.000362852 0.01 0.001" pos="0.0986282 0 0.00116318" quat="0.982415 0 0.18671 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_77" size="0.000362852 0.01 0.001" pos="0.0992876 0 0.00091179" quat="0.984477 0 0.175516 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_78" size="0.000362852 0.01 0.001" pos="0.0999525 0 0.000675479" quat="0.986411 0 0.164299 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_79" size="0.000362852 0.01 0.001" pos="0.100623 0 0.000454365" quat="0.988217 0 0.153061 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_80" size="0.000362852 0.01 0.001" pos="0.101298 0 0.000248562" quat="0.989895 0 0.141803 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_81" size="0.000362852 0.01 0.001" pos="0.101977 0 5.81766e-05" quat="0.991445 0 0.130526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_82" size="0.000362852 0.01 0.001" pos="0.102661 0 -0.000116692" quat="0.992866 0 0.119233 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_83" size="0.000362852 0.01 0.001" pos="0.103348 0 -0.000275952" quat="0.994159 0 0.107924 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_84" size="0.000362852 0.01 0.001" pos="0.104039 0 -0.000419523" quat="0.995323 0 0.0966011 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_85" size="0.000362852 0.01 0.001" pos="0.104733 0 -0.00054733" quat="0.996358 0 0.0852657 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_86" size="0.000362852 0.01 0.001" pos="0.10543 0 -0.000659306" quat="0.997264 0 0.0739193 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_87" size="0.000362852 0.01 0.001" pos="0.106129 0 -0.000755393" quat="0.998041 0 0.0625633 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_88" size="0.000362852 0.01 0.001" pos="0.10683 0 -0.000835542" quat="0.998688 0 0.0511992 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_89" size="0.000362852 0.01 0.001" pos="0.107533 0 -0.000899712" quat="0.999207 0 0.0398285 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_90" size="0.000362852 0.01 0.001" pos="0.108237 0 -0.000947868" quat="0.999595 0 0.0284526 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_91" size="0.000362852 0.01 0.001" pos="0.108942 0 -0.000979985" quat="0.999854 0 0.017073 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_92" size="0.000362852 0.01 0.001" pos="0.109647 0 -0.000996048" quat="0.999984 0 0.00569126 0" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <geom name="terrain_93" size="0.2 0.01 0.001" pos="0.31 0 -0.001" type="box" conaffinity="1" rgba="0.72 0.72 0.68 1"/>
-    <camera name="side" quat="0.707107 0.707107 0 0" pos="0.04 -0.16 0.0087" fovy="30"/>
-    <light name="sun" castshadow="false" pos="0.01 0 0.2" diffuse="0.8 0.8 0.8" type="directional"/>
-    <body name="bar_0" pos="0.01 0 0.0037">
-      <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-      <joint name="root_x" type="slide" axis="1 0 0"/>
-      <joint name="root_z" type="slide"/>
-      <joint name="root_pitch" axis="0 1 0"/>
-      <geom name="bar_0_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-      <site name="bar_0_top" pos="0 0 0.0025"/>
-      <site name="bar_0_mid"/>
-      <site name="bar_0_bottom" pos="0 0 -0.0025"/>
-      <camera name="track" quat="0.707107 0.707107 0 0" pos="0.02 -0.09 0.004" mode="trackcom" fovy="30"/>
-      <body name="leg_0" pos="0 0 -0.0025">
-        <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-        <joint name="leg_0_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-        <geom name="leg_0_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-        <geom name="foot_0" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-        <site name="foot_0" pos="0 0 -0.0009"/>
-      </body>
-      <body name="bar_1" pos="0.00445 0 0">
-        <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-        <joint name="strut_1_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-        <joint name="strut_1_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-        <joint name="strut_1_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-        <geom name="bar_1_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-        <site name="bar_1_top" pos="0 0 0.0025"/>
-        <site name="bar_1_mid"/>
-        <site name="bar_1_bottom" pos="0 0 -0.0025"/>
-        <body name="leg_1" pos="0 0 -0.0025">
-          <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-          <joint name="leg_1_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-          <geom name="leg_1_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-          <geom name="foot_1" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-          <site name="foot_1" pos="0 0 -0.0009"/>
-        </body>
-        <body name="bar_2" pos="0.00445 0 0">
-          <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-          <joint name="strut_2_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-          <joint name="strut_2_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-          <joint name="strut_2_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-          <geom name="bar_2_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-          <site name="bar_2_top" pos="0 0 0.0025"/>
-          <site name="bar_2_mid"/>
-          <site name="bar_2_bottom" pos="0 0 -0.0025"/>
-          <body name="leg_2" pos="0 0 -0.0025">
-            <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-            <joint name="leg_2_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-            <geom name="leg_2_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-            <geom name="foot_2" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-            <site name="foot_2" pos="0 0 -0.0009"/>
-          </body>
-          <body name="bar_3" pos="0.00445 0 0">
-            <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-            <joint name="strut_3_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-            <joint name="strut_3_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-            <joint name="strut_3_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-            <geom name="bar_3_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-            <site name="bar_3_top" pos="0 0 0.0025"/>
-            <site name="bar_3_mid"/>
-            <site name="bar_3_bottom" pos="0 0 -0.0025"/>
-            <body name="leg_3" pos="0 0 -0.0025">
-              <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-              <joint name="leg_3_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-              <geom name="leg_3_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-              <geom name="foot_3" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-              <site name="foot_3" pos="0 0 -0.0009"/>
-            </body>
-            <body name="bar_4" pos="0.00445 0 0">
-              <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-              <joint name="strut_4_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-              <joint name="strut_4_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-              <joint name="strut_4_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-              <geom name="bar_4_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-              <site name="bar_4_top" pos="0 0 0.0025"/>
-              <site name="bar_4_mid"/>
-              <site name="bar_4_bottom" pos="0 0 -0.0025"/>
-              <body name="leg_4" pos="0 0 -0.0025">
-                <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                <joint name="leg_4_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-                <geom name="leg_4_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-                <geom name="foot_4" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                <site name="foot_4" pos="0 0 -0.0009"/>
-              </body>
-              <body name="bar_5" pos="0.00445 0 0">
-                <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-                <joint name="strut_5_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-                <joint name="strut_5_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-                <joint name="strut_5_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-                <geom name="bar_5_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-                <site name="bar_5_top" pos="0 0 0.0025"/>
-                <site name="bar_5_mid"/>
-                <site name="bar_5_bottom" pos="0 0 -0.0025"/>
-                <body name="leg_5" pos="0 0 -0.0025">
-                  <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                  <joint name="leg_5_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-                  <geom name="leg_5_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-                  <geom name="foot_5" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                  <site name="foot_5" pos="0 0 -0.0009"/>
-                </body>
-                <body name="bar_6" pos="0.00445 0 0">
-                  <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-                  <joint name="strut_6_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-                  <joint name="strut_6_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-                  <joint name="strut_6_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-                  <geom name="bar_6_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-                  <site name="bar_6_top" pos="0 0 0.0025"/>
-                  <site name="bar_6_mid"/>
-                  <site name="bar_6_bottom" pos="0 0 -0.0025"/>
-                  <body name="leg_6" pos="0 0 -0.0025">
-                    <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                    <joint name="leg_6_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-                    <geom name="leg_6_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-                    <geom name="foot_6" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                    <site name="foot_6" pos="0 0 -0.0009"/>
-                  </body>
-                  <body name="bar_7" pos="0.00445 0 0">
-                    <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-                    <joint name="strut_7_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-                    <joint name="strut_7_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-                    <joint name="strut_7_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-                    <geom name="bar_7_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-                    <site name="bar_7_top" pos="0 0 0.0025"/>
-                    <site name="bar_7_mid"/>
-                    <site name="bar_7_bottom" pos="0 0 -0.0025"/>
-                    <body name="leg_7" pos="0 0 -0.0025">
-                      <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                      <joint name="leg_7_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-                      <geom name="leg_7_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-                      <geom name="foot_7" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                      <site name="foot_7" pos="0 0 -0.0009"/>
-                    </body>
-                    <body name="bar_8" pos="0.00445 0 0">
-                      <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
-                      <joint name="strut_8_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-                      <joint name="strut_8_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
-                      <joint name="strut_8_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-                      <geom name="bar_8_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
-                      <site name="bar_8_top" pos="0 0 0.0025"/>
-                      <site name="bar_8_mid"/>
-                      <site name="bar_8_bottom" pos="0 0 -0.0025"/>
-                      <body name="leg_8" pos="0 0 -0.0025">
-                        <inertial pos="0 0 -0.0006" mass="5e-06" diaginertia="6.1e-13 6.1e-13 1e-14"/>
-                        <joint name="leg_8_lift" type="slide" range="-0.003 0.0012" armature="0.001"/>
-                        <geom name="leg_8_geom" class="visual" size="0.00018 0.00045" pos="0 0 -0.00045" type="capsule" rgba="0.35 0.3 0.2 1"/>
-                        <geom name="foot_8" class="foot" size="0.0003" pos="0 0 -0.0009"/>
-                        <site name="foot_8" pos="0 0 -0.0009"/>
-                      </body>
-                    </body>
-                  </body>
-                </body>
-              </body>
-            </body>
-          </body>
-        </body>
-      </body>
-    </body>
-    <body name="grip_0_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_0_anchor"/>
-    </body>
-    <body name="grip_1_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_1_anchor"/>
-    </body>
-    <body name="grip_2_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_2_anchor"/>
-    </body>
-    <body name="grip_3_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_3_anchor"/>
-    </body>
-    <body name="grip_4_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_4_anchor"/>
-    </body>
-    <body name="grip_5_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_5_anchor"/>
-    </body>
-    <body name="grip_6_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_6_anchor"/>
-    </body>
-    <body name="grip_7_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_7_anchor"/>
-    </body>
-    <body name="grip_8_anchor" pos="0 0 -1" mocap="true">
-      <site name="grip_8_anchor"/>
-    </body>
+    <light name="sun" pos="0.01 0 0.2" dir="0 0 -1" directional="true" castshadow="false" diffuse="0.8 0.8 0.8"/>
+    <geom name="terrain_0" type="box" pos="0.025 0 -0.001" quat="1 0 0 0" size="0.025 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_1" type="box" pos="0.0503528303041 0 -0.000996048491732" quat="0.999983804647 0 -0.00569126031492 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_2" type="box" pos="0.051058308065 0 -0.000979985399687" quat="0.999854244969 0 -0.017073043575 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_3" type="box" pos="0.0517632373786 0 -0.000947867539979" quat="0.9995951424 0 -0.0284526148212 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_4" type="box" pos="0.0524672529291 0 -0.000899711557055" quat="0.999206530509 0 -0.0398284996961 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_5" type="box" pos="0.0531699898743 0 -0.000835542406807" quat="0.998688459645 0 -0.0511992243198 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_6" type="box" pos="0.0538710840347 0 -0.000755393343632" quat="0.998040996931 0 -0.0625633154812 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_7" type="box" pos="0.054570172082 0 -0.000659305903207" quat="0.997264226254 0 -0.0739193008282 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_8" type="box" pos="0.0552668917275 0 -0.000547329880955" quat="0.996358248251 0 -0.0852657090594 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_9" type="box" pos="0.0559608819101 0 -0.000419523306247" quat="0.995323180305 0 -0.0966010701139 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_10" type="box" pos="0.0566517829829 0 -0.000275952412323" quat="0.99415915652 0 -0.107923915362 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_11" type="box" pos="0.0573392369002 0 -0.000116691601974" quat="0.992866327709 0 -0.119232777796 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_12" type="box" pos="0.0580228874024 0 5.81765910203e-05" quat="0.991444861374 0 -0.13052619222 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_13" type="box" pos="0.058702380201 0 0.00024856154466" quat="0.989894941681 0 -0.141802695439 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_14" type="box" pos="0.0593773631625 0 0.000454364595691" quat="0.988216769442 0 -0.153060826448 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_15" type="box" pos="0.06004748649 0 0.000675479090732" quat="0.986410562084 0 -0.164299126625 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_16" type="box" pos="0.0607124029055 0 0.000911790441549" quat="0.984476553621 0 -0.175516139915 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_17" type="box" pos="0.0613717678289 0 0.00116317618444" quat="0.982414994627 0 -0.186710413023 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_18" type="box" pos="0.0620252395576 0 0.00142950604368" quat="0.980226152203 0 -0.197880495597 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_19" type="box" pos="0.0626724794425 0 0.00171064199907" quat="0.977910309937 0 -0.209024940424 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_20" type="box" pos="0.0633131520644 0 0.00200643835743" quat="0.975467767875 0 -0.220142303608 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_21" type="box" pos="0.0639469254072 0 0.00231674182813" quat="0.972898842476 0 -0.231231144764 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_22" type="box" pos="0.0645734710305 0 0.00264139160249" quat="0.970203866576 0 -0.242290027202 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_23" type="box" pos="0.0651924642393 0 0.00298021943716" quat="0.967383189339 0 -0.253317518114 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_24" type="box" pos="0.0657877561951 0 0.00331493539571" quat="0.967383189339 0 -0.253317518114 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_25" type="box" pos="0.0663668118544 0 0.00363190199957" quat="0.970203866576 0 -0.242290027202 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_26" type="box" pos="0.0669529326451 0 0.00393560531404" quat="0.972898842476 0 -0.231231144764 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_27" type="box" pos="0.0675458148217 0 0.00422588795085" quat="0.975467767875 0 -0.220142303608 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_28" type="box" pos="0.0681451511346 0 0.00450259947674" quat="0.977910309937 0 -0.209024940424 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_29" type="box" pos="0.0687506309896 0 0.00476559649141" quat="0.980226152203 0 -0.197880495597 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_30" type="box" pos="0.0693619406087 0 0.00501474270182" quat="0.982414994627 0 -0.186710413023 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_31" type="box" pos="0.0699787631927 0 0.00524990899287" quat="0.984476553621 0 -0.175516139915 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_32" type="box" pos="0.0706007790853 0 0.00547097349424" quat="0.986410562084 0 -0.164299126625 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_33" type="box" pos="0.0712276659393 0 0.00567782164361" quat="0.988216769442 0 -0.153060826448 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_34" type="box" pos="0.0718590988827 0 0.00587034624601" quat="0.989894941681 0 -0.141802695439 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_35" type="box" pos="0.0724947506879 0 0.00604844752934" quat="0.991444861374 0 -0.13052619222 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_36" type="box" pos="0.0731342919408 0 0.00621203319611" quat="0.992866327709 0 -0.119232777796 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_37" type="box" pos="0.0737773912117 0 0.00636101847128" quat="0.99415915652 0 -0.107923915362 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_38" type="box" pos="0.0744237152272 0 0.00649532614617" quat="0.995323180305 0 -0.0966010701139 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_39" type="box" pos="0.0750729290425 0 0.00661488661845" quat="0.996358248251 0 -0.0852657090594 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_40" type="box" pos="0.0757246962154 0 0.00671963792828" quat="0.997264226254 0 -0.0739193008282 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_41" type="box" pos="0.0763786789803 0 0.00680952579034" quat="0.998040996931 0 -0.0625633154812 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_42" type="box" pos="0.0770345384236 0 0.00688450362202" quat="0.998688459645 0 -0.0511992243198 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_43" type="box" pos="0.0776919346589 0 0.00694453256754" quat="0.999206530509 0 -0.0398284996961 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_44" type="box" pos="0.0783505270037 0 0.00698958151807" quat="0.9995951424 0 -0.0284526148212 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_45" type="box" pos="0.0790099741553 0 0.00701962712789" quat="0.999854244969 0 -0.017073043575 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_46" type="box" pos="0.0796699343684 0 0.00703465382644" quat="0.999983804647 0 -0.00569126031492 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_47" type="box" pos="0.0803300656316 0 0.00703465382644" quat="0.999983804647 0 0.00569126031492 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_48" type="box" pos="0.0809900258447 0 0.00701962712789" quat="0.999854244969 0 0.017073043575 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_49" type="box" pos="0.0816494729963 0 0.00698958151807" quat="0.9995951424 0 0.0284526148212 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_50" type="box" pos="0.0823080653411 0 0.00694453256754" quat="0.999206530509 0 0.0398284996961 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_51" type="box" pos="0.0829654615764 0 0.00688450362202" quat="0.998688459645 0 0.0511992243198 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_52" type="box" pos="0.0836213210197 0 0.00680952579034" quat="0.998040996931 0 0.0625633154812 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_53" type="box" pos="0.0842753037846 0 0.00671963792828" quat="0.997264226254 0 0.0739193008282 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_54" type="box" pos="0.0849270709575 0 0.00661488661845" quat="0.996358248251 0 0.0852657090594 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_55" type="box" pos="0.0855762847728 0 0.00649532614617" quat="0.995323180305 0 0.0966010701139 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_56" type="box" pos="0.0862226087883 0 0.00636101847128" quat="0.99415915652 0 0.107923915362 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_57" type="box" pos="0.0868657080592 0 0.00621203319611" quat="0.992866327709 0 0.119232777796 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_58" type="box" pos="0.0875052493121 0 0.00604844752934" quat="0.991444861374 0 0.13052619222 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_59" type="box" pos="0.0881409011173 0 0.00587034624601" quat="0.989894941681 0 0.141802695439 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_60" type="box" pos="0.0887723340607 0 0.00567782164361" quat="0.988216769442 0 0.153060826448 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_61" type="box" pos="0.0893992209147 0 0.00547097349424" quat="0.986410562084 0 0.164299126625 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_62" type="box" pos="0.0900212368073 0 0.00524990899287" quat="0.984476553621 0 0.175516139915 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_63" type="box" pos="0.0906380593913 0 0.00501474270182" quat="0.982414994627 0 0.186710413023 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_64" type="box" pos="0.0912493690104 0 0.00476559649141" quat="0.980226152203 0 0.197880495597 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_65" type="box" pos="0.0918548488654 0 0.00450259947674" quat="0.977910309937 0 0.209024940424 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_66" type="box" pos="0.0924541851783 0 0.00422588795085" quat="0.975467767875 0 0.220142303608 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_67" type="box" pos="0.0930470673549 0 0.00393560531404" quat="0.972898842476 0 0.231231144764 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_68" type="box" pos="0.0936331881456 0 0.00363190199957" quat="0.970203866576 0 0.242290027202 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_69" type="box" pos="0.0942122438049 0 0.00331493539571" quat="0.967383189339 0 0.253317518114 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_70" type="box" pos="0.0948075357607 0 0.00298021943716" quat="0.967383189339 0 0.253317518114 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_71" type="box" pos="0.0954265289695 0 0.00264139160249" quat="0.970203866576 0 0.242290027202 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_72" type="box" pos="0.0960530745928 0 0.00231674182813" quat="0.972898842476 0 0.231231144764 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_73" type="box" pos="0.0966868479356 0 0.00200643835743" quat="0.975467767875 0 0.220142303608 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_74" type="box" pos="0.0973275205575 0 0.00171064199907" quat="0.977910309937 0 0.209024940424 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_75" type="box" pos="0.0979747604424 0 0.00142950604368" quat="0.980226152203 0 0.197880495597 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_76" type="box" pos="0.0986282321711 0 0.00116317618444" quat="0.982414994627 0 0.186710413023 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_77" type="box" pos="0.0992875970945 0 0.000911790441549" quat="0.984476553621 0 0.175516139915 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_78" type="box" pos="0.09995251351 0 0.000675479090732" quat="0.986410562084 0 0.164299126625 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_79" type="box" pos="0.100622636838 0 0.000454364595691" quat="0.988216769442 0 0.153060826448 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_80" type="box" pos="0.101297619799 0 0.00024856154466" quat="0.989894941681 0 0.141802695439 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_81" type="box" pos="0.101977112598 0 5.81765910203e-05" quat="0.991444861374 0 0.13052619222 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_82" type="box" pos="0.1026607631 0 -0.000116691601974" quat="0.992866327709 0 0.119232777796 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_83" type="box" pos="0.103348217017 0 -0.000275952412323" quat="0.99415915652 0 0.107923915362 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_84" type="box" pos="0.10403911809 0 -0.000419523306247" quat="0.995323180305 0 0.0966010701139 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_85" type="box" pos="0.104733108272 0 -0.000547329880955" quat="0.996358248251 0 0.0852657090594 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_86" type="box" pos="0.105429827918 0 -0.000659305903207" quat="0.997264226254 0 0.0739193008282 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_87" type="box" pos="0.106128915965 0 -0.000755393343632" quat="0.998040996931 0 0.0625633154812 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_88" type="box" pos="0.106830010126 0 -0.000835542406807" quat="0.998688459645 0 0.0511992243198 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_89" type="box" pos="0.107532747071 0 -0.000899711557055" quat="0.999206530509 0 0.0398284996961 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_90" type="box" pos="0.108236762621 0 -0.000947867539979" quat="0.9995951424 0 0.0284526148212 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_91" type="box" pos="0.108941691935 0 -0.000979985399687" quat="0.999854244969 0 0.017073043575 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_92" type="box" pos="0.109647169696 0 -0.000996048491732" quat="0.999983804647 0 0.00569126031492 0" size="0.000362852424863 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
+    <geom name="terrain_93" type="box" pos="0.31 0 -0.001" quat="1 0 0 0" size="0.2 0.01 0.001" contype="0" conaffinity="1" condim="3" rgba="0.72 0.72 0.68 1"/>
   </worldbody>
-
-  <tendon>
-    <spatial name="cable_1_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_0_top"/>
-      <site site="bar_1_top"/>
-    </spatial>
-    <spatial name="cable_1_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_0_bottom"/>
-      <site site="bar_1_bottom"/>
-    </spatial>
-    <spatial name="strut_1" width="0.0002" rgba="0.15 0.35 0.85 1" springlength="0.00445">
-      <site site="bar_0_mid"/>
-      <site site="bar_1_mid"/>
-    </spatial>
-    <fixed name="shear_1" damping="1e-06" springlength="0">
-      <joint joint="strut_1_hinge_posterior" coef="0.5"/>
-      <joint joint="strut_1_hinge_anterior" coef="-0.5"/>
-    </fixed>
-    <spatial name="cable_2_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_1_top"/>
-      <site site="bar_2_top"/>
-    </spatial>
-    <spatial name="cable_2_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_1_bottom"/>
-      <site site="bar_2_bottom"/>
-    </spatial>
-    <spatial name="strut_2" width="0.0002" rgba="0.15 0.35 0.85 1" springlength="0.00445">
-      <site site="bar_1_mid"/>
-      <site site="bar_2_mid"/>
-    </spatial>
-    <fixed name="shear_2" damping="1e-06" springlength="0">
-      <joint joint="strut_2_hinge_posterior" coef="0.5"/>
-      <joint joint="strut_2_hinge_anterior" coef="-0.5"/>
-    </fixed>
-    <spatial name="cable_3_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_2_top"/>
-      <site site="bar_3_top"/>
-    </spatial>
-    <spatial name="cable_3_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_2_bottom"/>
-      <site site="bar_3_bottom"/>
-    </spatial>
-    <spatial name="strut_3" width="0.0002" rgba="0.15 0.35 0.85 1" springlength="0.00445">
-      <site site="bar_2_mid"/>
-      <site site="bar_3_mid"/>
-    </spatial>
-    <fixed name="shear_3" damping="1e-06" springlength="0">
-      <joint joint="strut_3_hinge_posterior" coef="0.5"/>
-      <joint joint="strut_3_hinge_anterior" coef="-0.5"/>
-    </fixed>
-    <spatial name="cable_4_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_3_top"/>
-      <site site="bar_4_top"/>
-    </spatial>
-    <spatial name="cable_4_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_3_bottom"/>
-      <site site="bar_4_bottom"/>
-    </spatial>
-    <spatial name="strut_4" width="0.0002" rgba="0.15 0.35 0.85 1" springlength="0.00445">
-      <site site="bar_3_mid"/>
-      <site site="bar_4_mid"/>
-    </spatial>
-    <fixed name="shear_4" damping="1e-06" springlength="0">
-      <joint joint="strut_4_hinge_posterior" coef="0.5"/>
-      <joint joint="strut_4_hinge_anterior" coef="-0.5"/>
-    </fixed>
-    <spatial name="cable_5_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_4_top"/>
-      <site site="bar_5_top"/>
-    </spatial>
-    <spatial name="cable_5_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_4_bottom"/>
-      <site site="bar_5_bottom"/>
-    </spatial>
-    <spatial name="strut_5" width="0.0002" rgba="0.15 0.35 0.85 1" springlength="0.00445">
-      <site site="bar_4_mid"/>
-      <site site="bar_5_mid"/>
-    </spatial>
-    <fixed name="shear_5" damping="1e-06" springlength="0">
-      <joint joint="strut_5_hinge_posterior" coef="0.5"/>
-      <joint joint="strut_5_hinge_anterior" coef="-0.5"/>
-    </fixed>
-    <spatial name="cable_6_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_5_top"/>
-      <site site="bar_6_top"/>
-    </spatial>
-    <spatial name="cable_6_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_5_bottom"/>
-      <site site="bar_6_bottom"/>
-    </spatial>
-    <spatial name="strut_6" width="0.0002" rgba="0.15 0.35 0.85 1" springlength="0.00445">
-      <site site="bar_5_mid"/>
-      <site site="bar_6_mid"/>
-    </spatial>
-    <fixed name="shear_6" damping="1e-06" springlength="0">
-      <joint joint="strut_6_hinge_posterior" coef="0.5"/>
-      <joint joint="strut_6_hinge_anterior" coef="-0.5"/>
-    </fixed>
-    <spatial name="cable_7_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_6_top"/>
-      <site site="bar_7_top"/>
-    </spatial>
-    <spatial name="cable_7_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_6_bottom"/>
-      <site site="bar_7_bottom"/>
-    </spatial>
-    <spatial name="strut_7" width="0.0002" rgba="0.15 0.35 0.85 1" springlength="0.00445">
-      <site site="bar_6_mid"/>
-      <site site="bar_7_mid"/>
-    </spatial>
-    <fixed name="shear_7" damping="1e-06" springlength="0">
-      <joint joint="strut_7_hinge_posterior" coef="0.5"/>
-      <joint joint="strut_7_hinge_anterior" coef="-0.5"/>
-    </fixed>
-    <spatial name="cable_8_top" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_7_top"/>
-      <site site="bar_8_top"/>
-    </spatial>
-    <spatial name="cable_8_bottom" actuatorfrclimited="true" actuatorfrcrange="-0.5 0" rgba="0.85 0.15 0.15 1" springlength="0.00445">
-      <site site="bar_7_bottom"/>
-      <site site="bar_8_bottom"/>
-    </spatial>
-    <spatial name="strut_8" width="0.0002" rgba="0.15 0.35 0.85 1" springlength="0.00445">
-      <site site="bar_7_mid"/>
-      <site site="bar_8_mid"/>
-    </spatial>
-    <fixed name="shear_8" damping="1e-06" springlength="0">
-      <joint joint="strut_8_hinge_posterior" coef="0.5"/>
-      <joint joint="strut_8_hinge_anterior" coef="-0.5"/>
-    </fixed>
-  </tendon>
-
-  <equality>
-    <connect name="grip_0" site1="foot_0" site2="grip_0_anchor" active="false"/>
-    <connect name="grip_1" site1="foot_1" site2="grip_1_anchor" active="false"/>
-    <connect name="grip_2" site1="foot_2" site2="grip_2_anchor" active="false"/>
-    <connect name="grip_3" site1="foot_3" site2="grip_3_anchor" active="false"/>
-    <connect name="grip_4" site1="foot_4" site2="grip_4_anchor" active="false"/>
-    <connect name="grip_5" site1="foot_5" site2="grip_5_anchor" active="false"/>
-    <connect name="grip_6" site1="foot_6" site2="grip_6_anchor" active="false"/>
-    <connect name="grip_7" site1="foot_7" site2="grip_7_anchor" active="false"/>
-    <connect name="grip_8" site1="foot_8" site2="grip_8_anchor" active="false"/>
-  </equality>
-
-  <actuator>
-    <general name="cable_1_top" tendon="cable_1_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_1_bottom" tendon="cable_1_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_2_top" tendon="cable_2_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_2_bottom" tendon="cable_2_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_3_top" tendon="cable_3_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_3_bottom" tendon="cable_3_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_4_top" tendon="cable_4_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_4_bottom" tendon="cable_4_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_5_top" tendon="cable_5_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_5_bottom" tendon="cable_5_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_6_top" tendon="cable_6_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_6_bottom" tendon="cable_6_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_7_top" tendon="cable_7_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_7_bottom" tendon="cable_7_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_8_top" tendon="cable_8_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_8_bottom" tendon="cable_8_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="strut_1_slide" joint="strut_1_slide" ctrlrange="0 0.8"/>
-    <general name="strut_2_slide" joint="strut_2_slide" ctrlrange="0 0.8"/>
-    <general name="strut_3_slide" joint="strut_3_slide" ctrlrange="0 0.8"/>
-    <general name="strut_4_slide" joint="strut_4_slide" ctrlrange="0 0.8"/>
-    <general name="strut_5_slide" joint="strut_5_slide" ctrlrange="0 0.8"/>
-    <general name="strut_6_slide" joint="strut_6_slide" ctrlrange="0 0.8"/>
-    <general name="strut_7_slide" joint="strut_7_slide" ctrlrange="0 0.8"/>
-    <general name="strut_8_slide" joint="strut_8_slide" ctrlrange="0 0.8"/>
-    <general name="shear_1" tendon="shear_1" ctrllimited="false"/>
-    <general name="shear_2" tendon="shear_2" ctrllimited="false"/>
-    <general name="shear_3" tendon="shear_3" ctrllimited="false"/>
-    <general name="shear_4" tendon="shear_4" ctrllimited="false"/>
-    <general name="shear_5" tendon="shear_5" ctrllimited="false"/>
-    <general name="shear_6" tendon="shear_6" ctrllimited="false"/>
-    <general name="shear_7" tendon="shear_7" ctrllimited="false"/>
-    <general name="shear_8" tendon="shear_8" ctrllimited="false"/>
-    <general name="leg_0_lift" joint="leg_0_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_1_lift" joint="leg_1_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_2_lift" joint="leg_2_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_3_lift" joint="leg_3_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_4_lift" joint="leg_4_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_5_lift" joint="leg_5_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_6_lift" joint="leg_6_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_7_lift" joint="leg_7_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-    <general name="leg_8_lift" joint="leg_8_lift" ctrlrange="-0.003 0.0012" input="pos" biastype="affine" gainprm="20" biasprm="0 -20 -0.25"/>
-  </actuator>
-
-  <sensor>
-
-    <tendonpos tendon="cable_1_top" name="cable_1_top_length"/>
-
-    <tendonvel tendon="cable_1_top" name="cable_1_top_velocity"/>
-
-    <tendonpos tendon="cable_1_bottom" name="cable_1_bottom_length"/>
-
-    <tendonvel tendon="cable_1_bottom" name="cable_1_bottom_velocity"/>
-
-    <tendonpos tendon="strut_1" name="strut_1_length"/>
-
-    <tendonvel tendon="strut_1" name="strut_1_velocity"/>
-
-    <tendonpos tendon="cable_2_top" name="cable_2_top_length"/>
-
-    <tendonvel tendon="cable_2_top" name="cable_2_top_velocity"/>
-
-    <tendonpos tendon="cable_2_bottom" name="cable_2_bottom_length"/>
-
-    <tendonvel tendon="cable_2_bottom" name="cable_2_bottom_velocity"/>
-
-    <tendonpos tendon="strut_2" name="strut_2_length"/>
-
-    <tendonvel tendon="strut_2" name="strut_2_velocity"/>
-
-    <tendonpos tendon="cable_3_top" name="cable_3_top_length"/>
-
-    <tendonvel tendon="cable_3_top" name="cable_3_top_velocity"/>
-
-    <tendonpos tendon="cable_3_bottom" name="cable_3_bottom_length"/>
-
-    <tendonvel tendon="cable_3_bottom" name="cable_3_bottom_velocity"/>
-
-    <tendonpos tendon="strut_3" name="strut_3_length"/>
-
-    <tendonvel tendon="strut_3" name="strut_3_velocity"/>
-
-    <tendonpos tendon="cable_4_top" name="cable_4_top_length"/>
-
-    <tendonvel tendon="cable_4_top" name="cable_4_top_velocity"/>
-
-    <tendonpos tendon="cable_4_bottom" name="cable_4_bottom_length"/>
-
-    <tendonvel tendon="cable_4_bottom" name="cable_4_bottom_velocity"/>
-
-    <tendonpos tendon="strut_4" name="strut_4_length"/>
-
-    <tendonvel tendon="strut_4" name="strut_4_velocity"/>
-
-    <tendonpos tendon="cable_5_top" name="cable_5_top_length"/>
-
-    <tendonvel tendon="cable_5_top" name="cable_5_top_velocity"/>
-
-    <tendonpos tendon="cable_5_bottom" name="cable_5_bottom_length"/>
-
-    <tendonvel tendon="cable_5_bottom" name="cable_5_bottom_velocity"/>
-
-    <tendonpos tendon="strut_5" name="strut_5_length"/>
-
-    <tendonvel tendon="strut_5" name="strut_5_velocity"/>
-
-    <tendonpos tendon="cable_6_top" name="cable_6_top_length"/>
-
-    <tendonvel tendon="cable_6_top" name="cable_6_top_velocity"/>
-
-    <tendonpos tendon="cable_6_bottom" name="cable_6_bottom_length"/>
-
-    <tendonvel tendon="cable_6_bottom" name="cable_6_bottom_velocity"/>
-
-    <tendonpos tendon="strut_6" name="strut_6_length"/>
-
-    <tendonvel tendon="strut_6" name="strut_6_velocity"/>
-
-    <tendonpos tendon="cable_7_top" name="cable_7_top_length"/>
-
-    <tendonvel tendon="cable_7_top" name="cable_7_top_velocity"/>
-
-    <tendonpos tendon="cable_7_bottom" name="cable_7_bottom_length"/>
-
-    <tendonvel tendon="cable_7_bottom" name="cable_7_bottom_velocity"/>
-
-    <tendonpos tendon="strut_7" name="strut_7_length"/>
-
-    <tendonvel tendon="strut_7" name="strut_7_velocity"/>
-
-    <tendonpos tendon="cable_8_top" name="cable_8_top_length"/>
-
-    <tendonvel tendon="cable_8_top" name="cable_8_top_velocity"/>
-
-    <tendonpos tendon="cable_8_bottom" name="cable_8_bottom_length"/>
-
-    <tendonvel tendon="cable_8_bottom" name="cable_8_bottom_velocity"/>
-
-    <tendonpos tendon="strut_8" name="strut_8_length"/>
-
-    <tendonvel tendon="strut_8" name="strut_8_velocity"/>
-    <contact geom1="foot_0" body2="world" name="foot_0_touch"/>
-    <contact geom1="foot_1" body2="world" name="foot_1_touch"/>
-    <contact geom1="foot_2" body2="world" name="foot_2_touch"/>
-    <contact geom1="foot_3" body2="world" name="foot_3_touch"/>
-    <contact geom1="foot_4" body2="world" name="foot_4_touch"/>
-    <contact geom1="foot_5" body2="world" name="foot_5_touch"/>
-    <contact geom1="foot_6" body2="world" name="foot_6_touch"/>
-    <contact geom1="foot_7" body2="world" name="foot_7_touch"/>
-    <contact geom1="foot_8" body2="world" name="foot_8_touch"/>
-  </sensor>
+  <keyframe>
+    <key name="start" qpos="0.01 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0"/>
+  </keyframe>
 </mujoco>

@@ -1,4 +1,4 @@
-"""Foundation: generator, names, masses, planarity, any number of segments (issue 2)."""
+"""Foundation: generator, scenes, names, masses, planarity, any number of segments."""
 
 import filecmp
 import pathlib
@@ -10,6 +10,7 @@ import pytest
 import caterpillar_mj as cm
 from caterpillar_mj import names
 from caterpillar_mj.models_io import MODELS_DIR, write_models
+from caterpillar_mj.terrain import TERRAINS
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
 
@@ -28,12 +29,38 @@ def test_generator_is_deterministic():
     assert cm.build_xml() == cm.build_xml()
 
 
-def test_scene_flat_includes_robot_and_matches_builder():
-    scene = mujoco.MjModel.from_xml_path(str(MODELS_DIR / "scene_flat.xml"))
-    built = cm.build_model()
-    assert (scene.nq, scene.nv, scene.nu, scene.ntendon, scene.nsensor, scene.neq) == (
-        built.nq, built.nv, built.nu, built.ntendon, built.nsensor, built.neq)
-    assert "include" in (MODELS_DIR / "scene_flat.xml").read_text()
+@pytest.mark.parametrize("terrain", sorted(TERRAINS))
+def test_scenes_include_the_robot_and_match_the_builder(terrain):
+    """Every scene includes caterpillar.xml and adds only the terrain (geoms, a light, the
+    start keyframe); after a reset to its keyframe the body stands exactly where the
+    simulation's own model (built for that terrain) puts it, on the same terrain geoms."""
+    path = MODELS_DIR / f"scene_{terrain}.xml"
+    text = path.read_text()
+    assert '<include file="caterpillar.xml"/>' in text
+    assert "<body" not in text and "<tendon" not in text and "<actuator" not in text
+    scene = mujoco.MjModel.from_xml_path(str(path))
+    built = cm.build_model(terrain=terrain)
+    assert (scene.nq, scene.nv, scene.nu, scene.ntendon, scene.nsensor, scene.neq,
+            scene.ngeom) == (built.nq, built.nv, built.nu, built.ntendon, built.nsensor,
+                             built.neq, built.ngeom)
+    d_scene, d_built = mujoco.MjData(scene), mujoco.MjData(built)
+    if scene.nkey:
+        mujoco.mj_resetDataKeyframe(scene, d_scene, 0)
+    mujoco.mj_forward(scene, d_scene)
+    mujoco.mj_forward(built, d_built)
+    for j in range(built.nbody):
+        name = mujoco.mj_id2name(built, mujoco.mjtObj.mjOBJ_BODY, j)
+        if name.startswith("grip_") or j == 0:
+            continue   # mocap anchors are parked off-scene until a grip locks
+        k = mujoco.mj_name2id(scene, mujoco.mjtObj.mjOBJ_BODY, name)
+        np.testing.assert_allclose(d_scene.xpos[k], d_built.xpos[j], atol=1e-12, err_msg=name)
+        np.testing.assert_allclose(d_scene.xmat[k], d_built.xmat[j], atol=1e-12, err_msg=name)
+    for k in range(built.ngeom):
+        name = mujoco.mj_id2name(built, mujoco.mjtObj.mjOBJ_GEOM, k)
+        if name and name.startswith(names.TERRAIN_PREFIX):
+            g = mujoco.mj_name2id(scene, mujoco.mjtObj.mjOBJ_GEOM, name)
+            np.testing.assert_allclose(d_scene.geom_xpos[g], d_built.geom_xpos[k], atol=1e-12)
+            np.testing.assert_allclose(scene.geom_size[g], built.geom_size[k], atol=1e-12)
 
 
 def test_names_and_mass():
