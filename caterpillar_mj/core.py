@@ -30,7 +30,7 @@ import mujoco
 import numpy as np
 
 from . import laws, mjcb
-from . import physics as views
+from . import views
 from .builder import build_model
 from .config import Config
 from .control.legs import Grip

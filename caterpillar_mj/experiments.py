@@ -26,7 +26,7 @@ slackens the bottom cable beyond the limit; an axial force F > 0 compresses the 
 "down", along the strut direction turned by -90 degrees in the x-z plane, and bends the
 segment to theta > 0 (like the free end of a loaded cantilever).
 
-How the rig holds a bar: :class:`caterpillar_mj.physics.ModelIndex` requires the root
+How the rig holds a bar: :class:`caterpillar_mj.views.ModelIndex` requires the root
 joints of ``bar_0`` and the strut joints, so they cannot be deleted from the spec. The rig
 instead gives the root joints an armature of ``HOLD_ARMATURE`` (1e3 kg, kg m^2): under the
 loads used here (< 0.2 N) the posterior bar then tilts less than 1e-6 rad and accelerates
@@ -56,7 +56,7 @@ from typing import Callable, Mapping
 import mujoco
 import numpy as np
 
-from . import geometry, names, physics
+from . import geometry, names, views
 from .config import Config
 from .control import impedance
 from .simulation import Simulation, SimulationError
@@ -244,7 +244,7 @@ class SegmentRig:
 
     def strut_direction_xz(self) -> np.ndarray:
         """Unit vector from the posterior to the anterior bar midpoint, world (x, z)."""
-        mid = physics.bar_mid_xz(self.sim.index, self.sim.data)
+        mid = views.bar_mid_xz(self.sim.index, self.sim.data)
         u = mid[1] - mid[0]
         return u / np.linalg.norm(u)
 

@@ -81,12 +81,6 @@ def command_for_rest_length(length_m, law: ElementLaw) -> np.ndarray:
     return np.clip((law.rest_length_relaxed_m - np.asarray(length_m)) / span, 0.0, 1.0)
 
 
-def cable_elastic_tension_n(length_m, cf, law: ElementLaw) -> np.ndarray:
-    """Tension without the damping term: T = F_s0/2 + K(cf) (L - L0(cf)), clamped to [0, Tmax]."""
-    t = law.resting_tension_n + stiffness_n_m(cf, law) * (length_m - rest_length_m(cf, law))
-    return np.clip(t, 0.0, law.max_tension_n)
-
-
 def cable_tension_n(length_m, velocity_m_s, cf, law: ElementLaw) -> np.ndarray:
     """Full cable law: T = F_s0/2 + K (L - L0) + C v, tension only (T >= 0)."""
     t = (law.resting_tension_n + stiffness_n_m(cf, law) * (length_m - rest_length_m(cf, law))

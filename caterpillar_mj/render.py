@@ -59,7 +59,7 @@ from .builder import build_model
 from .config import Config, from_dict
 from .control import callback
 from .control.legs import Grip
-from .physics import ModelIndex
+from .views import ModelIndex
 from .simulation import Trajectory
 from .terrain import Terrain, parse_terrain
 

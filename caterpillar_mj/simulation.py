@@ -19,7 +19,7 @@ import mujoco
 import numpy as np
 
 from . import laws
-from . import physics
+from . import views
 from .config import Config, default_config
 from .core import Core, HighLevel, SimulationError, State, read_state
 from .terrain import Terrain, parse_terrain
@@ -294,7 +294,7 @@ class Simulation:
             strut_length_m=strut, strut_force_n=laws.strut_force_n(vs, law),
             bending_rad=qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos], shear_rad=shear,
             foot_contact=raw["sensordata"] > 0, foot_xz_m=feet,
-            area_m2=physics.quad_areas_m2(top, bottom).sum(-1))
+            area_m2=views.quad_areas_m2(top, bottom).sum(-1))
         return out
 
 

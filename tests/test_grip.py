@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import caterpillar_mj as cm
-from caterpillar_mj import physics
+from caterpillar_mj import views
 from caterpillar_mj.control.legs import Grip, next_state
 
 N_SEGMENTS = 2
@@ -24,7 +24,7 @@ def config():
 
 def _foot_gap_m(sim, j):
     """Distance of foot j's sphere from the terrain surface (m)."""
-    centre = physics.foot_positions_xz(sim.index, sim.data)[j]
+    centre = views.foot_positions_xz(sim.index, sim.data)[j]
     _, _, dist = sim.terrain.project(centre[None, :])
     return float(dist[0]) - sim.config.geometry.foot_radius_m
 
@@ -79,7 +79,7 @@ def test_lowered_leg_locks_on_contact(config):
         sim.set_leg_commands([False, True, False])
         sim.step(_steps(sim, 0.3))
         assert sim.low.grip[1] is Grip.LIFTED
-        assert not physics.grips_active(sim.index, sim.data)[1]
+        assert not views.grips_active(sim.index, sim.data)[1]
         assert _foot_gap_m(sim, 1) > 0.5 * config.legs.stroke_m
         t_lower = sim.time_s
         sim.set_leg_commands([False, False, False])
@@ -88,7 +88,7 @@ def test_lowered_leg_locks_on_contact(config):
             if sim.low.grip[1] is Grip.LOCKED:
                 break
         assert sim.low.grip[1] is Grip.LOCKED
-        assert physics.grips_active(sim.index, sim.data)[1]
+        assert views.grips_active(sim.index, sim.data)[1]
         touchdowns = [e for e in sim.events if e[1] == "touchdown" and e[2] == 1]
         assert len(touchdowns) == 1 and touchdowns[0][0] > t_lower
         assert abs(_foot_gap_m(sim, 1)) < config.legs.grip_reach_m
@@ -103,17 +103,17 @@ def test_lift_releases_grip_and_foot_leaves_ground(config):
     the cubic path (T_leg) the leg is LIFTED with its foot a stroke off the ground."""
     with cm.Simulation(config, high_level=None) as sim:
         sim.step(_steps(sim, 0.05))
-        assert physics.grips_active(sim.index, sim.data).all()
+        assert views.grips_active(sim.index, sim.data).all()
         sim.set_leg_commands([False, True, False])
         sim.step(sim.steps_per_control)
         assert sim.low.grip[1] is Grip.LIFTING
-        assert not physics.grips_active(sim.index, sim.data)[1]
+        assert not views.grips_active(sim.index, sim.data)[1]
         assert [e[2] for e in sim.events if e[1] == "liftoff"] == [1]
         sim.step(_steps(sim, config.legs.move_time_s + 0.05))
         assert sim.low.grip[1] is Grip.LIFTED
         assert _foot_gap_m(sim, 1) > 0.8 * config.legs.stroke_m
-        assert not physics.foot_contacts(sim.index, sim.data)[1]
-        assert physics.grips_active(sim.index, sim.data)[[0, 2]].all()
+        assert not views.foot_contacts(sim.index, sim.data)[1]
+        assert views.grips_active(sim.index, sim.data)[[0, 2]].all()
 
 
 def _hang(config, ceiling, locked, duration_s=5.0):
@@ -132,7 +132,7 @@ def _hang(config, ceiling, locked, duration_s=5.0):
             sim.step(sim.steps_per_control)
             feet = sim.data.site_xpos[sim.index.foot_site[list(locked)]]
             excursion = np.maximum(excursion, np.linalg.norm(feet - start, axis=1))
-            pitch.append(physics.bar_pitch_rad(sim.index, sim.data))
+            pitch.append(views.bar_pitch_rad(sim.index, sim.data))
         assert all(sim.low.grip[j] is Grip.LOCKED for j in locked)
         return excursion, np.array(pitch)
 

@@ -10,7 +10,7 @@ import pytest
 
 import caterpillar_mj as cm
 from caterpillar_mj import experiments as ex
-from caterpillar_mj import geometry, physics
+from caterpillar_mj import geometry, views
 from caterpillar_mj.control import impedance
 
 B = 5.0e-3  # bar length b of models/caterpillar.yaml (m); checked in test_config_assumptions
@@ -74,7 +74,7 @@ def test_callback_applies_the_cable_law(config):
         # mj_step ran the callback at the start of its step: at t - dt, with the lengths that
         # mj_step leaves in ten_length (computed before integration).
         cf = sim.low.filtered_commands(sim.time_s - sim.model.opt.timestep)
-        lengths = physics.cable_lengths_m(sim.index, sim.data)
+        lengths = views.cable_lengths_m(sim.index, sim.data)
         expected = (config.strut.force_n / 2 + impedance.stiffness_n_m(cf, rig.law)
                     * (lengths - impedance.rest_length_m(cf, rig.law)))
         np.testing.assert_allclose(-sim.data.ctrl[sim.index.cable_act], expected, rtol=1e-9)
@@ -176,7 +176,7 @@ def test_load_limit_depends_on_strut_force_not_K(config):
 
 def _lateral_run(config, force_n, duration_s=0.3):
     with ex.SegmentRig(ex.segment_config(config)) as rig:
-        area0 = float(physics.segment_areas_m2(rig.sim.index, rig.sim.data)[0])
+        area0 = float(views.segment_areas_m2(rig.sim.index, rig.sim.data)[0])
         sample = rig.run(duration_s, ex.lateral_load(force_n, ramp_s=0.1))
     return sample, area0
 

@@ -188,9 +188,9 @@ def _cable_overstretched(sim):
 
 
 def _off_the_terrain(sim):
-    from caterpillar_mj import physics
+    from caterpillar_mj import views
 
-    _, _, h = sim.terrain.project(physics.bar_mid_xz(sim.index, sim.data))
+    _, _, h = sim.terrain.project(views.bar_mid_xz(sim.index, sim.data))
     return bool(np.all(np.abs(h) > sim.core.max_height_m))
 
 

@@ -17,7 +17,7 @@ import math
 import mujoco
 import numpy as np
 
-from .. import laws, physics
+from .. import laws, views
 from ..config import Config
 from ..terrain import Terrain
 from .legs import Grip, cubic_path, next_state
@@ -48,7 +48,7 @@ class LowLevelController:
         terrain: the surface, to pin grips on it.
     """
 
-    def __init__(self, config: Config, index: physics.ModelIndex, terrain: Terrain):
+    def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain):
         self.config = config
         self.index = index
         self.terrain = terrain
@@ -152,7 +152,7 @@ class LowLevelController:
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Element laws, every physics step: ``ctrl`` of the cable, shear and strut actuators.
 
-        Cables get -T, the elastic tension of :func:`laws.cable_elastic_tension_n` at the
+        Cables get -T, the elastic part T0 + K (L - L0) of :func:`laws.cable_tension_n` at the
         filtered command of :meth:`filtered_commands`; the model adds the damping -C v (cable
         actuator velocity bias, strut joint damping) and the clamps (see :meth:`_bind`).
         Written with four numpy operations into preallocated buffers and views of ``data``:
@@ -236,7 +236,7 @@ class LowLevelController:
             if (state is locked and not up) or (state is lifted and up):
                 continue   # no transition possible (the common case)
             if contacts is None:
-                contacts = physics.foot_contacts(ix, data).tolist()
+                contacts = views.foot_contacts(ix, data).tolist()
             done = (t - self._leg_t0[j]) >= self.config.legs.move_time_s
             new, touchdown = next_state(state, up, contacts[j], done)
             if new == state:

@@ -39,7 +39,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
-from .. import names, physics
+from .. import names, views
 from ..config import Config
 from ..laws import quadratic_states
 from ..terrain import Terrain
@@ -54,7 +54,7 @@ class NativeLowLevelController(LowLevelController):
     commands; it writes them only when a command changes.
     """
 
-    def __init__(self, config: Config, index: physics.ModelIndex, terrain: Terrain,
+    def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain,
                  model: mujoco.MjModel, data: mujoco.MjData):
         self._data = data
         self._act_adr = np.asarray(model.actuator_actadr[index.cable_act], dtype=np.int64)

@@ -18,7 +18,7 @@ import numpy as np
 from dm_control import mujoco
 
 from .. import mjcb
-from .. import physics as views
+from .. import views
 from ..config import Config, default_config
 from ..control.legs import Grip
 from ..control.lowlevel import LowLevelController
@@ -58,7 +58,7 @@ class Physics(mujoco.Physics):
     Attributes:
         core: the :class:`caterpillar_mj.core.Core` bound to this physics's ``MjData`` (None
             for a physics made from bare XML).
-        model_index: element ids of the model (:class:`caterpillar_mj.physics.ModelIndex`).
+        model_index: element ids of the model (:class:`caterpillar_mj.views.ModelIndex`).
         failure: the :class:`caterpillar_mj.SimulationError` of a failed step (the state was
             rolled back to before that step), or None; cleared by :meth:`reset`.
     """

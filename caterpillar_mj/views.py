@@ -1,4 +1,5 @@
-"""Named read-only views over ``MjModel`` / ``MjData``.
+"""Named read-only views over ``MjModel`` / ``MjData`` (module ``views``; the dm-control
+``Physics`` of the suite is :mod:`caterpillar_mj.suite.physics`).
 
 All ids are resolved once, from the names in :mod:`names`, into index arrays
 (:class:`ModelIndex`). Nothing outside this module indexes ``qpos``, ``ctrl``,
@@ -49,8 +50,6 @@ class ModelIndex:
     bar_top_site: np.ndarray       # (N+1,)
     bar_bottom_site: np.ndarray    # (N+1,)
     bar_mid_site: np.ndarray       # (N+1,)
-    root_qpos: np.ndarray          # (3,) x, z, pitch
-    root_dof: np.ndarray           # (3,)
 
     @classmethod
     def from_model(cls, model: mujoco.MjModel) -> "ModelIndex":
@@ -64,7 +63,6 @@ class ModelIndex:
         act = lambda nm: _id(model, O.mjOBJ_ACTUATOR, nm)
         site = lambda nm: _id(model, O.mjOBJ_SITE, nm)
         cables = [names.cable(i, s) for i in seg for s in names.CABLE_SIDES]
-        has_root = mujoco.mj_name2id(model, O.mjOBJ_JOINT, names.ROOT_JOINTS[0]) >= 0
         arr = lambda xs: np.array(list(xs), dtype=np.int64)
         return cls(
             n_segments=n,
@@ -90,9 +88,6 @@ class ModelIndex:
             bar_top_site=arr(site(names.bar_site(j, "top")) for j in legs),
             bar_bottom_site=arr(site(names.bar_site(j, "bottom")) for j in legs),
             bar_mid_site=arr(site(names.bar_site(j, "mid")) for j in legs),
-            # The root joints are absent when the posterior bar is held (experiments).
-            root_qpos=arr(model.jnt_qposadr[jnt(nm)] for nm in names.ROOT_JOINTS if has_root),
-            root_dof=arr(model.jnt_dofadr[jnt(nm)] for nm in names.ROOT_JOINTS if has_root),
         )
 
 
