@@ -20,6 +20,7 @@ from typing import Any, Mapping, Sequence
 import yaml
 
 from .errors import FieldError
+from .fileio import read_yaml
 
 DEFAULTS_PATH = pathlib.Path(__file__).resolve().parent.parent / "models" / "caterpillar.yaml"
 
@@ -272,26 +273,6 @@ class Config:
         return from_dict(_merge(self.to_dict(), _dotted_to_nested(dotted)))
 
 
-def _read_yaml(path: pathlib.Path) -> dict:
-    try:
-        text = pathlib.Path(path).read_text()
-    except FileNotFoundError:
-        raise ConfigError("config", f"file not found: {path}") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ConfigError("config", f"cannot read {path}: {exc}") from None
-    try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f" (line {mark.line + 1})" if mark is not None else ""
-        raise ConfigError("config", f"invalid YAML in {path}{where}") from None
-    if data is None:
-        return {}
-    if not isinstance(data, dict):
-        raise ConfigError("config", f"{path} must hold a mapping of sections, got {type(data).__name__}")
-    return data
-
-
 def _merge(base: dict, top: Mapping) -> dict:
     out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
     for key, value in top.items():
@@ -368,9 +349,9 @@ def load_config(path: str | pathlib.Path | None = None,
     Raises:
         ConfigError: naming the field, the value and the allowed range.
     """
-    data = _merge({}, _read_yaml(DEFAULTS_PATH))
+    data = _merge({}, read_yaml(DEFAULTS_PATH, "config", ConfigError))
     if path is not None:
-        data = _merge(data, _read_yaml(pathlib.Path(path)))
+        data = _merge(data, read_yaml(path, "config", ConfigError))
     data = _merge(data, _dotted_to_nested(overrides))
     return from_dict(data)
 

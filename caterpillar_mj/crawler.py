@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
 import os
-import pathlib
-import tempfile
 
 import numpy as np
 
+from . import fileio
 from .config import Config, default_config
 from .metrics import BIOLOGICAL, THESIS, compute_metrics
 from .simulation import Simulation, Trajectory
@@ -30,19 +28,9 @@ class CrawlResult:
 
     def to_json_dict(self) -> dict:
         return {"terrain": self.terrain, "duration_s": self.duration_s, "seed": self.seed,
-                "config": self.config.to_dict(), "metrics": _clean(self.metrics),
-                "per_segment": [_clean(r) for r in self.per_segment],
+                "config": self.config.to_dict(), "metrics": fileio.json_safe(self.metrics),
+                "per_segment": [fileio.json_safe(r) for r in self.per_segment],
                 "failed": self.trajectory.failed, "error": self.trajectory.error}
-
-
-def _clean(d: dict) -> dict:
-    """JSON-safe: NaN -> None."""
-    out = {}
-    for k, v in d.items():
-        if isinstance(v, float) and not math.isfinite(v):
-            v = None
-        out[k] = v
-    return out
 
 
 def crawl(terrain="flat", duration_s: float = 30.0, config: Config | None = None, seed: int = 0,
@@ -125,14 +113,4 @@ def format_table(result: CrawlResult) -> str:
 
 def write_json(result: CrawlResult, path: str | os.PathLike) -> None:
     """Write the DESIGN.md JSON atomically (no half-written file on failure)."""
-    path = pathlib.Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".json.tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            json.dump(result.to_json_dict(), fh, indent=2)
-            fh.write("\n")
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        pathlib.Path(tmp).unlink(missing_ok=True)
-        raise
+    fileio.write_json(path, result.to_json_dict())

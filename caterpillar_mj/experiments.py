@@ -47,16 +47,14 @@ Results are :class:`ExperimentResult` objects; :func:`cli_segment` prints them f
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
 import pathlib
-import tempfile
 from typing import Callable, Mapping
 
 import mujoco
 import numpy as np
 
-from . import geometry, names, physics
+from . import fileio, geometry, names, physics
 from .config import Config
 from .control import impedance
 from .simulation import Simulation, SimulationError
@@ -687,16 +685,7 @@ def format_table(result: ExperimentResult) -> str:
 
 def write_json(result: ExperimentResult, path: str | os.PathLike) -> None:
     """Write ``result.to_dict()`` to ``path`` atomically (temporary file, then rename)."""
-    path = pathlib.Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.resolve().parent, prefix=path.name, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            json.dump(result.to_dict(), fh, indent=2)
-            fh.write("\n")
-        os.replace(tmp, path)
-    except BaseException:
-        pathlib.Path(tmp).unlink(missing_ok=True)
-        raise
+    fileio.write_json(path, result.to_dict())
 
 
 def cli_segment(args, config: Config) -> int:

@@ -48,7 +48,6 @@ import pathlib
 import subprocess
 import sys
 import tempfile
-import uuid
 from typing import Iterable, Iterator, Sequence
 
 import mujoco
@@ -58,6 +57,7 @@ from . import gl, names
 from .builder import build_model
 from .config import Config, from_dict
 from .control import callback
+from .fileio import TMP_SUFFIX, atomic_write
 from .control.legs import Grip
 from .physics import ModelIndex
 from .simulation import Trajectory
@@ -613,23 +613,22 @@ def write_video(frames: Iterable[np.ndarray], path: "str | os.PathLike", fps: in
     import mediapy
 
     path = validate_video_path(path)
-    tmp = path.with_name(f".{path.stem}.{uuid.uuid4().hex[:8]}.tmp{VIDEO_SUFFIX}")
     frames = iter(frames)
+    first = next(frames, None)
+    if first is None:
+        raise RenderError(f"cannot write {path}: no frames")
     count = 0
-    try:
-        first = next(frames, None)
-        if first is None:
-            raise RenderError(f"cannot write {path}: no frames")
+
+    def encode(tmp: pathlib.Path) -> None:
+        nonlocal count
         with mediapy.VideoWriter(tmp, shape=first.shape[:2], fps=fps) as writer:
             writer.add_image(first)
             count = 1
             for frame in frames:
                 writer.add_image(frame)
                 count += 1
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+
+    atomic_write(path, encode, suffix=TMP_SUFFIX + VIDEO_SUFFIX)
     return count
 
 

@@ -30,6 +30,7 @@ from typing import Any, Mapping
 import numpy as np
 
 from .errors import FieldError
+from .fileio import read_yaml
 
 
 class TerrainError(FieldError):
@@ -401,13 +402,7 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]") -> Terrain:
 
 
 def _read_terrain_file(path: pathlib.Path) -> Mapping[str, Any]:
-    # The one YAML reader lives in config.py (DESIGN: only config.py reads YAML).
-    from .config import ConfigError, _read_yaml
-
-    try:
-        data = _read_yaml(path)
-    except ConfigError as exc:
-        raise TerrainError("terrain", str(exc).removeprefix("config: ")) from None
+    data = read_yaml(path, "terrain", TerrainError)
     if "name" not in data:
         raise TerrainError("terrain", f"{path} must hold a mapping with 'name' and optional 'params'")
     return data

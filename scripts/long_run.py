@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import pathlib
 import resource
 import subprocess
@@ -183,9 +182,9 @@ def main(argv=None) -> int:
           f"within {RSS_TOLERANCE:.0%}: {rss_ok}); full recording, {args.duration:g} s "
           f"({full['samples']} samples): {full['peak_rss_mb']:.1f} MB")
     args.json.parent.mkdir(parents=True, exist_ok=True)
-    tmp = args.json.with_suffix(args.json.suffix + ".tmp")
-    tmp.write_text(json.dumps(report, indent=2) + "\n")
-    os.replace(tmp, args.json)
+    from caterpillar_mj.fileio import write_json
+
+    write_json(args.json, report)
     print(f"wrote {args.json}")
     return 0 if report["ok"] else 1
 
