@@ -39,8 +39,8 @@ written to a file, encoding included (measured on a shared, loaded machine).
 
 from __future__ import annotations
 
-from .options import (MAX_FPS, MAX_SIZE_PX, MIN_SIZE_PX, RenderError, VIDEO_SUFFIX, VideoOptions, load_trajectory,
-    validate_video_path)
+from .options import (MAX_FPS, MAX_SIZE_PX, MIN_SIZE_PX, RenderError, VIDEO_SUFFIX, VideoOptions,
+                      load_trajectory, validate_video_path)
 from .camera import CAMERAS, DEFAULT_CAMERA, FOLLOW_CAMERA, FollowCamera, body_boxes_xz
 from .colours import SLACK_TENSION_N, cable_style, foot_style, strut_style
 from .frames import TrajectoryRenderer, frame_times_s, render_frames

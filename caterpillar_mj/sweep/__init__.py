@@ -51,7 +51,7 @@ from .spec import Run, SPEC_KEYS, SweepSpec, SweepSpecError, load_spec, parse_sp
 from .records import RUNS_DIR, STATUS_ERROR, STATUS_FAILED, STATUS_OK, run_path, run_task
 from .backends import BACKENDS, MAX_POOL_RESTARTS
 from .table import (PLOT_FILE, TABLE_FILE, build_table, read_table, slope_angle_deg, table_columns,
-    write_summary_plot, write_table)
+                    write_summary_plot, write_table)
 from .runner import SweepResult, benchmark_throughput, cli_sweep, run_sweep
 
 __all__ = ["BACKENDS", "MAX_POOL_RESTARTS", "PLOT_FILE", "RUNS_DIR", "Run", "SPEC_KEYS",
