@@ -86,7 +86,7 @@ def _tick_states(config: Config, duration_s: float) -> tuple[mujoco.MjModel, np.
 def _bare_rtf(model: mujoco.MjModel, states: np.ndarray, steps_per_state: int) -> float:
     """RTF of plain ``mj_step``: from each recorded state, the steps of one control period
     with ``ctrl`` fixed and no callback: the crawl's own physics without any Python."""
-    from .control import callback
+    from . import mjcb as callback
 
     work = mujoco.MjData(model)
     wall = 0.0
@@ -103,7 +103,7 @@ def _reference_rtf(duration_s: float) -> tuple[float, float]:
     """(RTF, steps/s) of dm-control's swimmer6 stepped with zero action."""
     from dm_control import suite
 
-    from .control import callback
+    from . import mjcb as callback
 
     with callback.suspended():
         env = suite.load("swimmer", "swimmer6", task_kwargs={"random": 0})

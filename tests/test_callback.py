@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import caterpillar_mj as cm
-from caterpillar_mj.control import callback
+from caterpillar_mj import mjcb
 
 N_STEPS = 600        # 0.3 s: several control periods and ~60 cable time constants
 CHUNK = 37           # deliberately not a multiple of the control period (5 steps)
@@ -96,10 +96,10 @@ def test_compile_between_steps_while_simulations_exist(solo):
 def test_close_unregisters_and_callback_is_restored():
     """A closed simulation is no longer dispatched to; the slot is restored after each step."""
     sim = _make(0.08)
-    assert callback.is_registered(sim.data)
+    assert mjcb.is_registered(sim.data)
     sim.step(3)
     assert mujoco.get_mjcb_control() is None
     sim.close()
-    assert not callback.is_registered(sim.data)
+    assert not mjcb.is_registered(sim.data)
     with pytest.raises(RuntimeError):
         sim.step(1)

@@ -9,7 +9,7 @@ import pytest
 
 import caterpillar_mj as cm
 from caterpillar_mj import geometry
-from caterpillar_mj.control import impedance
+from caterpillar_mj import laws
 from caterpillar_mj.control.cpg import CentralPatternGenerator, Kind, end_leg, step_table
 from caterpillar_mj.control.ganglia import Ganglia, stance_commands, swing_commands
 
@@ -89,7 +89,7 @@ def test_swing_combination_fig_7_9():
 
 def test_ganglia_two_segment_average():
     """Thesis 7.3.2: on Lk touchdown, Hk and H(k-1) are set to their average angle."""
-    law = impedance.ElementLaw.from_config(CFG)
+    law = laws.ElementLaw.from_config(CFG)
     b, h = CFG.geometry.bar_length_m, CFG.geometry.leg_length_m
     g = Ganglia(8, b, h, law, 90.0, 0.3)
     L = np.full(16, 4.45e-3)
@@ -97,7 +97,7 @@ def test_ganglia_two_segment_average():
     assert g.on_touchdown(2, L) == [1, 2]
     bends = []
     for i in (1, 2):
-        l1, l2 = (impedance.rest_length_m(c, law) for c in g.stance[i])
+        l1, l2 = (laws.rest_length_m(c, law) for c in g.stance[i])
         bends.append(geometry.strut_and_bending(l1, l2, b)[1])
     assert bends[0] == pytest.approx(bends[1], abs=1e-9)
     assert math.degrees(bends[0]) == pytest.approx(5.0, abs=0.3)
@@ -120,7 +120,7 @@ def test_appendix_b_zero_reaction_without_gravity(target_deg):
     # Without weight to carry the legs do not press (legs.press_m preloads foot and grip).
     cfg = cm.load_config(overrides={"geometry.n_segments": 1, "sim.gravity_m_s2": 0.0,
                                     "legs.press_m": 0.0})
-    law = impedance.ElementLaw.from_config(cfg)
+    law = laws.ElementLaw.from_config(cfg)
     b, h = cfg.geometry.bar_length_m, cfg.geometry.pin_offset_m
     results = {}
     for label in ("fitted", "unfitted"):

@@ -11,7 +11,7 @@ import pytest
 import caterpillar_mj as cm
 from caterpillar_mj import experiments as ex
 from caterpillar_mj import geometry, views
-from caterpillar_mj.control import impedance
+from caterpillar_mj import laws
 
 B = 5.0e-3  # bar length b of models/caterpillar.yaml (m); checked in test_config_assumptions
 
@@ -35,11 +35,11 @@ def test_equilibrium_lengths_forces_and_shape(config, commands):
     angle of eq. 6.13, theta = 2 asin((L01 - L02)/(2b)), from geometry.strut_and_bending."""
     r = ex.equilibrium(config, commands)
     m, p = r.measured, r.predicted
-    law = impedance.ElementLaw.from_config(config)
+    law = laws.ElementLaw.from_config(config)
     l01, l02 = p["top_length_m"], p["bottom_length_m"]
     # the prediction really is the law's virtual length at (nearly) the command
-    assert l01 == pytest.approx(float(impedance.rest_length_m(commands[0], law)), rel=1e-3)
-    assert l02 == pytest.approx(float(impedance.rest_length_m(commands[1], law)), rel=1e-3)
+    assert l01 == pytest.approx(float(laws.rest_length_m(commands[0], law)), rel=1e-3)
+    assert l02 == pytest.approx(float(laws.rest_length_m(commands[1], law)), rel=1e-3)
     assert m["top_length_m"] == pytest.approx(l01, rel=0.01)
     assert m["bottom_length_m"] == pytest.approx(l02, rel=0.01)
     t0 = config.strut.force_n / 2
@@ -75,8 +75,8 @@ def test_callback_applies_the_cable_law(config):
         # mj_step leaves in ten_length (computed before integration).
         cf = sim.low.filtered_commands(sim.time_s - sim.model.opt.timestep)
         lengths = views.cable_lengths_m(sim.index, sim.data)
-        expected = (config.strut.force_n / 2 + impedance.stiffness_n_m(cf, rig.law)
-                    * (lengths - impedance.rest_length_m(cf, rig.law)))
+        expected = (config.strut.force_n / 2 + laws.stiffness_n_m(cf, rig.law)
+                    * (lengths - laws.rest_length_m(cf, rig.law)))
         np.testing.assert_allclose(-sim.data.ctrl[sim.index.cable_act], expected, rtol=1e-9)
         np.testing.assert_allclose(sim.data.ctrl[sim.index.strut_act], config.strut.force_n)
 
@@ -189,8 +189,8 @@ def test_shear_without_internal_torque(config):
     held, area0 = _lateral_run(config, force)
     free, _ = _lateral_run(config.replace(**{"shear.stiffness_n_m_rad": 0.0}), force)
     beta = abs(held.last("shear_rad"))
-    rest = float(impedance.rest_length_m(config.cpg.stance_command,
-                                         impedance.ElementLaw.from_config(config)))
+    rest = float(laws.rest_length_m(config.cpg.stance_command,
+                                         laws.ElementLaw.from_config(config)))
     assert beta == pytest.approx(float(geometry.shear_angle_under_lateral_force_rad(
         force, rest, config.shear.stiffness_n_m_rad)), rel=0.10)
     assert np.abs(free.shear_rad).max() > 10 * beta

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import caterpillar_mj as cm
-from caterpillar_mj.control import impedance
+from caterpillar_mj import laws
 from caterpillar_mj.laws import quadratic_states
 
 STATE_BOUND_M = 1e-9          # strut lengths, centre of mass, feet after 10 s (measured 1e-15)
@@ -73,7 +73,7 @@ def test_actuator_force_is_the_cable_law():
                 L, v = d.ten_length[ix.cable_tendon], d.ten_velocity[ix.cable_tendon]
                 cf = low.filtered_commands(d.time)
                 assert np.allclose(d.act[m.actuator_actadr[ix.cable_act]], cf, atol=1e-12)
-                tension = impedance.cable_tension_n(L, v, cf, low.law)
+                tension = laws.cable_tension_n(L, v, cf, low.law)
                 force = d.actuator_force[ix.cable_act] + d.actuator_force[quad].reshape(2, -1).sum(0)
                 worst = max(worst, float(np.abs(force + tension).max()))
                 sim.step(1)

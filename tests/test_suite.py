@@ -16,7 +16,7 @@ from dm_control import suite as dm_suite
 from dm_env import specs, test_utils
 
 from caterpillar_mj import gl, names
-from caterpillar_mj import mjcb as callback
+from caterpillar_mj import mjcb
 from caterpillar_mj.control.legs import Grip
 
 TASKS = ("crawl", "climb_incline", "climb_vertical", "crawl_curved", "crawl_upside_down")
@@ -210,8 +210,8 @@ def test_physics_copy_has_its_own_controller(backend):
     twin = phys.copy()
     assert isinstance(twin, cs.Physics) and twin.low is not phys.low
     native = backend == "native"   # the native law is MuJoCo's: nothing registered
-    assert callback.is_registered(twin.data.ptr) is (not native)
-    assert callback.is_registered(phys.data.ptr) is (not native)
+    assert mjcb.is_registered(twin.data.ptr) is (not native)
+    assert mjcb.is_registered(phys.data.ptr) is (not native)
     phys.step(10)
     twin.step(10)
     np.testing.assert_array_equal(twin.data.qpos, phys.data.qpos)
@@ -226,7 +226,7 @@ def test_physics_copy_has_its_own_controller(backend):
     assert np.abs(twin.strut_lengths() - phys.strut_lengths()).max() > 1e-5
     ptr = twin.data.ptr
     twin.free()
-    assert not callback.is_registered(ptr)   # unregistered: the address may be reused
+    assert not mjcb.is_registered(ptr)   # unregistered: the address may be reused
     phys.step(5)
     assert np.all(np.isfinite(phys.data.qpos))
 
@@ -235,7 +235,7 @@ def test_compilation_with_a_callback_installed():
     env = make()
     env.reset()
     env.step(np.zeros(2))
-    with callback.active():   # a Python mjcb_control is installed here
+    with mjcb.active():   # a Python mjcb_control is installed here
         physics = cs.Physics.from_config(CONFIG, "vertical")
     physics.step(5)
     assert np.all(np.isfinite(physics.data.qpos))

@@ -19,7 +19,7 @@ from typing import Sequence
 import numpy as np
 
 from .. import geometry
-from . import impedance
+from .. import laws
 
 
 def swing_commands(level1: float, stance_top: float, stance_bottom: float) -> tuple[float, float]:
@@ -30,7 +30,7 @@ def swing_commands(level1: float, stance_top: float, stance_bottom: float) -> tu
 
 
 def stance_commands(l1_m: float, l2_m: float, target_angle_rad: float, bar_length_m: float,
-                    leg_length_m: float, law: impedance.ElementLaw) -> tuple[float, float]:
+                    leg_length_m: float, law: laws.ElementLaw) -> tuple[float, float]:
     """Single-segment algorithm (Appendix B): commands whose rest lengths fit the pinned feet.
 
     Returns:
@@ -38,8 +38,8 @@ def stance_commands(l1_m: float, l2_m: float, target_angle_rad: float, bar_lengt
     """
     l1_new, l2_new = geometry.single_segment_lengths(l1_m, l2_m, target_angle_rad,
                                                      bar_length_m, leg_length_m)
-    return (float(impedance.command_for_rest_length(l1_new, law)),
-            float(impedance.command_for_rest_length(l2_new, law)))
+    return (float(laws.command_for_rest_length(l1_new, law)),
+            float(laws.command_for_rest_length(l2_new, law)))
 
 
 class Ganglia:
@@ -56,7 +56,7 @@ class Ganglia:
     """
 
     def __init__(self, n_segments: int, bar_length_m: float, leg_length_m: float,
-                 law: impedance.ElementLaw, stance_angle_deg: float, initial_command: float,
+                 law: laws.ElementLaw, stance_angle_deg: float, initial_command: float,
                  enabled: bool = True):
         self.n = n_segments
         self.b, self.h, self.law = bar_length_m, leg_length_m, law

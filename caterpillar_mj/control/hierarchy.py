@@ -11,7 +11,7 @@ from typing import Sequence
 import numpy as np
 
 from ..config import Config
-from . import impedance
+from .. import laws
 from .cpg import CentralPatternGenerator
 from .ganglia import Ganglia
 
@@ -29,7 +29,7 @@ class HighLevelController:
         self.config = config
         self.cpg = CentralPatternGenerator(g.n_segments, config.cpg, start_s)
         self.ganglia = Ganglia(g.n_segments, g.bar_length_m, g.pin_offset_m,
-                               impedance.ElementLaw.from_config(config),
+                               laws.ElementLaw.from_config(config),
                                config.ganglia.stance_angle_deg, config.cpg.stance_command,
                                config.ganglia.enabled)
         self._last = None   # (modulation, quiet-until time, output) of the last update
