@@ -4,31 +4,18 @@ from __future__ import annotations
 
 import os
 import pathlib
-import tempfile
 import xml.sax.saxutils as su
 
 import mujoco
 import numpy as np
 
-from . import mjcb, names
+from . import fileio, mjcb, names
 from .builder import build_spec, initial_root_pose
 from .config import Config, DEFAULTS_PATH, default_config
 from .terrain import TERRAINS, Terrain, parse_terrain
 
 MODELS_DIR = DEFAULTS_PATH.parent
 ROBOT_FILE = "caterpillar.xml"
-
-
-def _atomic_write(path: pathlib.Path, text: str) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        pathlib.Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def _fmt(values, digits: int = 12) -> str:
@@ -96,6 +83,6 @@ def write_models(config: Config | None = None, out: str | os.PathLike | None = N
         files[f"scene_{name}.xml"] = scene_xml(config, name)
     for fname, text in files.items():
         path = out / fname
-        _atomic_write(path, text)
+        fileio.atomic_write(path, text)
         written.append(path)
     return written

@@ -18,8 +18,7 @@ from typing import Any, Callable
 import mujoco
 import numpy as np
 
-from . import laws
-from . import views
+from . import fileio, laws, views
 from .config import Config, default_config
 from .core import Core, HighLevel, SimulationError, State, read_state
 from .terrain import Terrain, parse_terrain
@@ -79,24 +78,16 @@ class Trajectory:
         return self.strut_length_m.shape[1]
 
     def save(self, path: str | pathlib.Path) -> None:
-        """Write an ``.npz`` file atomically (temporary file, then rename)."""
+        """Write an ``.npz`` file atomically (:func:`caterpillar_mj.fileio.atomic_path`)."""
         import json
-        import os
-        import tempfile
 
-        path = pathlib.Path(path)
         arrays = {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
                   if isinstance(getattr(self, f.name), np.ndarray)}
         meta = {"events": self.events, "terrain": self.terrain, "config": self.config,
                 "seed": self.seed, "failed": self.failed, "error": self.error}
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".npz.tmp")
-        try:
-            with os.fdopen(fd, "wb") as fh:
+        with fileio.atomic_path(path, suffix=".tmp.npz") as tmp:
+            with open(tmp, "wb") as fh:
                 np.savez_compressed(fh, meta=np.array(json.dumps(meta)), **arrays)
-            os.replace(tmp, path)
-        except BaseException:
-            pathlib.Path(tmp).unlink(missing_ok=True)
-            raise
 
     @classmethod
     def load(cls, path: str | pathlib.Path) -> "Trajectory":
