@@ -155,10 +155,14 @@ def segment_areas_m2(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
 
 
 def quad_areas_m2(top: np.ndarray, bot: np.ndarray) -> np.ndarray:
-    """Shoelace areas of quads (bot_{i-1}, bot_i, top_i, top_{i-1}); top/bot (..., N+1, 2)."""
-    quad = np.stack([bot[..., :-1, :], bot[..., 1:, :], top[..., 1:, :], top[..., :-1, :]], -2)
-    x, z = quad[..., 0], quad[..., 1]
-    return 0.5 * np.abs((x * np.roll(z, -1, -1) - np.roll(x, -1, -1) * z).sum(-1))
+    """Areas of the quads (bot_{i-1}, bot_i, top_i, top_{i-1}); top/bot (..., N+1, 2) in m.
+
+    The shoelace formula of a quadrilateral p0 p1 p2 p3 reduces to half the cross product
+    of its diagonals: |(p2 - p0) x (p3 - p1)| / 2.
+    """
+    d1 = top[..., 1:, :] - bot[..., :-1, :]     # p2 - p0
+    d2 = top[..., :-1, :] - bot[..., 1:, :]     # p3 - p1
+    return 0.5 * np.abs(d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0])
 
 
 def centre_of_mass_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:

@@ -142,6 +142,7 @@ class Physics(mujoco.Physics):
     def _attach(self, core: Core) -> None:
         self._detach()
         self.core = core
+        self._surface_pieces = _SurfacePieces(core.terrain)
         # Unregister when this physics goes away, even without free(). The finalizer holds
         # the core (and so the MjData): its address cannot be reused before it unregisters.
         self._finalizer = weakref.finalize(self, core.close)
@@ -266,7 +267,7 @@ class Physics(mujoco.Physics):
         com = views.centre_of_mass_xz(ix, d)
         points = np.vstack([com[None], views.bar_mid_xz(ix, d)])
         s, _, height = self.terrain.project(points)
-        angle, curvature = _surface_angle_and_curvature(self.terrain, s)
+        angle, curvature = self._surface_pieces.angle_and_curvature(s)
         # The bar's anterior axis is its body x axis; its angle in the x-z plane is -pitch.
         rel = _wrap(-views.bar_pitch_rad(ix, d) - angle[1:])
         tangent = np.array([math.cos(angle[0]), math.sin(angle[0])])
@@ -282,15 +283,19 @@ def _wrap(angle: np.ndarray) -> np.ndarray:
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
 
 
-def _surface_angle_and_curvature(terrain: Terrain, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Tangent angle (rad, CCW from +x) and signed curvature (1/m) of the surface at arc lengths s.
+class _SurfacePieces:
+    """The terrain's pieces as arrays, for tangent angles and curvatures at arc lengths."""
 
-    Past the ends of the modelled surface the first / last (straight) piece continues.
-    """
-    lengths = np.array([p.length_m for p in terrain.pieces])
-    starts = np.concatenate([[0.0], np.cumsum(lengths)[:-1]])
-    k = np.clip(np.searchsorted(starts, s, side="right") - 1, 0, len(lengths) - 1)
-    a0 = np.array([terrain.pieces[i].start_angle_rad for i in k])
-    kappa = np.array([terrain.pieces[i].curvature_1_m for i in k])
-    ds = np.clip(s - starts[k], 0.0, lengths[k])
-    return a0 + kappa * ds, kappa
+    def __init__(self, terrain: Terrain):
+        self.lengths = np.array([p.length_m for p in terrain.pieces])
+        self.starts = np.concatenate([[0.0], np.cumsum(self.lengths)[:-1]])
+        self.angles = np.array([p.start_angle_rad for p in terrain.pieces])
+        self.curvatures = np.array([p.curvature_1_m for p in terrain.pieces])
+
+    def angle_and_curvature(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Tangent angle (rad, CCW from +x) and signed curvature (1/m) at arc lengths ``s``
+        (m); past the ends of the modelled surface the first / last piece continues."""
+        k = np.clip(np.searchsorted(self.starts, s, side="right") - 1, 0, len(self.lengths) - 1)
+        kappa = self.curvatures[k]
+        ds = np.clip(s - self.starts[k], 0.0, self.lengths[k])
+        return self.angles[k] + kappa * ds, kappa

@@ -14,10 +14,9 @@ from dm_control.suite import base
 from dm_control.utils import rewards
 from dm_env import specs
 
-from .. import names
+from .. import laws, names, views
 from ..control.hierarchy import HighLevelController
 from ..control.legs import Grip
-from ..core import State
 from ..metrics import THESIS
 from .physics import Physics, SurfaceState
 
@@ -163,11 +162,12 @@ class Caterpillar(base.Task):
         the last step of the time limit (where dm-control does not ask) is recorded too.
         """
         state, surface = self._measure(physics, refresh=True)
-        locked = state.grip_state == int(Grip.LOCKED)
+        time_s = float(physics.data.time)
+        locked = state["grip_state"] == int(Grip.LOCKED)
         if locked.any():
             self._unlocked_since = None
         elif self._unlocked_since is None:
-            self._unlocked_since = state.time_s
+            self._unlocked_since = time_s
         self.reward_terms = {
             "velocity": float(rewards.tolerance(
                 surface.velocity_m_s, bounds=(self.target_velocity_m_s, float("inf")),
@@ -176,15 +176,14 @@ class Caterpillar(base.Task):
                 surface.orientation_rad, bounds=(-_UPRIGHT_BOUND_RAD, _UPRIGHT_BOUND_RAD),
                 margin=_UPRIGHT_BOUND_RAD)),
             "grip": float(locked.mean()),
-            "effort": float(np.mean(state.cable_filtered_command)),
+            "effort": float(np.mean(state["cable_command"])),
         }
         if not self.termination_reason:
-            self.termination_reason = self._termination_reason(physics, state, surface)
+            self.termination_reason = self._termination_reason(physics, time_s, surface)
 
-    def _termination_reason(self, physics: Physics, state: State, surface: SurfaceState) -> str:
+    def _termination_reason(self, physics: Physics, t: float, surface: SurfaceState) -> str:
         if physics.failure is not None:
             return f"simulation failed: {physics.failure}"
-        t = state.time_s
         unlocked_s = t - self._unlocked_since if self._unlocked_since is not None else 0.0
         if unlocked_s >= UNLOCKED_GRACE_S - 1e-12:
             return f"detached: no foot locked for {unlocked_s:.3f} s (t = {t:.4f} s)"
@@ -194,37 +193,28 @@ class Caterpillar(base.Task):
                     f"(limit {limit * 1e3:.1f} mm, t = {t:.4f} s)")
         return ""
 
-    def _measure(self, physics: Physics, refresh: bool = False) -> tuple[State, SurfaceState]:
+    def _measure(self, physics: Physics, refresh: bool = False
+                 ) -> tuple[dict[str, np.ndarray], SurfaceState]:
         d = physics.data.ptr
         cached = self._measured
         if (refresh or cached is None or cached[0] != id(physics) or cached[1] != d.time
                 or not np.array_equal(cached[2], d.qpos)):
-            cached = (id(physics), d.time, d.qpos.copy(), physics.snapshot(),
+            cached = (id(physics), d.time, d.qpos.copy(), _body_observations(physics),
                       physics.surface_state())
             self._measured = cached
         return cached[3], cached[4]
 
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
         """See the observation table of ``docs/suite.md``."""
-        state, surface = self._measure(physics)
-        f = lambda x: np.array(x, dtype=np.float64)
-        obs = collections.OrderedDict()
-        obs["cable_length"] = f(state.cable_length_m)
-        obs["cable_velocity"] = f(state.cable_velocity_m_s)
-        obs["cable_tension"] = f(state.cable_tension_n)
-        obs["cable_command"] = f(state.cable_filtered_command)
-        obs["strut_length"] = f(state.strut_length_m)
-        obs["bending"] = f(state.bending_rad)
-        obs["shear"] = f(state.shear_rad)
-        obs["foot_contact"] = f(state.foot_contact)
-        obs["grip_state"] = f(state.grip_state)
-        obs["orientation"] = f([surface.orientation_rad])
-        obs["velocity"] = f([surface.velocity_m_s])
-        obs["height"] = f([surface.height_m])
+        body, surface = self._measure(physics)
+        obs = collections.OrderedDict((key, value.copy()) for key, value in body.items())
+        obs["orientation"] = np.array([surface.orientation_rad])
+        obs["velocity"] = np.array([surface.velocity_m_s])
+        obs["height"] = np.array([surface.height_m])
         if self.action_mode == "hierarchy":
-            step, phase = _cpg_step_and_phase(self.high, state.time_s)
-            obs["cpg_step"] = f([step])
-            obs["cpg_phase"] = f([phase])
+            step, phase = _cpg_step_and_phase(self.high, float(physics.data.time))
+            obs["cpg_step"] = np.array([float(step)])
+            obs["cpg_phase"] = np.array([phase])
         return obs
 
     def get_reward(self, physics: Physics) -> float:
@@ -238,6 +228,24 @@ class Caterpillar(base.Task):
         if not self.reward_terms:   # called before any step was measured
             self.after_step(physics)
         return 0.0 if self.termination_reason else None
+
+
+def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
+    """The body's observations (float64 arrays, SI units) in the order of ``docs/suite.md``:
+    the :class:`caterpillar_mj.State` fields an agent sees, read without the rest of the
+    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes."""
+    ix, d, low = physics.model_index, physics.data.ptr, physics.low
+    length = views.cable_lengths_m(ix, d)
+    velocity = views.cable_velocities_m_s(ix, d)
+    cf = low.filtered_commands(d.time)
+    return {"cable_length": length, "cable_velocity": velocity,
+            "cable_tension": laws.cable_tension_n(length, velocity, cf, low.law),
+            "cable_command": cf,
+            "strut_length": views.strut_lengths_m(ix, d),
+            "bending": views.bending_angles_rad(ix, d),
+            "shear": views.shear_angles_rad(ix, d),
+            "foot_contact": views.foot_contacts(ix, d).astype(np.float64),
+            "grip_state": low.grip_states.astype(np.float64)}
 
 
 def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
@@ -270,6 +278,24 @@ def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
         which = ", ".join(f"{labels[i]}={arr[i]}" for i in bad)
         raise ActionError(f"action: entries must be finite, got {which}")
     return np.clip(arr, spec.minimum, spec.maximum)
+
+
+def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
+    """The body's observations (float64 arrays, SI units) in the order of ``docs/suite.md``:
+    the :class:`caterpillar_mj.State` fields an agent sees, read without the rest of the
+    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes."""
+    ix, d, low = physics.model_index, physics.data.ptr, physics.low
+    length = views.cable_lengths_m(ix, d)
+    velocity = views.cable_velocities_m_s(ix, d)
+    cf = low.filtered_commands(d.time)
+    return {"cable_length": length, "cable_velocity": velocity,
+            "cable_tension": laws.cable_tension_n(length, velocity, cf, low.law),
+            "cable_command": cf,
+            "strut_length": views.strut_lengths_m(ix, d),
+            "bending": views.bending_angles_rad(ix, d),
+            "shear": views.shear_angles_rad(ix, d),
+            "foot_contact": views.foot_contacts(ix, d).astype(np.float64),
+            "grip_state": low.grip_states.astype(np.float64)}
 
 
 def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
