@@ -23,6 +23,7 @@ from ..config import Config, default_config
 from ..control.legs import Grip
 from ..control.lowlevel import LowLevelController
 from ..core import Core, SimulationError, State
+from ..surface import SurfaceProjector
 from ..terrain import Terrain, parse_terrain
 
 _STATE_SIG = _mujoco.mjtState.mjSTATE_INTEGRATION
@@ -142,7 +143,7 @@ class Physics(mujoco.Physics):
     def _attach(self, core: Core) -> None:
         self._detach()
         self.core = core
-        self._surface_pieces = _SurfacePieces(core.terrain)
+        self._projector = SurfaceProjector(core.terrain)
         # Unregister when this physics goes away, even without free(). The finalizer holds
         # the core (and so the MjData): its address cannot be reused before it unregisters.
         self._finalizer = weakref.finalize(self, core.close)
@@ -266,8 +267,7 @@ class Physics(mujoco.Physics):
         ix, d = self.model_index, self.data.ptr
         com = views.centre_of_mass_xz(ix, d)
         points = np.vstack([com[None], views.bar_mid_xz(ix, d)])
-        s, _, height = self.terrain.project(points)
-        angle, curvature = self._surface_pieces.angle_and_curvature(s)
+        s, height, angle, curvature = self._projector.project(points)
         # The bar's anterior axis is its body x axis; its angle in the x-z plane is -pitch.
         rel = _wrap(-views.bar_pitch_rad(ix, d) - angle[1:])
         tangent = np.array([math.cos(angle[0]), math.sin(angle[0])])
@@ -281,21 +281,3 @@ class Physics(mujoco.Physics):
 def _wrap(angle: np.ndarray) -> np.ndarray:
     """Angles to [-pi, pi)."""
     return (angle + math.pi) % (2.0 * math.pi) - math.pi
-
-
-class _SurfacePieces:
-    """The terrain's pieces as arrays, for tangent angles and curvatures at arc lengths."""
-
-    def __init__(self, terrain: Terrain):
-        self.lengths = np.array([p.length_m for p in terrain.pieces])
-        self.starts = np.concatenate([[0.0], np.cumsum(self.lengths)[:-1]])
-        self.angles = np.array([p.start_angle_rad for p in terrain.pieces])
-        self.curvatures = np.array([p.curvature_1_m for p in terrain.pieces])
-
-    def angle_and_curvature(self, s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Tangent angle (rad, CCW from +x) and signed curvature (1/m) at arc lengths ``s``
-        (m); past the ends of the modelled surface the first / last piece continues."""
-        k = np.clip(np.searchsorted(self.starts, s, side="right") - 1, 0, len(self.lengths) - 1)
-        kappa = self.curvatures[k]
-        ds = np.clip(s - self.starts[k], 0.0, self.lengths[k])
-        return self.angles[k] + kappa * ds, kappa

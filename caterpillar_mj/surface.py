@@ -1,0 +1,71 @@
+"""Nearest surface points of a few points at a time, in plain Python (observations).
+
+:meth:`caterpillar_mj.Terrain.project` is vectorised numpy: right for many points, but for the
+ten points an observation projects every control period (centre of mass and bar midpoints)
+its cost is numpy's per-call overhead, repeated for every piece. :class:`SurfaceProjector`
+does the same exact line / arc geometry with ``math`` on floats; a test checks that both
+give the same arc lengths, points and distances (to 1e-15 m).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .terrain import Terrain
+
+_TWO_PI = 2.0 * math.pi
+
+
+class SurfaceProjector:
+    """Exact projection onto ``terrain``'s pieces (lines and arcs), one point at a time.
+
+    Past both ends of the modelled surface the first / last straight piece continues, as in
+    :meth:`Terrain.project`.
+    """
+
+    def __init__(self, terrain: Terrain):
+        self._pieces = []
+        start, last = 0.0, len(terrain.pieces) - 1
+        for k, p in enumerate(terrain.pieces):
+            a0, kappa = p.start_angle_rad, p.curvature_1_m
+            lo = -math.inf if k == 0 else 0.0
+            hi = math.inf if k == last else p.length_m
+            self._pieces.append((p.start_xz[0], p.start_xz[1], a0, math.cos(a0), math.sin(a0),
+                                 kappa, p.length_m, start, lo, hi))
+            start += p.length_m
+
+    def project_one(self, x: float, z: float) -> tuple[float, float, float, float]:
+        """(arc length s [m], signed distance [m] (> 0 on the body's side), tangent angle
+        [rad, CCW from +x], curvature [1/m]) of the nearest surface point of (x, z)."""
+        best = None
+        for x0, z0, a0, c0, s0, k, length, start, lo, hi in self._pieces:
+            rx, rz = x - x0, z - z0
+            if k == 0.0:
+                ds = min(max(rx * c0 + rz * s0, lo), hi)
+                px, pz, a = x0 + ds * c0, z0 + ds * s0, a0
+            else:
+                sign = -math.copysign(1.0, k)
+                ux, uz = sign * (rx + s0 / k), sign * (rz - c0 / k)
+                turned = math.atan2(-ux, uz)
+                mid = 0.5 * k * length
+                turn = mid + (turned - a0 - mid + math.pi) % _TWO_PI - math.pi
+                ds = min(max(turn / k, 0.0), length)
+                a = a0 + k * ds
+                px = x0 + (math.sin(a) - s0) / k
+                pz = z0 - (math.cos(a) - c0) / k
+            d2 = (x - px) ** 2 + (z - pz) ** 2
+            if best is None or d2 < best[0]:
+                best = (d2, start + ds, px, pz, a, k, ds, length)
+        _, s, px, pz, a, k, ds, length = best
+        height = (x - px) * -math.sin(a) + (z - pz) * math.cos(a)
+        curvature = k if 0.0 <= ds <= length else 0.0
+        return s, height, a, curvature
+
+    def project(self, points_xz: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                      np.ndarray]:
+        """:meth:`project_one` for each row of ``points_xz`` (n, 2): arrays (n,) of arc
+        length (m), signed distance (m), tangent angle (rad) and curvature (1/m)."""
+        rows = [self.project_one(x, z) for x, z in np.asarray(points_xz, dtype=float).tolist()]
+        return tuple(np.array(col) for col in zip(*rows))
