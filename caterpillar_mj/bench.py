@@ -28,6 +28,7 @@ does the same.
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import os
 import pathlib
@@ -42,7 +43,6 @@ import numpy as np
 
 from .config import Config, default_config
 
-ROOT = pathlib.Path(__file__).resolve().parent.parent
 #: The throughput sweep: sweeps/quick.yaml's four terrains, two seeds, 30 s each (8 runs).
 #: quick.yaml itself (6 s runs, ~0.3 s each at the default timestep) measures process start-up,
 #: not throughput.
@@ -132,8 +132,12 @@ print(json.dumps({"max_rss_kib": resource.getrusage(resource.RUSAGE_SELF).ru_max
 def peak_memory_mib(config: Config, duration_s: float) -> float:
     """Max RSS (MiB) of a fresh Python process that imports the package and crawls."""
     overrides = {f"{sec}.{k}": v for sec, vals in config.to_dict().items() for k, v in vals.items()}
+    # The child imports the same copy of the package as this process (a checkout or an install).
+    here = str(pathlib.Path(importlib.util.find_spec(__package__).origin).parent.parent)
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
+        p for p in (here, os.environ.get("PYTHONPATH")) if p)}
     out = subprocess.run([sys.executable, "-c", _MEMORY_CHILD, str(duration_s), json.dumps(overrides)],
-                         capture_output=True, text=True, check=True, cwd=ROOT)
+                         capture_output=True, text=True, check=True, env=env)
     rec = json.loads(out.stdout.strip().splitlines()[-1])
     return rec["max_rss_kib"] / 1024.0
 

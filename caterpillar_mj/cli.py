@@ -50,7 +50,9 @@ _nonneg_int = _int_at_least(0, ">= 0")
 
 
 def _config_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--config", type=pathlib.Path, help="YAML file merged over models/caterpillar.yaml")
+    p.add_argument("--config", metavar="FILE|NAME",
+                   help="YAML file merged over the defaults, or a built-in config by name "
+                        "(caterpillar)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="dotted override, e.g. strut.force_n=0.1 (repeatable)")
 
@@ -59,9 +61,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="caterpillar-mj", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
-    p = sub.add_parser("generate", help="write models/*.xml from the config")
+    p = sub.add_parser("generate", help="write the MJCF files and the config they came from")
     _config_args(p)
-    p.add_argument("--out", type=pathlib.Path, default=None, help="output folder (default: models/)")
+    p.add_argument("--out", type=pathlib.Path, default=None,
+                   help="output folder (default: models/ in the current folder)")
 
     p = sub.add_parser("crawl", help="simulate a crawl and print its metrics beside the thesis")
     _config_args(p)

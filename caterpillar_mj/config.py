@@ -1,10 +1,13 @@
 """Validated, frozen model parameters in SI units.
 
-The defaults live in ``models/caterpillar.yaml`` (each value commented with its
-source). :func:`load_config` reads that file, deep-merges an optional user
-file over it, applies dotted overrides such as ``strut.force_n=0.1`` and
-returns a frozen :class:`Config`. Every bad value raises :class:`ConfigError`
-(a ``ValueError``) naming the dotted field, the value and the allowed range.
+The defaults live in the package data file ``caterpillar_mj/configs/caterpillar.yaml``
+(each value commented with its source; ``models/caterpillar.yaml`` is a generated copy),
+read with :mod:`importlib.resources`, so an installed package needs no source tree.
+:func:`load_config` reads that file, deep-merges an optional user file (or a built-in
+config named by :func:`builtin_configs`) over it, applies dotted overrides such as
+``strut.force_n=0.1`` and returns a frozen :class:`Config`. Every bad value raises
+:class:`ConfigError` (a ``ValueError``) naming the dotted field, the value and the
+allowed range.
 
 Only this module reads YAML.
 """
@@ -12,6 +15,7 @@ Only this module reads YAML.
 from __future__ import annotations
 
 import dataclasses
+import importlib.resources
 import math
 import re
 import pathlib
@@ -22,7 +26,11 @@ import yaml
 from .errors import FieldError
 from .fileio import read_yaml
 
-DEFAULTS_PATH = pathlib.Path(__file__).resolve().parent.parent / "models" / "caterpillar.yaml"
+#: Name of the built-in config that holds every default (``load_config`` starts from it).
+DEFAULT_CONFIG = "caterpillar"
+_CONFIGS = importlib.resources.files(__package__).joinpath("configs")
+#: The defaults file as package data (an ``importlib.resources`` Traversable: ``read_text()``).
+DEFAULTS = _CONFIGS.joinpath(f"{DEFAULT_CONFIG}.yaml")
 
 
 class ConfigError(FieldError):
@@ -273,6 +281,28 @@ class Config:
         return from_dict(_merge(self.to_dict(), _dotted_to_nested(dotted)))
 
 
+def builtin_configs() -> tuple[str, ...]:
+    """Names of the configs shipped as package data (``caterpillar_mj/configs/NAME.yaml``),
+    accepted by :func:`load_config` and ``--config`` in place of a file path."""
+    return tuple(sorted(p.name[:-len(".yaml")] for p in _CONFIGS.iterdir()
+                        if p.name.endswith(".yaml")))
+
+
+def read_builtin_config(name: str) -> dict:
+    """The mapping of the built-in config ``name`` (see :func:`builtin_configs`)."""
+    if name not in builtin_configs():
+        raise ConfigError("config", f"no built-in config {name!r}; built-in: "
+                          f"{', '.join(builtin_configs())}")
+    with importlib.resources.as_file(_CONFIGS.joinpath(f"{name}.yaml")) as path:
+        return read_yaml(path, "config", ConfigError)
+
+
+def _builtin_name(path: str | pathlib.Path) -> str | None:
+    """``path`` as a built-in config name: a ``str`` that is one of :func:`builtin_configs`
+    (a ``pathlib.Path`` always names a file)."""
+    return path if isinstance(path, str) and path in builtin_configs() else None
+
+
 def _merge(base: dict, top: Mapping) -> dict:
     out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
     for key, value in top.items():
@@ -340,7 +370,10 @@ def load_config(path: str | pathlib.Path | None = None,
     """Load the default config, merge an optional user YAML file and dotted overrides.
 
     Args:
-        path: a YAML file with any subset of the sections of ``models/caterpillar.yaml``.
+        path: a YAML file with any subset of the sections of the defaults
+            (``caterpillar_mj/configs/caterpillar.yaml``), or the name of a built-in config
+            (:func:`builtin_configs`, e.g. ``"caterpillar"``), given as a ``str``; a
+            ``pathlib.Path`` or ``"./name"`` always names a file.
         overrides: ``{"strut.force_n": 0.1}`` or ``["strut.force_n=0.1", ...]``.
 
     Returns:
@@ -349,13 +382,21 @@ def load_config(path: str | pathlib.Path | None = None,
     Raises:
         ConfigError: naming the field, the value and the allowed range.
     """
-    data = _merge({}, read_yaml(DEFAULTS_PATH, "config", ConfigError))
+    data = _merge({}, read_builtin_config(DEFAULT_CONFIG))
     if path is not None:
-        data = _merge(data, read_yaml(path, "config", ConfigError))
+        name = _builtin_name(path)
+        if name is not None:
+            data = _merge(data, read_builtin_config(name))
+        elif isinstance(path, str) and path and not any(c in path for c in "./\\") \
+                and not pathlib.Path(path).exists():
+            raise ConfigError("config", f"{path!r} is neither a file nor a built-in config "
+                              f"(built-in: {', '.join(builtin_configs())})")
+        else:
+            data = _merge(data, read_yaml(path, "config", ConfigError))
     data = _merge(data, _dotted_to_nested(overrides))
     return from_dict(data)
 
 
 def default_config() -> Config:
-    """The defaults of ``models/caterpillar.yaml``."""
+    """The defaults (``caterpillar_mj/configs/caterpillar.yaml``)."""
     return load_config()

@@ -1,4 +1,4 @@
-"""Write the checked-in ``models/*.xml`` files from the generator (deterministic)."""
+"""Write the checked-in ``models/`` files from the generator (deterministic)."""
 
 from __future__ import annotations
 
@@ -8,14 +8,26 @@ import xml.sax.saxutils as su
 
 import mujoco
 import numpy as np
+import yaml
 
 from . import fileio, mjcb, names
 from .builder import build_spec, initial_root_pose
-from .config import Config, DEFAULTS_PATH, default_config
+from .config import DEFAULTS, Config, default_config
 from .terrain import TERRAINS, Terrain, parse_terrain
 
-MODELS_DIR = DEFAULTS_PATH.parent
+#: Default output folder of :func:`write_models`: ``models/`` in the current folder.
+MODELS_DIR = pathlib.Path("models")
 ROBOT_FILE = "caterpillar.xml"
+CONFIG_FILE = "caterpillar.yaml"
+
+
+def config_yaml(config: Config) -> str:
+    """The YAML beside the generated XML: the commented defaults (a copy of the package
+    data) for the default config, else the given config in full."""
+    if config == default_config():
+        return DEFAULTS.read_text()
+    return ("# Written by `caterpillar-mj generate`: the config of the XML files beside it.\n"
+            + yaml.safe_dump(config.to_dict(), sort_keys=False))
 
 
 def _fmt(values, digits: int = 12) -> str:
@@ -67,8 +79,9 @@ def scene_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
 
 
 def write_models(config: Config | None = None, out: str | os.PathLike | None = None) -> list[pathlib.Path]:
-    """Write ``caterpillar.xml`` (robot only) and one ``scene_<terrain>.xml`` per terrain
-    (default parameters), each of which includes the robot file (:func:`scene_xml`).
+    """Write ``caterpillar.xml`` (robot only), one ``scene_<terrain>.xml`` per terrain
+    (default parameters), each of which includes the robot file (:func:`scene_xml`), and
+    ``caterpillar.yaml`` (:func:`config_yaml`) into ``out`` (default :data:`MODELS_DIR`).
 
     Returns:
         The paths written.
@@ -81,6 +94,7 @@ def write_models(config: Config | None = None, out: str | os.PathLike | None = N
         files = {ROBOT_FILE: build_spec(config, "flat", robot_only=True).to_xml()}
     for name in TERRAINS:
         files[f"scene_{name}.xml"] = scene_xml(config, name)
+    files[CONFIG_FILE] = config_yaml(config)
     for fname, text in files.items():
         path = out / fname
         fileio.atomic_write(path, text)

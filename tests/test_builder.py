@@ -9,15 +9,17 @@ import pytest
 
 import caterpillar_mj as cm
 from caterpillar_mj import names
-from caterpillar_mj.models_io import MODELS_DIR, write_models
+from caterpillar_mj.models_io import write_models
 from caterpillar_mj.terrain import TERRAINS
 
 REPO = pathlib.Path(__file__).resolve().parent.parent
+MODELS_DIR = REPO / "models"  # the checked-in generated output
 
 
 def test_checked_in_models_match_generator(tmp_path):
     written = write_models(out=tmp_path)
-    assert written
+    # models/caterpillar.yaml is a copy of the package data: it must not drift either
+    assert {"caterpillar.xml", "scene_flat.xml", "caterpillar.yaml"} <= {p.name for p in written}
     for path in written:
         checked_in = MODELS_DIR / path.name
         assert checked_in.exists(), f"{path.name} missing from models/"

@@ -496,7 +496,7 @@ def test_bad_terrain_mappings_name_the_field(spec, field):
 
 def _broken_yaml_files(tmp_path):
     """(description, path) of files that load_config and the terrain reader must refuse."""
-    text = config_module.DEFAULTS_PATH.read_text()
+    text = config_module.DEFAULTS.read_text()
     out = []
     files = {
         "unclosed list": "strut:\n  force_n: [0.08\n",
