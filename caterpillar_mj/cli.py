@@ -129,9 +129,13 @@ def cmd_crawl(args) -> int:
     from .crawler import crawl, format_table, write_json
 
     config = _load_config(args)
-    if args.plots and args.duration < 2 * config.sim.record_period_s:
-        raise UsageError(f"--plots needs a --duration of at least two recording periods "
-                         f"(2 x sim.record_period_s = {2 * config.sim.record_period_s:g} s)")
+    from .metrics import min_duration_s
+
+    if args.duration < min_duration_s(config):
+        raise UsageError(f"--duration {args.duration:g} is shorter than the metrics need: at least "
+                         f"{min_duration_s(config):g} s (sim.settle_time_s + 2 x "
+                         "sim.record_period_s; lower sim.settle_time_s for a shorter crawl)")
+    # (this minimum also gives --plots the two recorded samples it needs)
     if args.video:  # refuse a bad video path or a missing GL backend before simulating
         from .render import announced_backend, validate_video_path
 

@@ -10,7 +10,8 @@ import numpy as np
 
 from . import fileio
 from .config import Config, default_config
-from .metrics import BIOLOGICAL, THESIS, compute_metrics
+from .errors import FieldError
+from .metrics import BIOLOGICAL, THESIS, compute_metrics, min_duration_s
 from .simulation import Simulation, Trajectory
 from .terrain import parse_terrain
 
@@ -39,7 +40,8 @@ def crawl(terrain="flat", duration_s: float = 30.0, config: Config | None = None
 
     Args:
         terrain: terrain string (``flat``, ``incline:angle_deg=30``, ...) or Terrain.
-        duration_s: simulated time (s); metrics ignore the first ``sim.settle_time_s``.
+        duration_s: simulated time (s); metrics ignore the first ``sim.settle_time_s``, so
+            it must be at least :func:`metrics.min_duration_s` (5.02 s by default).
         config: parameters (defaults from models/caterpillar.yaml).
         seed: random seed.
         progress: show a progress bar.
@@ -54,6 +56,10 @@ def crawl(terrain="flat", duration_s: float = 30.0, config: Config | None = None
             or not (math.isfinite(duration_s) and duration_s > 0)):
         raise ValueError(f"duration_s: expected a positive number of seconds, got {duration_s!r}")
     terrain = parse_terrain(terrain)
+    shortest = min_duration_s(config)
+    if duration_s < shortest:
+        raise FieldError("duration_s", f"{duration_s!r} s is shorter than the metrics need: at "
+                         f"least {shortest:g} s (sim.settle_time_s + 2 x sim.record_period_s)")
     with Simulation(config, terrain, seed=seed) as sim:
         traj = sim.run(duration_s, progress=progress)
     metrics, per_segment = compute_metrics(traj, terrain)

@@ -36,6 +36,17 @@ SEGMENT_KEYS = ("segment", "stance_length_m", "min_swing_length_m", "length_chan
                 "stance_time_s", "swing_time_s", "step_time_s", "duty_factor")
 
 
+def min_duration_s(config) -> float:
+    """Shortest crawl (s) that these metrics can measure: the settling time
+    ``sim.settle_time_s`` plus two recording periods (the velocity fit needs two samples
+    after settling). ``config``: a :class:`~caterpillar_mj.Config` or its ``to_dict()``."""
+    if isinstance(config, dict):
+        settle_s, record_s = config["sim"]["settle_time_s"], config["sim"]["record_period_s"]
+    else:
+        settle_s, record_s = config.sim.settle_time_s, config.sim.record_period_s
+    return float(settle_s) + 2 * float(record_s)
+
+
 def _events(traj: Trajectory, kind: str, leg: int) -> np.ndarray:
     return np.array([t for t, k, j in traj.events if k == kind and j == leg])
 

@@ -7,7 +7,8 @@ from caterpillar_mj.bench import format_table, run_bench
 
 
 def test_bench_runs_and_reports_ratios():
-    res = run_bench(cm.load_config(), repeats=1, crawl_s=0.2, reference_s=0.05,
+    # settling shortened so that the 0.1 s memory crawl is long enough to be measured
+    res = run_bench(cm.load_config(overrides={"sim.settle_time_s": 0.05}), repeats=1, crawl_s=0.2, reference_s=0.05,
                     sweep_repeats=0, memory_crawl_s=0.1)
     for key in ("crawl_callback", "bare", "crawl_native", "bare_native", "reference"):
         assert res["rtf"][key] > 0

@@ -81,6 +81,7 @@ CASES = {
         (["crawl", "--config", "afile/c.yaml"], "config"),
         (["crawl", "--config", "/proc/self/mem"], "cannot read"),
         (["crawl", "--config", "."], "config"),
+        (["crawl", "--config", "no_such_builtin"], "built-in"),
         (["crawl", "--json", "afile/out.json"], "does not exist"),
         (["crawl", "--json", "/proc/out.json"], "not writable"),
         (["crawl", "--json", "."], "folder"),
@@ -88,7 +89,10 @@ CASES = {
         (["crawl", "--trajectory", "/proc/t.npz"], "not writable"),
         (["crawl", "--plots", "afile/plots"], "not a folder"),
         (["crawl", "--plots", "/proc/plots"], "not writable"),
-        (["crawl", "--plots", "plots", "--duration", "0.001"], "--plots"),
+        (["crawl", "--plots", "plots", "--duration", "0.001"], "--duration"),
+        (["crawl", "--duration", "3"], "--duration 3 is shorter than the metrics need: at least 5.02 s"),
+        (["crawl", "--duration", "5.01"], "at least 5.02 s"),
+        (["crawl", "--duration", "1", "--set", "sim.settle_time_s=1"], "at least 1.02 s"),
         (["crawl", "--video", "out.avi"], ".mp4"),
         (["crawl", "--video", "afile/v.mp4"], "does not exist"),
         (["crawl", "--video", "/proc/v.mp4"], "not writable"),
@@ -167,6 +171,7 @@ def test_bad_arguments_exit_2_with_one_line(entry, argv, fragment, place, capsys
     ["crawl", "--duration", "-1"],
     ["crawl", "--set", "strut.force_n=-1", "--json", "x.json"],
     ["crawl", "--json", "/proc/x.json"],
+    ["crawl", "--duration", "3"],
     ["sweep", "missing.yaml", "--out", "o"],
 ], ids=lambda a: " ".join(a))
 def test_real_process_exit_code_and_stderr(argv, place):

@@ -11,6 +11,7 @@ import pytest
 
 import caterpillar_mj as cm
 from caterpillar_mj.cli import main
+from caterpillar_mj.errors import FieldError
 from caterpillar_mj.metrics import METRIC_KEYS
 
 
@@ -83,3 +84,21 @@ def test_independent_of_strut_force(flat40):
         r = cm.crawl("flat", 15.0, config=cfg)
         assert not r.metrics["detached"]
         assert r.metrics["stride_length_m"] == pytest.approx(base, rel=0.10), factor
+
+
+def test_shortest_crawl_measures_and_a_shorter_one_is_refused():
+    """crawl() needs sim.settle_time_s + 2 recording periods: at that length the velocity is
+    measured (finite); a hundredth of a second less raises, naming duration_s and the minimum."""
+    from caterpillar_mj.metrics import min_duration_s
+
+    cfg = cm.load_config(overrides={"sim.settle_time_s": 1.0})
+    shortest = min_duration_s(cfg)
+    assert shortest == pytest.approx(1.0 + 2 * cfg.sim.record_period_s)
+    assert min_duration_s(cm.load_config()) == pytest.approx(5.02)
+    result = cm.crawl("flat", shortest, config=cfg)
+    assert np.isfinite(result.metrics["velocity_m_s"])
+    with pytest.raises(FieldError) as err:
+        cm.crawl("flat", shortest - 0.01, config=cfg)
+    assert err.value.field == "duration_s" and f"{shortest:g} s" in str(err.value)
+    with pytest.raises(ValueError, match="^duration_s: 3.0 s is shorter .* at least 5.02 s"):
+        cm.crawl("flat", 3.0)

@@ -222,7 +222,7 @@ def test_run_reports_the_same_error_as_step():
 
 def test_failed_crawl_is_never_written_as_a_success(tmp_path, capsys):
     """crawl(): the result says failed; the CLI exits 1 and its JSON and trajectory say so."""
-    bad = _tear()
+    bad = {**_tear(), "sim.settle_time_s": 0.5}   # short settling: 1 s crawls are measured
     result = cm.crawl("flat", 1.0, config=CONFIG.replace(**bad))
     assert result.trajectory.failed
     doc = result.to_json_dict()
@@ -230,6 +230,7 @@ def test_failed_crawl_is_never_written_as_a_success(tmp_path, capsys):
 
     out_json, out_npz = tmp_path / "crawl.json", tmp_path / "crawl.npz"
     rc = cli.main(["crawl", "--duration", "1", "--set", f"strut.force_n={bad['strut.force_n']}",
+                   "--set", "sim.settle_time_s=0.5",
                    "--json", str(out_json),
                    "--trajectory", str(out_npz)])
     err = capsys.readouterr().err
@@ -246,7 +247,8 @@ def test_failed_crawl_is_never_written_as_a_success(tmp_path, capsys):
 
 def test_healthy_crawl_exits_0_and_is_not_failed(tmp_path, capsys):
     out_json = tmp_path / "ok.json"
-    assert cli.main(["crawl", "--duration", "0.5", "--json", str(out_json)]) == 0
+    assert cli.main(["crawl", "--duration", "0.5", "--set", "sim.settle_time_s=0.25",
+                     "--json", str(out_json)]) == 0
     capsys.readouterr()
     doc = json.loads(out_json.read_text())
     assert doc["failed"] is False and doc["error"] == ""
