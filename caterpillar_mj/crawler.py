@@ -11,7 +11,7 @@ import numpy as np
 from . import fileio
 from .config import Config, default_config
 from .errors import FieldError
-from .metrics import BIOLOGICAL, THESIS, compute_metrics, min_duration_s
+from .metrics import BIOLOGICAL, THESIS, THESIS_RECONSTRUCTED, compute_metrics, min_duration_s
 from .simulation import Simulation, Trajectory
 from .terrain import parse_terrain
 
@@ -99,13 +99,26 @@ def _fmt(value, scale) -> str:
     return f"{v:.0f}" if isinstance(value, int) else f"{v:.3g}" if abs(v) < 1000 else f"{v:.0f}"
 
 
+#: Marks a thesis-model value that is a reconstruction (metrics.THESIS_RECONSTRUCTED).
+RECONSTRUCTED_MARK = "*"
+
+
 def format_table(result: CrawlResult) -> str:
-    """The metrics table: measure | this model | thesis model | biological caterpillar."""
+    """The metrics table: measure | this model | thesis model | biological caterpillar.
+
+    Thesis-model values that the thesis does not print (:data:`metrics.THESIS_RECONSTRUCTED`)
+    carry :data:`RECONSTRUCTED_MARK`, explained in a line under the table.
+    """
     head = ("measure", "this model", "thesis model", "caterpillar")
     rows = [head]
+    marked = []
     for key, label, scale, unit in _ROWS:
         name = f"{label} ({unit})" if unit else label
-        rows.append((name, _fmt(result.metrics.get(key), scale), _fmt(THESIS.get(key), scale),
+        thesis = _fmt(THESIS.get(key), scale)
+        if key in THESIS_RECONSTRUCTED:
+            thesis += RECONSTRUCTED_MARK
+            marked.append((key, label))
+        rows.append((name, _fmt(result.metrics.get(key), scale), thesis,
                      _fmt(BIOLOGICAL.get(key), scale)))
     widths = [max(len(r[c]) for r in rows) for c in range(4)]
     lines = [f"crawl on {result.terrain}, {result.duration_s:g} s (metrics after "
@@ -114,6 +127,9 @@ def format_table(result: CrawlResult) -> str:
         lines.append("  ".join(r[c].ljust(widths[c]) if c == 0 else r[c].rjust(widths[c]) for c in range(4)))
         if k == 0:
             lines.append("  ".join("-" * w for w in widths))
+    if marked:
+        lines.append(f"{RECONSTRUCTED_MARK} thesis value reconstructed (not printed in the thesis):")
+        lines.extend(f"  {label} = {THESIS_RECONSTRUCTED[key]}" for key, label in marked)
     return "\n".join(lines)
 
 

@@ -173,6 +173,7 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
 
 
 # Thesis model (Table 8.1, sections 8.2-8.5) and the biological caterpillar (same sections).
+# Two thesis values are reconstructions, not printed numbers: see THESIS_RECONSTRUCTED.
 THESIS = {
     "stride_length_m": 4.19e-3, "stride_duration_s": 2.71, "stride_period_s": 2.16,
     "velocity_m_s": 1.94e-3, "stance_length_m": 4.45e-3, "min_swing_length_m": 3.06e-3,
@@ -184,4 +185,10 @@ BIOLOGICAL = {
     "stride_length_m": 8.52e-3, "stride_duration_s": 2.78, "stride_period_s": 2.81,
     "velocity_m_s": 8.52e-3 / 2.81, "stance_length_m": 5.54e-3, "length_change": 0.30,
     "duty_factor": 0.41, "max_segments_contracting": 4,
+}
+#: Thesis-model values of :data:`THESIS` that the thesis does not print; each is rebuilt from
+#: its other numbers (docs/equations.md, section 11), and the metrics table marks them.
+THESIS_RECONSTRUCTED = {
+    "velocity_m_s": "stride length / new-stride period (4.19 mm / 2.16 s)",
+    "stride_period_s": "the step time of Table 8.1",
 }

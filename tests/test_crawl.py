@@ -23,7 +23,7 @@ def flat40(tmp_path_factory):
 
 
 def test_json_contract(flat40):
-    """DESIGN.md: crawl --json keys."""
+    """The crawl --json keys (README, "Using it")."""
     assert {"terrain", "duration_s", "seed", "config", "metrics", "per_segment"} <= set(flat40)
     assert set(METRIC_KEYS) <= set(flat40["metrics"])
     assert len(flat40["per_segment"]) == 8
@@ -102,3 +102,19 @@ def test_shortest_crawl_measures_and_a_shorter_one_is_refused():
     assert err.value.field == "duration_s" and f"{shortest:g} s" in str(err.value)
     with pytest.raises(ValueError, match="^duration_s: 3.0 s is shorter .* at least 5.02 s"):
         cm.crawl("flat", 3.0)
+
+
+def test_table_marks_the_reconstructed_thesis_values(capsys):
+    """Velocity 1.94 mm/s and new-stride period 2.16 s are reconstructions: marked with * and
+    explained under the table; every printed thesis value (stride length 4.19 mm) is not."""
+    from caterpillar_mj.crawler import RECONSTRUCTED_MARK, format_table
+
+    cfg = cm.load_config(overrides={"sim.settle_time_s": 0.5})
+    table = format_table(cm.crawl("flat", 0.6, config=cfg)).splitlines()
+    rows = {line.split("  ")[0]: line for line in table}
+    assert "1.94" + RECONSTRUCTED_MARK in rows["velocity (mm/s)"]
+    assert "2.16" + RECONSTRUCTED_MARK in rows["new-stride period (s)"]
+    assert "4.19" in rows["stride length (mm)"] and RECONSTRUCTED_MARK not in rows["stride length (mm)"]
+    assert sum(RECONSTRUCTED_MARK in line for line in table[3:21]) == 2
+    footnote = [line for line in table if line.startswith(RECONSTRUCTED_MARK)]
+    assert len(footnote) == 1 and "reconstructed" in footnote[0]
