@@ -1,6 +1,6 @@
-"""Benchmarks (issue 8): every figure measured in one run, interleaved, median of repeats.
+"""Benchmarks: every figure measured in one run, interleaved, median of repeats.
 
-The machine is shared and noisy (up to 2x between identical runs, MUJOCO_NOTES.md), so
+The machine is shared and noisy (up to 2x between identical runs, docs/mujoco_notes.md), so
 absolute speeds are reported but the figures to compare are the *ratios*, each computed
 within one repeat from measurements taken back to back, then the median over repeats.
 
@@ -19,7 +19,7 @@ Measured, per repeat, in this order:
 4. ``reference``: dm-control suite ``swimmer6`` stepped with ``Physics.step`` (its own
    timestep), zero action: a yardstick for this machine;
 5. sweep throughput: :data:`BENCH_SWEEP` (8 crawls of 30 s) with 1 and 2 workers from scratch
-   (:func:`caterpillar_mj.sweep.benchmark_throughput`); issue 5 asks 2 workers <= 0.6 x;
+   (:func:`caterpillar_mj.sweep.benchmark_throughput`); the target is 2 workers <= 0.6 x;
 6. peak memory (max RSS) of one crawl process, measured in a child process.
 
 ``caterpillar-mj bench [--quick] [--json FILE]`` prints the table; ``scripts/benchmark.py``

@@ -127,7 +127,7 @@ class Masses(_Section):
 
 @dataclasses.dataclass(frozen=True)
 class Cable(_Section):
-    """Impedance cable (thesis 7.2.2, spec section 2). F = -Fs0/2 + K (L0 - L) - C v, tension only."""
+    """Impedance cable (thesis 7.2.2; docs/equations.md section 2). F = -Fs0/2 + K (L0 - L) - C v, tension only."""
     stiffness_relaxed_n_m: float = _pos()     # K at filtered command 0
     stiffness_shrunk_n_m: float = _pos()      # K at filtered command 1
     rest_length_relaxed_m: float = _pos()     # L0 at filtered command 0
@@ -176,7 +176,7 @@ class Legs(_Section):
 
 @dataclasses.dataclass(frozen=True)
 class Cpg(_Section):
-    """Level-1 step table parameters (thesis 7.3.1, spec section 8). Commands in [0, 1]."""
+    """Level-1 step table parameters (thesis 7.3.1; docs/equations.md section 8). Commands in [0, 1]."""
     shrink_command: float = _unit()           # command during the first part of a shrink
     hold_command: float = _unit()             # command that holds a segment shrunk
     shrink_time_s: float = _pos()             # how long shrink_command is applied

@@ -18,7 +18,7 @@ from .terrain import parse_terrain
 
 @dataclasses.dataclass
 class CrawlResult:
-    """A crawl: its trajectory, the metrics dict (DESIGN.md keys) and per-segment rows."""
+    """A crawl: its trajectory, the metrics dict (keys: docs/interface.md) and per-segment rows."""
     terrain: str
     duration_s: float
     seed: int

@@ -1,4 +1,4 @@
-"""Analytic relations of one segment (thesis 6.2-6.3, Appendix A/B; spec sections 1, 4, 5, 9).
+"""Analytic relations of one segment (thesis 6.2-6.3, Appendix A/B; docs/equations.md sections 1, 4, 5, 9).
 
 Symbols: b bar length (m), s strut length (m), theta bending angle (rad, > 0 when the
 top cable is the longer), beta shear angle (rad), L1 / L2 top / bottom cable lengths (m),

@@ -1,4 +1,4 @@
-"""Gait metrics of thesis chapter 8 from a :class:`Trajectory` (spec section 11).
+"""Gait metrics of thesis chapter 8 from a :class:`Trajectory` (docs/equations.md section 11).
 
 Everything is measured after ``settle_s`` (thesis 8.2.2: steady state after 5 s).
 Definitions:
@@ -75,7 +75,7 @@ def swing_windows(traj: Trajectory, segment: int, settle_s: float) -> list[tuple
 
 def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
                     settle_s: float | None = None) -> tuple[dict, list[dict]]:
-    """All chapter-8 measures: ``(metrics, per_segment)`` with the keys of DESIGN.md."""
+    """All chapter-8 measures: ``(metrics, per_segment)`` with the keys of docs/interface.md."""
     terrain = parse_terrain(terrain if terrain is not None else traj.terrain)
     if settle_s is None:
         settle_s = float(traj.config["sim"]["settle_time_s"])

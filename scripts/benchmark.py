@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Benchmarks (issue 8): a thin wrapper of ``caterpillar-mj bench``.
+"""Benchmarks: a thin wrapper of ``caterpillar-mj bench``.
 
 Usage:
     python scripts/benchmark.py [--quick] [--json FILE]

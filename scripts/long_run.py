@@ -1,5 +1,5 @@
 #!/usr/bin/env python
-"""Long-run benchmark (issue 9): a long flat crawl stays steady and memory stays flat.
+"""Long-run benchmark: a long flat crawl stays steady and memory stays flat.
 
 Runs, each in its own process (so that its peak RSS is its own):
 

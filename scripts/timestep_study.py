@@ -1,6 +1,6 @@
 #!/usr/bin/env python
 """Timestep / solver study: the largest timestep whose chapter-8 metrics stay within 3 %
-of a reference run at a quarter of that timestep (issue 8).
+of a reference run at a quarter of that timestep (docs/performance.md).
 
 For every candidate setting (timestep dt, contact time constant, control period, solver
 options) the flat crawl is run twice, at dt and at dt / 4, with everything else equal,
@@ -39,7 +39,7 @@ RELATIVE = ("stride_length_m", "stride_duration_s", "stride_period_s", "velocity
 EXACT = ("strides", "max_legs_lifted", "max_segments_contracting", "detached")
 
 # Candidates: (label, overrides). Contact / constraint time constant ~2-4 x dt
-# (MUJOCO_NOTES.md); the control period must be a multiple of dt and dt / 4.
+# (docs/mujoco_notes.md); the control period must be a multiple of dt and dt / 4.
 CANDIDATES = [  # contact / constraint time constant 2 x dt (the minimum MuJoCo allows)
     ("dt 0.5 ms, control 2.5 ms (old default)", {"sim.timestep_s": 5e-4, "sim.contact_timeconst_s": 1e-3,
                                                 "sim.control_period_s": 2.5e-3}),

@@ -1,4 +1,4 @@
-"""Smoke test of the benchmark (issue 8): tiny repeat counts, no timing assertions."""
+"""Smoke test of the benchmark: tiny repeat counts, no timing assertions."""
 
 import json
 

@@ -1,4 +1,4 @@
-"""The one process-global control callback (DESIGN.md "The physics callback", MUJOCO_NOTES.md).
+"""The one process-global control callback (docs/mujoco_notes.md, "The control callback").
 
 Several simulations with different parameters must each follow their own controller, and
 models must still compile between steps while simulations exist.
@@ -72,7 +72,7 @@ def test_alternating_simulations_match_solo_runs(solo):
 
 
 def test_compile_between_steps_while_simulations_exist(solo):
-    """MUJOCO_NOTES: compiling fails while a Python callback is installed. A model compiles
+    """docs/mujoco_notes.md: compiling fails while a Python callback is installed. A model compiles
     between steps (no callback left installed) and stepping goes on bit-identically."""
     compiled = []
     other = _make(0.12)

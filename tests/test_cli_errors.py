@@ -1,4 +1,4 @@
-"""Bad command-line input (issue 9): every subcommand's bad arguments exit 2 with one line
+"""Bad command-line input: every subcommand's bad arguments exit 2 with one line
 on stderr naming the problem, no traceback, before any work, and without leaving output
 files behind. Tests may run as root, where permission bits do not stop writes: unwritable
 places are paths under a regular file and /proc.

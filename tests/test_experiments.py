@@ -1,4 +1,4 @@
-"""`caterpillar-mj segment`: the one-segment experiments' results, table and JSON (issue 3).
+"""`caterpillar-mj segment`: the one-segment experiments' results, table and JSON.
 
 The physics of each experiment is checked in tests/test_lowlevel.py; here every experiment
 runs once through the public entry points and must agree with its prediction.
@@ -97,7 +97,7 @@ def test_cli_segment_overrides_reach_the_experiment(tmp_path):
 
 
 def test_cli_segment_bad_input_exits_2(tmp_path, capsys):
-    """DESIGN.md: bad input exits 2 with a one-line message."""
+    """docs/interface.md: bad input exits 2 with a one-line message."""
     with pytest.raises(SystemExit) as exc:
         cli.main(["segment", "no-such-experiment"])
     assert exc.value.code == 2

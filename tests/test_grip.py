@@ -1,4 +1,4 @@
-"""Legs and grips (thesis 7.2.3, Fig. 7.4; physics_spec.md section 7).
+"""Legs and grips (thesis 7.2.3, Fig. 7.4; docs/equations.md section 7).
 
 A short (two-segment) caterpillar under gravity: feet lock on contact, hold while the body
 hangs from them (floor and ceiling), still turn like a pin, and release on lift.
@@ -14,7 +14,7 @@ from caterpillar_mj import views
 from caterpillar_mj.control.legs import Grip, next_state
 
 N_SEGMENTS = 2
-HOLD_TOLERANCE_M = 1e-5       # issue 3: a locked foot drifts < 0.01 mm over 5 s
+HOLD_TOLERANCE_M = 1e-5       # required: a locked foot drifts < 0.01 mm over 5 s
 
 
 @pytest.fixture(scope="module")
@@ -73,7 +73,7 @@ def test_transition_table_is_complete():
 # --- lock and release in MuJoCo ----------------------------------------------------------------
 
 def test_lowered_leg_locks_on_contact(config):
-    """Fig. 7.4 / spec 7: a lifted leg, lowered, locks when its foot touches the terrain; the
+    """Fig. 7.4 / docs/equations.md section 7: a lifted leg, lowered, locks when its foot touches the terrain; the
     pin is written one foot radius off the surface and one touchdown event is sent."""
     with cm.Simulation(config, high_level=None) as sim:
         sim.set_leg_commands([False, True, False])
@@ -138,7 +138,7 @@ def _hang(config, ceiling, locked, duration_s=5.0):
 
 
 def test_locked_feet_hold_body_hanging_from_ceiling(config):
-    """Spec 7 / MUJOCO_NOTES "holds the whole body with gravity reversed": hanging from all its
+    """docs/equations.md section 7 / docs/mujoco_notes.md "holds the whole body with gravity reversed": hanging from all its
     locked feet under the ceiling, no foot moves more than 0.01 mm in 5 s."""
     excursion, _ = _hang(config, ceiling=True, locked=range(N_SEGMENTS + 1))
     assert excursion.max() < HOLD_TOLERANCE_M

@@ -1,4 +1,4 @@
-"""Low-level controllers against the analytic one-segment results (issue 3).
+"""Low-level controllers against the analytic one-segment results.
 
 One segment, posterior bar held, no gravity, loads at the anterior bar's centre
 (caterpillar_mj.experiments). Each test names the thesis equation, figure or table it
@@ -65,7 +65,7 @@ def test_equilibrium_shape_independent_of_stiffness(config):
 
 
 def test_callback_applies_the_cable_law(config):
-    """Spec section 2 / thesis 7.2: each cable actuator pulls with T = F_s0/2 + K(cf)(L - L0(cf))
+    """docs/equations.md section 2 / thesis 7.2: each cable actuator pulls with T = F_s0/2 + K(cf)(L - L0(cf))
     (damping -C v is the cable actuator's velocity bias), each strut pushes with F_s0."""
     with ex.SegmentRig(ex.segment_config(config)) as rig:
         rig.sim.set_cable_commands([0.7, 0.1])
@@ -117,7 +117,7 @@ def test_bending_torque_softness(config):
 
 def test_bending_force_softness(config):
     """Eq. 6.17: a force F normal to the strut bends the segment by theta ~ F L0/(K b^2) (10 %)
-    at s ~ L0, with the shear of spec section 5, beta ~ F s/(2 K_M) (10 %); beyond the limit
+    at s ~ L0, with the shear of docs/equations.md section 5, beta ~ F s/(2 K_M) (10 %); beyond the limit
     F_s0 b cos(theta/2)/L0 a cable goes slack."""
     r = ex.bending_force(config)
     m, p = r.measured, r.predicted

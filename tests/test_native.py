@@ -1,4 +1,4 @@
-"""Native backend (issue 8): the element laws as MuJoCo actuators give the callback's crawl.
+"""Native backend: the element laws as MuJoCo actuators give the callback's crawl.
 
 The native actuators apply the callback's law exactly, the cf^2 term included (two more
 filter actuators whose states sum to cf^2, see caterpillar_mj/laws.py and control/native.py). The backends could

@@ -1,4 +1,4 @@
-"""Headless video rendering (issue 7): real renderer, real ffmpeg, real files; no mocks.
+"""Headless video rendering: real renderer, real ffmpeg, real files; no mocks.
 
 2 s of crawl at 320x240 and 30 fps must decode to 60 frames, change over time, show
 the caterpillar as a sizeable part of the frame, render identically twice; bad

@@ -1,4 +1,4 @@
-"""Robustness (issue 9): the divergence guard forced cause by cause, failed runs never
+"""Robustness: the divergence guard forced cause by cause, failed runs never
 reported as successes, and bad input everywhere (property-based over config values and
 terrain strings; broken files).
 

@@ -1,4 +1,4 @@
-"""Sweeps (issue 5): spec parsing and errors, resumability, failures recorded, both backends."""
+"""Sweeps: spec parsing and errors, resumability, failures recorded, both backends."""
 
 import json
 import os

@@ -1,4 +1,4 @@
-"""Sweeps killed mid-run (issue 9): ``caterpillar-mj sweep`` in a subprocess, killed with
+"""Sweeps killed mid-run: ``caterpillar-mj sweep`` in a subprocess, killed with
 SIGTERM or SIGKILL as soon as its first run file appears, then rerun. No finished result is
 lost or duplicated, no half-written file is left, no worker process outlives the sweep, and
 the final table equals an uninterrupted run's. (tests/test_sweep.py covers resuming from a

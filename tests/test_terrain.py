@@ -1,4 +1,4 @@
-"""Terrains (issue 5): parsing, errors, surface geometry, and standing on every terrain."""
+"""Terrains: parsing, errors, surface geometry, and standing on every terrain."""
 
 import math
 

@@ -1,4 +1,4 @@
-"""Acceptance (issue 5): the default crawl handles the thesis terrains with unchanged control.
+"""Acceptance: the default crawl handles the thesis terrains with unchanged control.
 
 Thesis discussion: the model crawls a sharp incline, curved terrain, upside down and up a
 vertical wall with the same controller. Claim checked per terrain: a 40 s crawl with the

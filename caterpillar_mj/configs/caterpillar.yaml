@@ -1,37 +1,38 @@
 # Default parameters of the caterpillar model (SI units: m, kg, s, N).
-# Source of each value: [S] thesis (Orki 2012), [R] derived in ../shared/physics_spec.md,
-# [P] proposal consistent with the thesis numbers, [T] tuned in this project.
+# Source of each value: [S] thesis (Orki 2012) section, [R] reconstructed from the thesis,
+# [P] proposal consistent with the thesis numbers, [T] tuned in this project by measurement
+# (docs/model_notes.md). En: section n of docs/equations.md; MJ: docs/mujoco_notes.md.
 geometry:
   n_segments: 8              # [S 5.1.3] eight abdominal segments
   bar_length_m: 5.0e-3       # [S 8.1] body height 5 mm = bar length b
   bar_radius_m: 0.25e-3      # [P] visual / inertial radius of a bar
   strut_length_m: 4.45e-3    # [S Table 8.1] mean stance length
-  leg_length_m: 1.2e-3       # [P spec 10] h, bar bottom to foot bottom
+  leg_length_m: 1.2e-3       # [P E10] h, bar bottom to foot bottom
   foot_radius_m: 0.3e-3      # [P]
 masses:
   segment_mass_kg: 0.18e-3   # [S 8.1] 0.18 g per segment; 9 bars share 8 x 0.18 g
   leg_mass_kg: 5.0e-6        # [P] light leg, part of its bar's share
 cable:
-  stiffness_relaxed_n_m: 35.0   # [R spec 2] Kmin; Kmax/Kmin = 1.43 fits Table 8.2
-  stiffness_shrunk_n_m: 50.0    # [R spec 2] Kmax
-  rest_length_relaxed_m: 5.5e-3 # [T] L0 at c = 0 (spec proposed 5.0 mm: stance then settled at 3.97 mm)
+  stiffness_relaxed_n_m: 35.0   # [R E2] Kmin; Kmax/Kmin = 1.43 fits Table 8.2
+  stiffness_shrunk_n_m: 50.0    # [R E2] Kmax
+  rest_length_relaxed_m: 5.5e-3 # [T] L0 at c = 0 (E10 proposed 5.0 mm: stance then settled at 3.97 mm)
   rest_length_shrunk_m: 2.15e-3 # [T] L0 at c = 1; L0(0.7) = 3.16 mm gives the 3.06 mm swing minimum
-  damping_n_s_m: 0.5            # [P spec 10] C; mechanical time constant 3C/2K ~ 15-20 ms << tau
-  filter_tau_s: 0.305           # [R spec 2] fits Table 8.2: 50 % at 0.26 s, 80 % at 0.56 s
+  damping_n_s_m: 0.5            # [P E10] C; mechanical time constant 3C/2K ~ 15-20 ms << tau
+  filter_tau_s: 0.305           # [R E2] fits Table 8.2: 50 % at 0.26 s, 80 % at 0.56 s
   max_tension_n: 0.5            # [P] safety clamp, ~6 x the resting tension
 strut:
-  force_n: 0.08              # [R spec 10] F_s0 = 80 mN (stage-1 root moment -> 13.8 % cable change)
+  force_n: 0.08              # [R E10] F_s0 = 80 mN (stage-1 root moment -> 13.8 % cable change)
   damping_n_s_m: 0.5         # [S 7.2.2] same C as the cables
   hinge_armature_kg_m2: 1.0e-9  # [T] ~3 x a bar's own rotational inertia (3.3e-10): keeps the shear
                                 #     mode (explicit K_M spring) stable at a 1 ms step; without it
                                 #     a body hanging from one foot self-excites (docs/performance.md)
 shear:
-  stiffness_n_m_rad: 2.0e-4  # [P spec 10] K_M ~ 0.4 x K b^2 / 2
+  stiffness_n_m_rad: 2.0e-4  # [P E10] K_M ~ 0.4 x K b^2 / 2
   damping_n_m_s_rad: 1.0e-6  # [T] damping ratio ~0.45 of the shear mode, which no element damps:
                              #     without it, hanging from one foot it self-excites (+-0.7 rad)
 legs:
-  stroke_m: 1.0e-3           # [P spec 10] lift height
-  move_time_s: 0.1           # [P spec 10] T_leg of the cubic path
+  stroke_m: 1.0e-3           # [P E10] lift height
+  move_time_s: 0.1           # [P E10] T_leg of the cubic path
   kp_n_m: 20.0               # [T] leg servo: omega = sqrt(kp / armature) ~ 140 rad/s
   kv_n_s_m: 0.25             # [T] ~ 0.9 x critical damping of the leg servo
   armature_kg: 1.0e-3        # [T] lift-slide inertia: makes the joint limit and foot contact
@@ -46,16 +47,16 @@ legs:
   grip_reach_m: 1.0e-4       # [T] proleg hooks reach 0.1 mm: a lowering foot this close locks
                              #     (foot geom gap: detected, no contact force until touching)
 cpg:
-  shrink_command: 1.0        # [P spec 8] SH: both cables at 1.0 ...
-  hold_command: 0.7          # [P spec 8] ... then held at 0.7 (L0(0.7) = 3.04 mm ~ 3.06 mm minimum)
-  shrink_time_s: 0.3         # [P spec 8 / Fig. 7.7]
-  relax_command: 0.0         # [P spec 8] RX: both cables to 0
+  shrink_command: 1.0        # [P E8] SH: both cables at 1.0 ...
+  hold_command: 0.7          # [P E8] ... then held at 0.7 (L0(0.7) = 3.04 mm ~ 3.06 mm minimum)
+  shrink_time_s: 0.3         # [P E8 / Fig. 7.7]
+  relax_command: 0.0         # [P E8] RX: both cables to 0
   stance_command: 0.3        # [T] initial resting command: L0(0.3) = 4.495 mm ~ 4.45 mm stance
-  lift_delay_s: 0.05         # [P spec 8 / Fig. 7.7] L0, L1, L2 lift 0.05 s apart
-  lower_delay_step1_s: 0.325 # [T] L0 lowered 0.325 s into step 1 (spec 0.25 s)
-  lower_delay_s: 0.225       # [T] trailing leg lowered 0.225 s into steps 2-9 (spec 0.15 s): the
+  lift_delay_s: 0.05         # [P E8 / Fig. 7.7] L0, L1, L2 lift 0.05 s apart
+  lower_delay_step1_s: 0.325 # [T] L0 lowered 0.325 s into step 1 (E8: 0.25 s)
+  lower_delay_s: 0.225       # [T] trailing leg lowered 0.225 s into steps 2-9 (E8: 0.15 s): the
                              #     steps then last ~0.31 s and strides start every 2.16 s (Table 8.1)
-  lower_delay_step7_s: 0.275 # [T] L6 lowered 0.275 s into step 7 (spec 0.20 s)
+  lower_delay_step7_s: 0.275 # [T] L6 lowered 0.275 s into step 7 (E8: 0.20 s)
   watchdog_s: 3.0            # [P] a step longer than this is reported (thesis: no timeout)
 ganglia:
   enabled: true              # [S 7.3.2]
@@ -68,8 +69,8 @@ sim:
                              #     per 0.3 s step; docs/performance.md); was 2.5 ms
   settle_time_s: 5.0         # [S 8.2.2] steady state after 5 s
   integrator: implicitfast   # [T] implicit damping of tendons / joints
-  contact_timeconst_s: 2.5e-3  # [P MUJOCO_NOTES] 2 x timestep (MuJoCo's minimum) for a mm-scale body
-  contact_width_m: 1.0e-5    # [P MUJOCO_NOTES] solimp transition width
+  contact_timeconst_s: 2.5e-3  # [P MJ] 2 x timestep (MuJoCo's minimum) for a mm-scale body
+  contact_width_m: 1.0e-5    # [P MJ] solimp transition width
   gravity_m_s2: 9.81         # [S]
   record_period_s: 0.01      # [P] trajectory sampling
 controller:
