@@ -8,7 +8,7 @@ OUT ?= out
 DURATION ?= 40
 export MPLBACKEND := Agg
 
-.PHONY: setup system-deps crawl test models bench clean
+.PHONY: setup system-deps crawl test models bench check-wheel clean
 
 $(BIN)/caterpillar-mj: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -36,6 +36,10 @@ models: setup
 
 bench: setup
 	$(BIN)/python scripts/benchmark.py --json $(OUT)/bench.json
+
+# Build the wheel and check it in a fresh virtual environment outside the checkout (as CI does).
+check-wheel:
+	PYTHON=$(PYTHON) bash scripts/check_wheel.sh
 
 clean:
 	rm -rf $(OUT) .pytest_cache

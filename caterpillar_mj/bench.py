@@ -153,7 +153,7 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
     """Run the benchmarks; returns medians, per-repeat values and ratios (see module doc).
 
     Args:
-        config: model parameters (default ``models/caterpillar.yaml``; its backend is ignored:
+        config: model parameters (default :func:`load_config`; its backend is ignored:
             both are measured).
         repeats: interleaved repeats of the crawl / bare / reference measurements.
         crawl_s: simulated seconds per crawl measurement (also the bare stepping span).

@@ -42,7 +42,7 @@ def crawl(terrain="flat", duration_s: float = 30.0, config: Config | None = None
         terrain: terrain string (``flat``, ``incline:angle_deg=30``, ...) or Terrain.
         duration_s: simulated time (s); metrics ignore the first ``sim.settle_time_s``, so
             it must be at least :func:`metrics.min_duration_s` (5.02 s by default).
-        config: parameters (defaults from models/caterpillar.yaml).
+        config: parameters (default :func:`load_config`).
         seed: random seed.
         progress: show a progress bar.
     """

@@ -13,7 +13,7 @@ from caterpillar_mj import experiments as ex
 from caterpillar_mj import geometry, views
 from caterpillar_mj import laws
 
-B = 5.0e-3  # bar length b of models/caterpillar.yaml (m); checked in test_config_assumptions
+B = 5.0e-3  # bar length b of the defaults (m); checked in test_config_assumptions
 
 
 @pytest.fixture(scope="module")
