@@ -134,5 +134,5 @@ def format_table(result: CrawlResult) -> str:
 
 
 def write_json(result: CrawlResult, path: str | os.PathLike) -> None:
-    """Write the DESIGN.md JSON atomically (no half-written file on failure)."""
+    """Write the ``crawl --json`` document (docs/interface.md) atomically (no half-written file on failure)."""
     fileio.write_json(path, result.to_json_dict())

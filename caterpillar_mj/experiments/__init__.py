@@ -19,7 +19,7 @@ The softness experiments also load a second segment to 1.25 x the analytic load 
 and report whether a cable went slack there (``overload_slack``, thesis 6.3.2: "beyond
 that maximum, at least one cable becomes loose").
 
-Sign conventions (physics_spec.md sections 1, 5): theta > 0 when the top cable is the
+Sign conventions (docs/equations.md sections 1, 5): theta > 0 when the top cable is the
 longer; a bending torque M > 0 turns the anterior bar about +y (its top towards +x) and
 slackens the bottom cable beyond the limit; an axial force F > 0 compresses the segment
 (pushes the anterior bar towards -x); a bending force F > 0 pushes the anterior bar

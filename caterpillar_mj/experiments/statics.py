@@ -97,7 +97,7 @@ def equilibrium(config: Config, commands: tuple[float, float] = (0.5, 0.3),
     return ExperimentResult(
         "equilibrium", measured, predicted, tolerance,
         load={"top_command": commands[0], "bottom_command": commands[1], "settle_time_s": duration_s},
-        source="thesis 6.3.1, eqs. 6.12-6.14 (physics_spec.md section 4)")
+        source="thesis 6.3.1, eqs. 6.12-6.14 (docs/equations.md section 4)")
 
 
 def axial(config: Config, load_fraction: float = LOAD_FRACTION,
@@ -132,7 +132,7 @@ def axial(config: Config, load_fraction: float = LOAD_FRACTION,
                  "strut_shortening_m": shortening, "bending_angle_rad": 0.0,
                  "top_tension_n": max(t_pred, 0.0), "bottom_tension_n": max(t_pred, 0.0),
                  "slack": force > limit, "overload_slack": True}
-    # Softness (issue 3): deflections within 10 % of the analytic ones.
+    # Softness: deflections within 10 % of the analytic ones.
     tolerance = {"strut_length_m": 0.1 * shortening, "strut_shortening_m": 0.1 * shortening,
                  "bending_angle_rad": 0.1 * shortening / config.geometry.bar_length_m,
                  "top_tension_n": 0.1 * force / 2, "bottom_tension_n": 0.1 * force / 2,
@@ -141,7 +141,7 @@ def axial(config: Config, load_fraction: float = LOAD_FRACTION,
         "axial", measured, predicted, tolerance,
         load={"force_n": force, "limit_n": limit, "overload_force_n": OVERLOAD_FACTOR * limit,
               "rest_length_m": rest, "stiffness_n_m": k},
-        source="thesis 6.3.2, eq. 6.15, Fig. 6.15a, App. A.2.1 (physics_spec.md section 5)",
+        source="thesis 6.3.2, eq. 6.15, Fig. 6.15a, App. A.2.1 (docs/equations.md section 5)",
         reference={"axial_stiffness_n_m": 2 * k})
 
 
@@ -211,7 +211,7 @@ def bending_torque(config: Config, load_fraction: float = LOAD_FRACTION,
         "bending-torque", measured, predicted, tolerance,
         load={"torque_n_m": torque, "limit_n_m": limit, "overload_torque_n_m": overload,
               "rest_length_m": rest, "stiffness_n_m": k},
-        source="thesis 6.3.2, eqs. 6.16, 6.18, Fig. 6.15b, App. A.2.2 (physics_spec.md section 5)",
+        source="thesis 6.3.2, eqs. 6.16, 6.18, Fig. 6.15b, App. A.2.2 (docs/equations.md section 5)",
         reference={"bending_stiffness_n_m_rad": k * b * b / 2})
 
 
@@ -221,7 +221,7 @@ def bending_force(config: Config, load_fraction: float = BENDING_FORCE_FRACTION,
 
     Prediction: s ~ L0, theta ~ F L0/(K b^2), cable lengths and tensions as for a bending
     torque of F s/2; beyond |F| = F_s0 b cos(theta/2)/L0 a cable goes slack. With a finite
-    K_M the segment also shears, beta ~ F s/(2 K_M) (physics_spec.md section 5).
+    K_M the segment also shears, beta ~ F s/(2 K_M) (docs/equations.md section 5).
 
     Args:
         config: parameters (made one-segment and gravity-free by :func:`segment_config`).
@@ -248,5 +248,5 @@ def bending_force(config: Config, load_fraction: float = BENDING_FORCE_FRACTION,
         "bending-force", measured, predicted, tolerance,
         load={"force_n": force, "limit_n": limit, "overload_force_n": overload,
               "rest_length_m": rest, "stiffness_n_m": k},
-        source="thesis 6.3.2, eqs. 6.17, 6.18, Fig. 6.15c, App. A.2.3 (physics_spec.md section 5)",
+        source="thesis 6.3.2, eqs. 6.17, 6.18, Fig. 6.15c, App. A.2.3 (docs/equations.md section 5)",
         reference=reference)

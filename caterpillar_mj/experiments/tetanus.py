@@ -47,7 +47,7 @@ def tetanic(config: Config, duration_s: float = TETANUS_S) -> ExperimentResult:
     ``duration_s``; the top cable's tension rise, normalised by its peak over the record, is
     compared with the thesis model cable (50 % at 0.26 s, 80 % at 0.56 s, tolerances
     0.04 s and 0.08 s). ``reference`` holds the values of the law, f = (r cf + cf^2)/(1 + r)
-    (physics_spec.md section 2, :func:`geometry.tetanic_time_to_fraction_s`).
+    (docs/equations.md section 2, :func:`geometry.tetanic_time_to_fraction_s`).
 
     Args:
         config: parameters (made one-segment and gravity-free).
@@ -86,5 +86,5 @@ def tetanic(config: Config, duration_s: float = TETANUS_S) -> ExperimentResult:
         load={"command_from": 0.0, "command_to": 1.0, "duration_s": duration_s,
               "length_m": cab.rest_length_relaxed_m},
         source="thesis 8.3, Fig. 8.4a, Table 8.2 (model cable); peak from the law "
-               "(physics_spec.md section 2)",
+               "(docs/equations.md section 2)",
         reference={"formula_t50_s": formula[0.5], "formula_t80_s": formula[0.8]})

@@ -112,7 +112,7 @@ class TrajectoryRenderer:
             raise RenderError(f"trajectory: {exc}") from None
         model = build_model(self.config, self.terrain, spec_hook=_decorate_scene)
         self._check_layout(model, trajectory)
-        # Speed (MUJOCO_NOTES.md): no multisampling, no shadows; framebuffer big enough.
+        # Speed (docs/mujoco_notes.md, rendering): no multisampling, no shadows; framebuffer big enough.
         model.vis.quality.offsamples = 0
         model.vis.global_.offwidth = max(model.vis.global_.offwidth, options.width)
         model.vis.global_.offheight = max(model.vis.global_.offheight, options.height)

@@ -17,7 +17,7 @@ The runs are the product terrains x overrides x seeds, in that order. Each run's
 identity is its hash: sha256 of the canonical JSON of the resolved
 ``Config.to_dict()``, the terrain label, the seed and the duration. The config is
 resolved once, in the parent process, and handed to the worker, so editing
-``models/caterpillar.yaml`` during a sweep cannot mix two configs in one table;
+the defaults (``caterpillar_mj/configs/caterpillar.yaml``) during a sweep cannot mix two configs in one table;
 editing it between two sweeps changes the hashes, so stale results are not reused.
 
 Output folder::
