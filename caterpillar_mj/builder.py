@@ -1,6 +1,6 @@
 """Config + terrain -> ``mujoco.MjSpec`` -> MJCF text / ``MjModel``. Pure and deterministic.
 
-Kinematic tree (no loops, spec section 1): a planar root on ``bar_0`` (slide x,
+Kinematic tree (no loops, docs/equations.md section 1): a planar root on ``bar_0`` (slide x,
 slide z, hinge y, all in world axes); every ``bar_i`` is a child of ``bar_{i-1}``
 through three joints, ``strut_i_hinge_posterior`` (at the posterior bar's
 midpoint), ``strut_i_slide`` (along the strut) and ``strut_i_hinge_anterior``
@@ -70,7 +70,7 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
     """Build the model as an ``MjSpec``.
 
     Args:
-        config: model parameters (defaults from ``models/caterpillar.yaml``).
+        config: model parameters (default: the package's ``configs/caterpillar.yaml``).
         terrain: terrain string or :class:`Terrain`.
         robot_only: leave out terrain geoms, lights and options' scene parts
             (used for ``models/caterpillar.xml``).
@@ -345,7 +345,7 @@ def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: 
                             objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=element)
     for j in range(n + 1):
         # `contact` is computed at the position stage (current inside the control callback);
-        # `touch` would show the previous step there (MUJOCO_NOTES.md). Terrain geoms all
+        # `touch` would show the previous step there (docs/mujoco_notes.md). Terrain geoms all
         # belong to the world body.
         spec.add_sensor(name=names.foot_touch(j), type=S.mjSENS_CONTACT,
                         objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=names.foot(j),

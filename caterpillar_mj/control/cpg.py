@@ -1,4 +1,4 @@
-"""Level 1: the central pattern generator (thesis 7.3.1, spec section 8).
+"""Level 1: the central pattern generator (thesis 7.3.1, docs/equations.md section 8).
 
 A stride is 9 steps (N + 1 for N segments). Step k ends when its leg touches down
 (step 1: L0; step k: L(k-1)) and the next step begins at once: transitions are
@@ -50,7 +50,7 @@ def step_table(n_segments: int, p: Cpg) -> tuple[tuple[Action, ...], ...]:
     Stage 1 (step 1): lift L0, L1, L2 and shrink H1-H3, ``lift_delay_s`` apart; lower L0.
     Stage 2 (steps 2 .. N-2): relax H(k-1), lift L(k+1), shrink H(k+2), hold H(k), H(k+1);
     lower L(k-1). Stage 3 (steps N-1 .. N+1): the same rule without legs or segments past
-    the head; step N-1 relaxes later and lowers later (spec section 8).
+    the head; step N-1 relaxes later and lowers later (docs/equations.md section 8).
     """
     n = n_segments
     if n < 4:

@@ -1,4 +1,4 @@
-"""Level 2: the segmental ganglia (thesis 7.3.2, Appendix B; spec section 9).
+"""Level 2: the segmental ganglia (thesis 7.3.2, Appendix B; docs/equations.md section 9).
 
 Mode I (stance), once per touchdown: when L1 lands, the single-segment algorithm
 fits H1 to the target angle (90 deg); when Lk lands (k >= 2), the two-segments

@@ -263,7 +263,7 @@ class LowLevelController:
         ix = self.index
         foot = data.site_xpos[ix.foot_site[j]]
         # Pin the foot centre one foot radius off the terrain surface, not where the (slightly
-        # penetrated) foot is, so grip and contact do not fight (MUJOCO_NOTES.md).
+        # penetrated) foot is, so grip and contact do not fight (docs/mujoco_notes.md).
         s, surface, _ = self.terrain.project(np.array([[foot[0], foot[2]]]))
         _, _, normal = self.terrain.frame_at(float(s[0]))
         pin = surface[0] + normal * self.config.geometry.foot_radius_m

@@ -97,7 +97,7 @@ def make_environment(terrain: "str | Terrain", time_limit: float = _DEFAULT_TIME
             timestep defaults to ``config.sim.control_period_s`` unless ``control_timestep``
             or ``n_sub_steps`` is given.
         action_mode: ``"hierarchy"`` or ``"direct"`` (see ``docs/suite.md``).
-        config: model parameters (default ``models/caterpillar.yaml``).
+        config: model parameters (default: the package's ``configs/caterpillar.yaml``).
 
     Raises:
         ValueError: unknown ``action_mode``; ConfigError / TerrainError for bad parameters.
