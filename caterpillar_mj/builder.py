@@ -50,10 +50,11 @@ def _pitch_matrix(pitch: float) -> np.ndarray:
     return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
 
 
-def bar_masses_kg(config: Config) -> float:
-    """Mass of one bar body (kg): N segments of ``segment_mass_kg`` shared by N+1 bars, less a leg."""
+def bar_masses_kg(config: Config, has_leg: bool = True) -> float:
+    """Mass of one bar body (kg): N segments of ``segment_mass_kg`` shared by N+1 bars, less
+    its leg's mass where the bar carries one (``legs.layout``)."""
     n = config.geometry.n_segments
-    return n * config.masses.segment_mass_kg / (n + 1) - config.masses.leg_mass_kg
+    return n * config.masses.segment_mass_kg / (n + 1) - (config.masses.leg_mass_kg if has_leg else 0.0)
 
 
 def initial_root_pose(config: Config, terrain: Terrain) -> tuple[np.ndarray, float]:
@@ -125,12 +126,12 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
                         type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False,
                         diffuse=[0.8, 0.8, 0.8])
 
-    m_bar = bar_masses_kg(config)
-    i_bar = m_bar * (b ** 2 / 12 + g.bar_radius_m ** 2 / 4)
-    i_axial = m_bar * g.bar_radius_m ** 2 / 2
-
+    legged = set(config.legs.bars_with_legs(n))
     parent = world
     for j in range(n + 1):
+        m_bar = bar_masses_kg(config, j in legged)
+        i_bar = m_bar * (b ** 2 / 12 + g.bar_radius_m ** 2 / 4)
+        i_axial = m_bar * g.bar_radius_m ** 2 / 2
         if j == 0:
             body = parent.add_body(name=names.bar(0), pos=[root_pos[0], 0.0, root_pos[1]],
                                    quat=_pitch_quat(root_pitch))
@@ -158,11 +159,12 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
                       size=[g.bar_radius_m, 0, 0], rgba=list(_RGBA_BAR))
         for end, z in (("top", b / 2), ("mid", 0.0), ("bottom", -b / 2)):
             body.add_site(name=names.bar_site(j, end), pos=[0, 0, z])
-        _add_leg(spec, body, j, config, foot, visual)
+        if j in legged:
+            _add_leg(spec, body, j, config, foot, visual)
         parent = body
 
     # Mocap anchors for the grips (moved to the touch point at lock time).
-    for j in range(n + 1):
+    for j in sorted(legged):
         anchor = world.add_body(name=names.grip_anchor(j), mocap=True, pos=[0, 0, -1.0])
         anchor.add_site(name=names.grip_anchor(j))
         spec.add_equality(name=names.grip(j), type=mujoco.mjtEq.mjEQ_CONNECT,
@@ -258,7 +260,7 @@ def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
         _native_element_actuators(spec, config)
     else:
         _callback_element_actuators(spec, config)
-    for j in range(n + 1):
+    for j in config.legs.bars_with_legs(n):
         act = spec.add_actuator(name=names.leg_lift(j), target=names.leg_lift(j),
                                 trntype=mujoco.mjtTrn.mjTRN_JOINT,
                                 ctrlrange=[-legs.reach_m, 1.2 * legs.stroke_m])
@@ -343,7 +345,15 @@ def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: 
                             objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=element)
             spec.add_sensor(name=names.velocity_sensor(element), type=S.mjSENS_TENDONVEL,
                             objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=element)
+    legged = config.legs.bars_with_legs(n)
     for j in range(n + 1):
+        if j not in legged:
+            # A legless bar: the contact of its (non-colliding) bar geom, always 0, so that
+            # every bar has a contact reading (physics.ModelIndex.touch_adr).
+            spec.add_sensor(name=names.bar_touch(j), type=S.mjSENS_CONTACT,
+                            objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=f"{names.bar(j)}_geom",
+                            reftype=mujoco.mjtObj.mjOBJ_BODY, refname="world", intprm=[1, 0, 1])
+            continue
         # `contact` is computed at the position stage (current inside the control callback);
         # `touch` would show the previous step there (docs/mujoco_notes.md). Terrain geoms all
         # belong to the world body.
@@ -351,6 +361,12 @@ def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: 
                         objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=names.foot(j),
                         reftype=mujoco.mjtObj.mjOBJ_BODY, refname="world",
                         intprm=[1, 0, 1])
+    if config.cpg.gait == "wave":
+        # Gravity / orientation sense of the wave gait: the proper acceleration of every bar
+        # with a leg, in its own frame (at rest: g, pointing away from the ground).
+        for j in legged:
+            spec.add_sensor(name=names.gravity_sensor(j), type=S.mjSENS_ACCELEROMETER,
+                            objtype=mujoco.mjtObj.mjOBJ_SITE, objname=names.bar_site(j, "mid"))
 
 
 def _cameras(spec: mujoco.MjSpec, rot: np.ndarray, root_pos: np.ndarray) -> None:

@@ -41,9 +41,14 @@ _YAML11_FLOAT = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
 
 
 def _f(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False,
-       choices: Sequence[str] | None = None, kind: type = float):
-    """A dataclass field with its validation range stored as metadata."""
-    return dataclasses.field(metadata={"lo": lo, "hi": hi, "lo_open": lo_open,
+       choices: Sequence[str] | None = None, kind: type = float, default: Any = dataclasses.MISSING):
+    """A dataclass field with its validation range stored as metadata.
+
+    ``default``: only for keys added after the default YAML was fixed (a file that omits
+    them gets this value, which keeps the default model as it was).
+    """
+    return dataclasses.field(default=default,
+                             metadata={"lo": lo, "hi": hi, "lo_open": lo_open,
                                        "choices": tuple(choices) if choices else None,
                                        "kind": kind})
 
@@ -79,6 +84,18 @@ class _Section:
             elif kind is bool:
                 if not isinstance(value, bool):
                     raise ConfigError(name, f"expected true or false, got {value!r}")
+                continue
+            elif kind is tuple:   # "all" or a list of integers (bar indices)
+                if value == "all":
+                    continue
+                if (not isinstance(value, (list, tuple)) or not value
+                        or any(isinstance(v, bool) or not isinstance(v, int) for v in value)):
+                    raise ConfigError(name, f"expected 'all' or a non-empty list of bar indices, "
+                                      f"got {value!r}")
+                if list(value) != sorted(set(value)) or value[0] < 0:
+                    raise ConfigError(name, f"bar indices must be >= 0, increasing and distinct, "
+                                      f"got {list(value)!r}")
+                object.__setattr__(self, f.name, tuple(value))
                 continue
             elif kind is str:
                 if not isinstance(value, str):
@@ -172,6 +189,13 @@ class Legs(_Section):
     search_speed_m_s: float = _pos()          # extension speed after the lowering path
     friction: float = _pos()                  # sliding friction coefficient of a foot
     grip_reach_m: float = _f(0.0, 1e-3)       # a lowering foot this close to the terrain locks
+    # Bars that carry a leg: "all" (the thesis model) or a list of bar indices 0..N (the
+    # animal: true legs on the thoracic, prolegs on A3-A6 and the terminal segment).
+    layout: Any = _f(kind=tuple, default="all")
+
+    def bars_with_legs(self, n_segments: int) -> tuple[int, ...]:
+        """Indices of the bars (0..N) that carry a leg."""
+        return tuple(range(n_segments + 1)) if self.layout == "all" else tuple(self.layout)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -187,6 +211,21 @@ class Cpg(_Section):
     lower_delay_s: float = _f(0.0, None)      # when the trailing leg is lowered in steps 2-9
     lower_delay_step7_s: float = _f(0.0, None)
     watchdog_s: float = _pos()                # a step longer than this is reported
+    # Which level-1 generator runs: "thesis" (the 9-step table of thesis 7.3.1) or "wave"
+    # (control.wave: a contraction wave generated from the body and its leg layout).
+    gait: str = _f(choices=("thesis", "wave"), kind=str, default="thesis")
+    wave_segments: int = _f(1, 16, kind=int, default=3)       # wave: segments contracted at once
+    wave_segments_hanging: int = _f(0, 16, kind=int, default=0)  # wave: the same where gravity
+                                                              # pulls the body off the surface
+                                                              # (0: wave_segments)
+    wave_overlap_steps: int = _f(0, 8, kind=int, default=2)   # wave: steps of a stride run with
+                                                              # the next stride's first steps
+    arrival_fraction: float = _f(0.5, 1.0, default=0.95)      # wave: a legless bar has arrived
+                                                              # when its posterior segment is back
+                                                              # to this fraction of its length
+    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # wave: gravity reflex, command
+                                                              # difference per gravity moment of
+                                                              # a hanging 6-segment end (wave.py)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -268,6 +307,22 @@ class Config:
 
     def __post_init__(self):
         _check_bar_inertia(self.geometry, self.masses)
+        n = self.geometry.n_segments
+        if self.legs.layout != "all":
+            bars = self.legs.layout
+            if bars[-1] > n:
+                raise ConfigError("legs.layout", f"bar {bars[-1]} does not exist: bars are 0..{n} "
+                                  f"for geometry.n_segments = {n}")
+            if bars[0] != 0 or len(bars) < 2:
+                raise ConfigError("legs.layout", f"{list(bars)!r}: the tail bar 0 and at least one "
+                                  "more bar need legs (the stride is measured at leg 0)")
+            if self.cpg.gait == "thesis" and len(bars) != n + 1:
+                raise ConfigError("legs.layout", f"{list(bars)!r}: the thesis gait (cpg.gait = "
+                                  "thesis) needs a leg on every bar; use cpg.gait = wave")
+        for key in ("wave_segments", "wave_segments_hanging"):
+            if self.cpg.gait == "wave" and getattr(self.cpg, key) >= n:
+                raise ConfigError(f"cpg.{key}", f"{getattr(self.cpg, key)} must be below "
+                                  f"geometry.n_segments ({n})")
         if self.sim.control_period_s < self.sim.timestep_s:
             raise ConfigError("sim.control_period_s", f"{self.sim.control_period_s!r} must be >= "
                               f"sim.timestep_s ({self.sim.timestep_s!r})")
@@ -358,7 +413,8 @@ def from_dict(data: Mapping[str, Mapping[str, Any]]) -> Config:
     sections = {}
     for name, cls in _SECTIONS.items():
         values = dict(data.get(name, {}))
-        missing = [f.name for f in dataclasses.fields(cls) if f.name not in values]
+        missing = [f.name for f in dataclasses.fields(cls)
+                   if f.name not in values and f.default is dataclasses.MISSING]
         if missing:
             raise ConfigError(f"{name}.{missing[0]}", "missing value")
         sections[name] = cls(**values)

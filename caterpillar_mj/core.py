@@ -87,6 +87,7 @@ class State:
     bar_pitch_rad: np.ndarray
     com_xz_m: np.ndarray
     area_m2: float
+    gravity_m_s2: np.ndarray = None   # (N+1, 3) gravity sensors in their bars' frames (NaN: none)
 
 
 def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelController) -> State:
@@ -110,6 +111,7 @@ def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelContro
         bar_mid_xz_m=views.bar_mid_xz(ix, d), bar_pitch_rad=views.bar_pitch_rad(ix, d),
         com_xz_m=views.centre_of_mass_xz(ix, d),
         area_m2=float(views.segment_areas_m2(ix, d).sum()),
+        gravity_m_s2=views.gravity_in_bars(ix, d),
     )
 
 
@@ -404,6 +406,11 @@ class TickState:
     @property
     def cable_length_m(self) -> np.ndarray:
         return self._core.data.ten_length[self._core.index.cable_tendon]
+
+    @property
+    def gravity_m_s2(self) -> np.ndarray:
+        """The wave gait's gravity sensors (cheap: no full snapshot)."""
+        return views.gravity_in_bars(self._core.index, self._core.data)
 
     def __getattr__(self, name: str):
         if name.startswith("_"):

@@ -11,7 +11,8 @@ import numpy as np
 from . import fileio
 from .config import Config, default_config
 from .errors import FieldError
-from .metrics import BIOLOGICAL, THESIS, THESIS_RECONSTRUCTED, compute_metrics, min_duration_s
+from .metrics import (BIOLOGICAL, MANDUCA, THESIS, THESIS_RECONSTRUCTED, compute_metrics,
+                      min_duration_s)
 from .simulation import Simulation, Trajectory
 from .terrain import parse_terrain
 
@@ -104,12 +105,13 @@ RECONSTRUCTED_MARK = "*"
 
 
 def format_table(result: CrawlResult) -> str:
-    """The metrics table: measure | this model | thesis model | biological caterpillar.
+    """The metrics table: measure | this model | thesis model | Manduca model (this project's,
+    models/manduca.yaml on flat ground) | biological caterpillar.
 
     Thesis-model values that the thesis does not print (:data:`metrics.THESIS_RECONSTRUCTED`)
     carry :data:`RECONSTRUCTED_MARK`, explained in a line under the table.
     """
-    head = ("measure", "this model", "thesis model", "caterpillar")
+    head = ("measure", "this model", "thesis model", "Manduca model", "caterpillar")
     rows = [head]
     marked = []
     for key, label, scale, unit in _ROWS:
@@ -119,12 +121,13 @@ def format_table(result: CrawlResult) -> str:
             thesis += RECONSTRUCTED_MARK
             marked.append((key, label))
         rows.append((name, _fmt(result.metrics.get(key), scale), thesis,
-                     _fmt(BIOLOGICAL.get(key), scale)))
-    widths = [max(len(r[c]) for r in rows) for c in range(4)]
+                     _fmt(MANDUCA.get(key), scale), _fmt(BIOLOGICAL.get(key), scale)))
+    cols = len(head)
+    widths = [max(len(r[c]) for r in rows) for c in range(cols)]
     lines = [f"crawl on {result.terrain}, {result.duration_s:g} s (metrics after "
              f"{result.config.sim.settle_time_s:g} s of settling)"]
     for k, r in enumerate(rows):
-        lines.append("  ".join(r[c].ljust(widths[c]) if c == 0 else r[c].rjust(widths[c]) for c in range(4)))
+        lines.append("  ".join(r[c].ljust(widths[c]) if c == 0 else r[c].rjust(widths[c]) for c in range(cols)))
         if k == 0:
             lines.append("  ".join("-" * w for w in widths))
     if marked:

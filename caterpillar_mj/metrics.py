@@ -5,15 +5,19 @@ Definitions:
   * stride length: displacement of the L0 foot along the surface between consecutive
     touchdowns of L0 (m);
   * stride period: time between consecutive stride starts (lift-offs of L0) (s);
-  * stride duration: from the lift-off of L0 to the touchdown of L(N) of the same stride (s);
+  * stride duration: from the lift-off of L0 to the touchdown of L(N) of the same stride (s)
+    (L(N): the most anterior leg where ``legs.layout`` leaves bars without legs);
   * velocity: centre-of-mass progress along the surface per second (m/s);
   * swing of segment Hi: from the lift-off of L(i-1) to the next touchdown of Li; stance:
-    the rest of the cycle; stance length: mean strut length in stance; min swing length:
+    the rest of the cycle (a bar without a leg lifts off and touches down when its lift
+    command rises and falls: it is in the moving window of the wave); stance length: mean
+    strut length in stance; min swing length:
     mean over swings of the minimum strut length; length change: (stance - min) / stance;
   * duty factor (thesis footnote 12): swing time / step time;
   * area change: (max - min) / max of the body area;
   * cable force change: max |T - F_s0/2| / (F_s0/2) over both H3 cables;
-  * max legs lifted: most legs commanded up at once (strides overlap, so up to 5);
+  * max legs lifted: most legs commanded up at once (strides overlap, so up to 5; bars
+    without a leg do not count);
   * max segments contracting: most segments at once whose mean cable command is >= 0.5
     (shrink 1.0 / hold 0.7, against ~0.2 in stance and 0 when relaxing);
   * detached: at some sample no foot was locked, or the centre of mass was more than
@@ -47,7 +51,20 @@ def min_duration_s(config) -> float:
     return float(settle_s) + 2 * float(record_s)
 
 
+def legged_bars(traj: Trajectory) -> np.ndarray:
+    """(N+1,) bool: bar j carries a leg (``legs.layout`` of the trajectory's config)."""
+    n = traj.n_segments
+    layout = traj.config.get("legs", {}).get("layout", "all")
+    out = np.zeros(n + 1, dtype=bool)
+    out[list(range(n + 1)) if layout == "all" else list(layout)] = True
+    return out
+
+
 def _events(traj: Trajectory, kind: str, leg: int) -> np.ndarray:
+    if not legged_bars(traj)[leg]:   # legless bar: edges of its lift command
+        up = traj.leg_lift_command[:, leg].astype(np.int8)
+        edges = np.flatnonzero(np.diff(up) == (1 if kind == "liftoff" else -1)) + 1
+        return traj.time_s[edges]
     return np.array([t for t, k, j in traj.events if k == kind and j == leg])
 
 
@@ -93,7 +110,9 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
     stride_lengths = np.diff(down_s)
     starts = l0_up[l0_up >= settle_s]
     periods = np.diff(starts)
-    head_up, head_down = _events(traj, "liftoff", n), _events(traj, "touchdown", n)
+    legged = legged_bars(traj)
+    head = int(np.flatnonzero(legged)[-1])   # the most anterior leg
+    head_up, head_down = _events(traj, "liftoff", head), _events(traj, "touchdown", head)
     durations = []
     for t0 in starts:
         # L(N) lifts once per stride (step N-1); the stride ends when it lands again.
@@ -140,7 +159,7 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
     h3 = min(3, n)
     tension = traj.cable_tension_n[after][:, 2 * h3 - 2: 2 * h3] if after.any() else traj.cable_tension_n
     rest = 0.5 * fs0
-    lifted = traj.leg_lift_command.sum(1)
+    lifted = traj.leg_lift_command[:, legged].sum(1)
     contracting = (traj.cable_command.reshape(len(t), n, 2).mean(2) >= 0.5).sum(1)
     locked_any = (traj.grip_state == int(Grip.LOCKED)).any(1)
     _, _, height = terrain.project(traj.com_xz_m)
@@ -180,6 +199,15 @@ THESIS = {
     "length_change": 0.31, "stance_time_s": 1.17, "swing_time_s": 0.99, "step_time_s": 2.16,
     "duty_factor": 0.46, "area_change": 0.0614, "cable_force_change": 0.138,
     "max_segments_contracting": 3,
+}
+# This project's Manduca model (models/manduca.yaml: 11 segments, the animal's legs, the
+# wave gait of control.wave), 60 s on flat ground (docs/manduca.md).
+MANDUCA = {
+    "stride_length_m": 8.58e-3, "stride_duration_s": 2.77, "stride_period_s": 2.78,
+    "velocity_m_s": 3.08e-3, "stance_length_m": 5.59e-3, "min_swing_length_m": 3.72e-3,
+    "length_change": 0.334, "stance_time_s": 1.56, "swing_time_s": 1.22, "step_time_s": 2.78,
+    "duty_factor": 0.44, "area_change": 0.127, "cable_force_change": 0.221,
+    "max_segments_contracting": 5,
 }
 BIOLOGICAL = {
     "stride_length_m": 8.52e-3, "stride_duration_s": 2.78, "stride_period_s": 2.81,

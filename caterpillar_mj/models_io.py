@@ -12,7 +12,8 @@ import yaml
 
 from . import fileio, mjcb, names
 from .builder import build_spec, initial_root_pose
-from .config import DEFAULTS, Config, default_config
+from .config import DEFAULT_CONFIG, DEFAULTS, Config, builtin_configs, default_config
+from .config import _CONFIGS
 from .terrain import TERRAINS, Terrain, parse_terrain
 
 #: Default output folder of :func:`write_models`: ``models/`` in the current folder.
@@ -95,6 +96,9 @@ def write_models(config: Config | None = None, out: str | os.PathLike | None = N
     for name in TERRAINS:
         files[f"scene_{name}.xml"] = scene_xml(config, name)
     files[CONFIG_FILE] = config_yaml(config)
+    for name in builtin_configs():   # copies of the other built-in configs (e.g. manduca.yaml)
+        if name != DEFAULT_CONFIG:
+            files[f"{name}.yaml"] = _CONFIGS.joinpath(f"{name}.yaml").read_text()
     for fname, text in files.items():
         path = out / fname
         fileio.atomic_write(path, text)

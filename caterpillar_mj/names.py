@@ -89,3 +89,13 @@ def velocity_sensor(element: str) -> str:
 
 def terrain_geom(k: int) -> str:
     return f"{TERRAIN_PREFIX}_{k}"
+
+
+def bar_touch(j: int) -> str:
+    """Contact sensor of a legless bar's geom (legs.layout): always 0, bars do not collide."""
+    return f"bar_{j}_touch"
+
+
+def gravity_sensor(j: int) -> str:
+    """Accelerometer at bar j's midpoint (wave gait, bars with legs): gravity in its frame."""
+    return f"bar_{j}_gravity"

@@ -8,7 +8,7 @@ import numpy as np
 
 from .control.legs import Grip
 from .fileio import atomic_write
-from .metrics import swing_windows
+from .metrics import legged_bars, swing_windows
 
 
 def _figure(*args, **kwargs):
@@ -50,7 +50,7 @@ def segment_lengths(result, path: pathlib.Path, window_s: float = 10.0) -> pathl
             if row[key] == row[key]:
                 ax.axhline(row[key] * 1e3, color=colour, ls="--", lw=0.8)
         ax.set_ylabel(f"H{i}", rotation=0, labelpad=12)
-        ax.set_ylim(2.5, 5.5)
+        ax.set_ylim(2.5, max(5.5, 1.15 * float(np.nanmax(traj.strut_length_m[m, i - 1] * 1e3))))
     axes[-1].set_xlabel("time (s)")
     axes[0].set_title("Strut (segment) length, mm: swing shaded, stance mean (green), swing minimum (red)")
     return _save(fig, path)
@@ -114,13 +114,18 @@ def stride_diagram(result, path: pathlib.Path, window_s: float = 8.0) -> pathlib
     t = traj.time_s
     m = (t >= settle) & (t <= settle + window_s)
     locked = traj.grip_state[m] == int(Grip.LOCKED)
-    fig, ax = _figure(figsize=(8, 3))
+    fig, ax = _figure(figsize=(8, 3 if locked.shape[1] <= 10 else 4))
     dt = float(np.median(np.diff(t)))
+    legged = legged_bars(traj)
     for j in range(locked.shape[1]):
+        if not legged[j]:   # no leg: a grey line where its bar is carried
+            ax.axhline(j, color="0.8", lw=0.6)
+            continue
         runs = np.flatnonzero(np.diff(np.concatenate([[0], locked[:, j].astype(int), [0]])))
         for a, b in zip(runs[::2], runs[1::2]):
             ax.broken_barh([(t[m][a], (b - a) * dt)], (j - 0.4, 0.8), color="tab:green")
-    ax.set_yticks(range(locked.shape[1]), [f"L{j}" for j in range(locked.shape[1])])
+    ax.set_yticks(range(locked.shape[1]), [f"L{j}" if legged[j] else f"({j})"
+                                           for j in range(locked.shape[1])])
     ax.set_xlabel("time (s)")
     ax.set_title("Stride diagram: legs locked to the terrain")
     return _save(fig, path)

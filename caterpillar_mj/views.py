@@ -6,7 +6,11 @@ All ids are resolved once, from the names in :mod:`names`, into index arrays
 ``sensordata`` or ``ten_length`` by position.
 
 Cable arrays have shape (2N,), ordered ``cable_1_top, cable_1_bottom, cable_2_top, ...``;
-segment arrays have shape (N,); leg / bar arrays have shape (N+1,).
+segment arrays have shape (N,); leg / bar arrays have shape (N+1,), one slot per bar.
+Where a bar carries no leg (``legs.layout``), ``has_leg`` is False and its slots read
+as a leg that never touches: ``foot_site`` is the bar's bottom site, ``touch_adr`` the
+bar's always-zero contact sensor, and ``leg_qpos`` / ``leg_act`` / ``grip_eq`` /
+``grip_mocap`` hold -1 (index them only where ``has_leg``).
 """
 
 from __future__ import annotations
@@ -50,6 +54,8 @@ class ModelIndex:
     bar_top_site: np.ndarray       # (N+1,)
     bar_bottom_site: np.ndarray    # (N+1,)
     bar_mid_site: np.ndarray       # (N+1,)
+    has_leg: np.ndarray = None     # (N+1,) bool: bar j carries leg j
+    gravity_adr: np.ndarray = None  # (N+1, 3) sensordata addresses of the gravity sensors, -1 where none
 
     @classmethod
     def from_model(cls, model: mujoco.MjModel) -> "ModelIndex":
@@ -64,6 +70,10 @@ class ModelIndex:
         site = lambda nm: _id(model, O.mjOBJ_SITE, nm)
         cables = [names.cable(i, s) for i in seg for s in names.CABLE_SIDES]
         arr = lambda xs: np.array(list(xs), dtype=np.int64)
+        has = [mujoco.mj_name2id(model, O.mjOBJ_BODY, names.leg(j)) >= 0 for j in legs]
+        leg_or = lambda j, f: f() if has[j] else -1
+        touch = lambda j: _id(model, O.mjOBJ_SENSOR, names.foot_touch(j) if has[j] else names.bar_touch(j))
+        grav = [mujoco.mj_name2id(model, O.mjOBJ_SENSOR, names.gravity_sensor(j)) for j in legs]
         return cls(
             n_segments=n,
             cable_tendon=arr(ten(c) for c in cables),
@@ -73,21 +83,23 @@ class ModelIndex:
             slide_dof=arr(model.jnt_dofadr[jnt(names.strut_slide(i))] for i in seg),
             hinge_post_qpos=arr(model.jnt_qposadr[jnt(names.strut_hinge_posterior(i))] for i in seg),
             hinge_ant_qpos=arr(model.jnt_qposadr[jnt(names.strut_hinge_anterior(i))] for i in seg),
-            leg_qpos=arr(model.jnt_qposadr[jnt(names.leg_lift(j))] for j in legs),
+            leg_qpos=arr(leg_or(j, lambda: model.jnt_qposadr[jnt(names.leg_lift(j))]) for j in legs),
             cable_act=arr(act(c) for c in cables),
             strut_act=arr(act(names.strut_slide(i)) for i in seg),
             shear_act=arr(act(names.shear(i)) for i in seg),
-            leg_act=arr(act(names.leg_lift(j)) for j in legs),
-            touch_adr=arr(model.sensor_adr[_id(model, O.mjOBJ_SENSOR, names.foot_touch(j))]
-                          for j in legs),
-            foot_site=arr(site(names.foot(j)) for j in legs),
-            grip_eq=arr(_id(model, O.mjOBJ_EQUALITY, names.grip(j)) for j in legs),
-            grip_mocap=arr(model.body_mocapid[_id(model, O.mjOBJ_BODY, names.grip_anchor(j))]
-                           for j in legs),
+            leg_act=arr(leg_or(j, lambda: act(names.leg_lift(j))) for j in legs),
+            touch_adr=arr(model.sensor_adr[touch(j)] for j in legs),
+            foot_site=arr(site(names.foot(j) if has[j] else names.bar_site(j, "bottom")) for j in legs),
+            grip_eq=arr(leg_or(j, lambda: _id(model, O.mjOBJ_EQUALITY, names.grip(j))) for j in legs),
+            grip_mocap=arr(leg_or(j, lambda: model.body_mocapid[
+                _id(model, O.mjOBJ_BODY, names.grip_anchor(j))]) for j in legs),
             bar_body=arr(_id(model, O.mjOBJ_BODY, names.bar(j)) for j in legs),
             bar_top_site=arr(site(names.bar_site(j, "top")) for j in legs),
             bar_bottom_site=arr(site(names.bar_site(j, "bottom")) for j in legs),
             bar_mid_site=arr(site(names.bar_site(j, "mid")) for j in legs),
+            has_leg=np.array(has, dtype=bool),
+            gravity_adr=np.array([model.sensor_adr[k] + np.arange(3) if k >= 0 else [-1, -1, -1]
+                                  for k in grav], dtype=np.int64).reshape(-1, 3),
         )
 
 
@@ -125,7 +137,20 @@ def foot_contacts(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
 
 
 def grips_active(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
-    return data.eq_active[ix.grip_eq].astype(bool)
+    """(N+1,) True where leg j's grip is on (False for a legless bar)."""
+    out = np.zeros(len(ix.grip_eq), dtype=bool)
+    out[ix.has_leg] = data.eq_active[ix.grip_eq[ix.has_leg]].astype(bool)
+    return out
+
+
+def gravity_in_bars(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """(N+1, 3) accelerometer readings (m/s^2) of the gravity sensors in their bars' frames,
+    NaN where a bar has none (every bar in the thesis gait, legless bars in the wave gait).
+    At rest: g pointing away from the ground."""
+    out = np.full(ix.gravity_adr.shape, np.nan)
+    has = ix.gravity_adr[:, 0] >= 0
+    out[has] = data.sensordata[ix.gravity_adr[has]]
+    return out
 
 
 def foot_positions_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:

@@ -27,7 +27,12 @@ class HighLevelController:
     def __init__(self, config: Config, start_s: float = 0.2):
         g = config.geometry
         self.config = config
-        self.cpg = CentralPatternGenerator(g.n_segments, config.cpg, start_s)
+        if config.cpg.gait == "wave":   # generated from the body and its legs (control.wave)
+            from .wave import WaveGenerator
+            self.cpg = WaveGenerator(config, start_s)
+        else:
+            self.cpg = CentralPatternGenerator(g.n_segments, config.cpg, start_s)
+        self._wave = config.cpg.gait == "wave"
         self.ganglia = Ganglia(g.n_segments, g.bar_length_m, g.pin_offset_m,
                                laws.ElementLaw.from_config(config),
                                config.ganglia.stance_angle_deg, config.cpg.stance_command,
@@ -56,12 +61,18 @@ class HighLevelController:
         last = self._last
         if (last is not None and not touchdowns and state.time_s < last[1] and last[0] == mod):
             return last[2]
+        if self._wave:   # proprioception and gravity; legless bars arrive by stretch
+            self.cpg.sense(state.cable_length_m, state.gravity_m_s2)
+            touchdowns = list(touchdowns) + self.cpg.arrivals(state.time_s)
         for leg in touchdowns:
             if 1 <= leg <= self.cpg.n:
                 self.cpg.end_swing(leg)
             self.ganglia.on_touchdown(leg, state.cable_length_m)
         self.cpg.update(state.time_s, touchdowns)
-        out = self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
+        cables = self.ganglia.commands(self.cpg.segment_command)
+        if self._wave:
+            cables = self.cpg.gravity_bend(cables)
+        out = cables, self.cpg.leg_lift.copy()
         self._last = (mod, self.cpg.quiet_until_s(), out)
         return out
 

@@ -68,6 +68,11 @@ class LowLevelController:
         self._law_acts = np.concatenate([index.cable_act, index.shear_act])
         self._n_law = len(self._law_tendons)
         self._leg_act_list = index.leg_act.tolist()
+        # Bars with a leg (legs.layout); a legless bar's lift command is kept (and recorded)
+        # but drives nothing, and its grip stays LIFTED.
+        has_leg = index.has_leg if index.has_leg is not None else np.ones(n + 1, dtype=bool)
+        self._legged = np.flatnonzero(has_leg).tolist()
+        self._legless = set(range(n + 1)) - set(self._legged)
         self._bound = None   # the MjData whose views _bind cached
         self.reset(0.0)
 
@@ -80,12 +85,12 @@ class LowLevelController:
         self._t_command = float(time_s)
         self._update_law_coefficients()
         self.leg_lift = np.zeros(n + 1, dtype=bool)
-        self.grip = [Grip.LOCKED] * (n + 1)
+        self.grip = [Grip.LIFTED if j in self._legless else Grip.LOCKED for j in range(n + 1)]
         self._leg_from = np.full(n + 1, self._lowered_target_m)
         self._leg_to = np.full(n + 1, self._lowered_target_m)
         self._leg_t0 = np.full(n + 1, float(time_s))
         self._leg_search = np.zeros(n + 1, dtype=bool)
-        self._moving_legs = set(range(n + 1))   # legs whose path ctrl must follow (update_legs)
+        self._moving_legs = set(self._legged)   # legs whose path ctrl must follow (update_legs)
 
     def filtered_commands(self, time_s: float) -> np.ndarray:
         """Filtered commands cf at ``time_s`` (2N,)."""
@@ -129,7 +134,7 @@ class LowLevelController:
         if lift.shape != self.leg_lift.shape:
             raise CommandError(f"leg commands: expected shape {self.leg_lift.shape}, got {lift.shape}")
         lift = lift.astype(bool)
-        changed = np.flatnonzero(lift != self.leg_lift).tolist()
+        changed = [j for j in np.flatnonzero(lift != self.leg_lift).tolist() if j not in self._legless]
         for j in changed:
             self._leg_from[j] = self._leg_target(j, time_s)
             self._leg_to[j] = self._lifted_target_m if lift[j] else self._lowered_target_m
@@ -210,7 +215,7 @@ class LowLevelController:
     # --- legs and grips (control period) -----------------------------------------------------
     def initial_grips(self, data: mujoco.MjData) -> None:
         """Lock every foot where it stands (call after ``mj_forward``)."""
-        for j in range(self.index.n_segments + 1):
+        for j in self._legged:
             self._lock(data, j)
         self._write_moving_targets(data.ctrl, data.time)
 
@@ -233,8 +238,8 @@ class LowLevelController:
         contacts = None
         for j, state in enumerate(self.grip):
             up = lift[j]
-            if (state is locked and not up) or (state is lifted and up):
-                continue   # no transition possible (the common case)
+            if (state is locked and not up) or (state is lifted and up) or j in self._legless:
+                continue   # no transition possible (the common case; a legless bar: never)
             if contacts is None:
                 contacts = views.foot_contacts(ix, data).tolist()
             done = (t - self._leg_t0[j]) >= self.config.legs.move_time_s

@@ -118,8 +118,9 @@ class TrajectoryRenderer:
         model.vis.global_.offheight = max(model.vis.global_.offheight, options.height)
         self.model, self.data = model, mujoco.MjData(model)
         self.index = ModelIndex.from_model(model)
+        self._legged = np.flatnonzero(self.index.has_leg)   # bars with a foot (legs.layout)
         self._foot_geom = np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, names.foot(j))
-                                    for j in range(self.index.n_segments + 1)])
+                                    for j in self._legged])
         # Drawn 1.5x the model's width: 0.12 mm cables are ~2 px wide in a 640 px frame.
         self._cable_width = 1.5 * model.tendon_width[self.index.cable_tendon]
         model.tendon_width[self.index.strut_tendon] *= 1.5
@@ -196,7 +197,7 @@ class TrajectoryRenderer:
         m.tendon_rgba[ix.cable_tendon] = rgba
         m.tendon_width[ix.cable_tendon] = self._cable_width * width
         m.tendon_rgba[ix.strut_tendon] = strut_style(at.lerp(tr.strut_force_n), self._strut_nominal_n)
-        m.geom_rgba[self._foot_geom] = foot_style(tr.grip_state[at.discrete])
+        m.geom_rgba[self._foot_geom] = foot_style(tr.grip_state[at.discrete][self._legged])
 
         camera = self._follow.at(time_s) if self._follow is not None else self.options.camera
         self._renderer.update_scene(d, camera=camera, scene_option=self.scene_option)

@@ -1,0 +1,315 @@
+"""Level 1, generated from the body: a contraction wave of W segments (``cpg.gait: wave``).
+
+The thesis step table (:mod:`control.cpg`) is written for one body: 3 segments
+contracted, a leg on every bar. This generator builds the same kind of stride for any
+segment count N, any wave width W (``cpg.wave_segments``) and any leg layout
+(``legs.layout``):
+
+  * step 1 lifts the legs of bars 0 .. W-1 and shrinks H1 .. HW, ``lift_delay_s`` apart;
+    bar 0 is lowered ``lower_delay_step1_s`` into the step;
+  * step k (2 .. N+1) relaxes H(k-1), holds H(k) .. H(k+W-2), lifts bar k+W-2 and
+    shrinks H(k+W-1) (those that exist), and lowers bar k-1 ``lower_delay_s`` into it.
+
+The W bars inside the contracted window move forward by the shortening of one segment
+per step, so each bar advances W shortenings per stride: stride ~ W x (stance - swing
+minimum). With W = 3 and legs on every bar the table is the thesis one (except the later
+relax and lowering of step N-1, a thesis-specific tuning).
+
+Step k ends when bar k-1 arrives: the touchdown of its leg (contact-triggered, as in the
+thesis) or, for a bar without a leg, when the segment behind it has been lengthened back
+to ``arrival_fraction`` of its length before its swing (a stretch-receptor event, read
+from the cable length sensors). The next stride starts when step N + 2 -
+``wave_overlap_steps`` begins.
+
+Gravity sense: the accelerometers ``bar_0_gravity`` / ``bar_N_gravity`` (builder) read,
+at rest, g pointing away from the ground in each bar's frame. Where gravity pulls the
+body off the surface (the tail sensor's z component is negative: past vertical, on a
+ceiling), :meth:`WaveGenerator.gravity_bend` curls the free front end (ahead of the most
+anterior leg that is down) toward the surface, in proportion to the pulled-off share of g.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Sequence
+
+import numpy as np
+
+from ..config import Config
+from .cpg import Action, Kind, Modulation
+
+
+def wave_table(n_segments: int, width: int, cpg) -> tuple[tuple[Action, ...], ...]:
+    """The stride as data: ``table[k - 1]`` lists the actions of step k (k = 1 .. N+1).
+
+    Actions name bars (LIFT / LOWER) and segments (SHRINK / HOLD / RELAX) whatever the
+    legs: the lift state of a legless bar is kept (it says the bar is in the moving
+    window) and drives nothing.
+    """
+    n, w, d = n_segments, width, cpg.lift_delay_s
+    a = Action
+    step1 = []
+    for m in range(w):
+        step1 += [a(m * d, Kind.LIFT, m), a(m * d, Kind.SHRINK, m + 1),
+                  a(m * d + cpg.shrink_time_s, Kind.HOLD, m + 1)]
+    step1.append(a(cpg.lower_delay_step1_s, Kind.LOWER, 0))
+    table = [tuple(sorted(step1, key=lambda x: x.time_s))]
+    for k in range(2, n + 2):
+        rows = [a(0.0, Kind.HOLD, i) for i in range(k, k + w - 1) if i <= n]
+        if k + w - 2 <= n:
+            rows.append(a(0.0, Kind.LIFT, k + w - 2))
+        if k + w - 1 <= n:
+            rows += [a(0.0, Kind.SHRINK, k + w - 1), a(cpg.shrink_time_s, Kind.HOLD, k + w - 1)]
+        rows += [a(0.0, Kind.RELAX, k - 1), a(cpg.lower_delay_s, Kind.LOWER, k - 1)]
+        table.append(tuple(sorted(rows, key=lambda x: x.time_s)))
+    return tuple(table)
+
+
+@dataclasses.dataclass
+class _Stride:
+    number: int
+    step: int
+    start_s: float
+    width: int                      # segments contracted at once in this stride
+    done: set[int] = dataclasses.field(default_factory=set)
+
+
+#: Unit of the gravity reflex: the moment at the root of a hanging end of 6 segments (m^2/2).
+_MOMENT_UNIT = 18.0
+
+
+class WaveGenerator:
+    """Level 1 of the wave gait, with the interface of :class:`cpg.CentralPatternGenerator`.
+
+    Args:
+        config: the model (geometry, ``legs.layout``, ``cpg``).
+        start_s: time of the first stride's start (s).
+    """
+
+    def __init__(self, config: Config, start_s: float = 0.2):
+        self.n = n = config.geometry.n_segments
+        self.params = p = config.cpg
+        self.width = p.wave_segments
+        # Where gravity pulls the body off the surface, strides contract fewer segments.
+        self.hanging_width = p.wave_segments_hanging or p.wave_segments
+        self.has_leg = np.zeros(n + 1, dtype=bool)
+        self.has_leg[list(config.legs.bars_with_legs(n))] = True
+        self.tables = {w: wave_table(n, w, p) for w in {self.width, self.hanging_width}}
+        self.table = self.tables[self.width]
+        self.start_s = start_s
+        self.modulation = Modulation()
+        self.reset()
+
+    def reset(self) -> None:
+        self.strides: list[_Stride] = []
+        self.started = False
+        self.completed_strides = 0
+        self.segment_command: list[float | None] = [None] * (self.n + 1)   # index 1..N
+        self.leg_lift = np.zeros(self.n + 1, dtype=bool)
+        self.stalled: list[tuple[float, int, int]] = []
+        self.step_starts: list[tuple[float, int, int]] = []
+        self._ref_length = np.full(self.n + 1, np.nan)   # mean cable length before each swing
+        self._lengths: np.ndarray | None = None
+        self._previous: np.ndarray | None = None   # at the previous reading
+        self._gravity_unit: np.ndarray | None = None   # (N+1, 3) sensed g directions
+
+    # --- what the hierarchy calls --------------------------------------------------------
+    def phase(self) -> tuple[int, int]:
+        if not self.strides:
+            return 0, self.completed_strides
+        s = self.strides[-1]
+        return s.step, s.number
+
+    def end_swing(self, segment: int) -> None:
+        self.segment_command[segment] = None
+
+    def sense(self, cable_lengths_m: np.ndarray, gravity: np.ndarray) -> None:
+        """Read the proprioceptive (cable lengths, (2N,)) and gravity ((k, 3)) sensors."""
+        self._previous = self._lengths
+        self._lengths = np.asarray(cable_lengths_m).reshape(self.n, 2).mean(1)
+        g = np.asarray(gravity, dtype=float)
+        self._gravity_unit = g / np.maximum(np.linalg.norm(g, axis=1), 1e-9)[:, None]
+
+    def _next_width(self) -> int:
+        """Segments the next stride contracts: ``wave_segments_hanging`` where most legs that
+        are down sense gravity pulling the body off the surface (past 60 degrees beyond a
+        wall, pull-off share > 0.5), else ``wave_segments``."""
+        held = np.flatnonzero(self.has_leg & ~self.leg_lift)
+        pulls = [self._pull_and_tip(int(j))[0] for j in held]
+        return self.hanging_width if pulls and float(np.median(pulls)) > 0.5 else self.width
+
+    def _pull_and_tip(self, bar: int) -> tuple[float, float]:
+        """What gravity does at held bar ``bar`` (from its sensor, which reads g away from
+        the ground at rest: +z of the bar on flat ground, 0 on a wall, -z on a ceiling):
+        (share pulling the body off the surface, 0..1; share tipping an end above the bar
+        over, + toward the head, -1..1). An end above its support tips over unless gravity
+        presses it on the surface: fully on a wall, not on a 60 degree slope (along 0.87,
+        pressing 0.5: 0.87 - 2 x 0.5 < 0)."""
+        u = self._gravity_unit[bar] if self._gravity_unit is not None else None
+        if u is None or not np.isfinite(u[0]):
+            return 0.0, 0.0
+        normal, along = float(u[2]), float(u[0])
+        press = max(normal, 0.0)
+        tip = min(max(abs(along) - 2.0 * press, 0.0), 1.0)
+        return min(max(-normal, 0.0), 1.0), tip if along > 0 else -tip
+
+    def hanging_moments(self, held: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Gravity moments the segments carry, in units of one segment's weight x one segment
+        length, from the bars ``held`` ((N+1,) bool) by a leg that is down: (rear, front,
+        span), each (N,). A free end of m segments out to its tip carries m^2 / 2 (rear:
+        behind the first held bar, front: ahead of the last); a span of L segments between
+        two held bars carries x (L - x) / 2 at x from one end; 0 elsewhere."""
+        n = self.n
+        rear, front, span = np.zeros(n), np.zeros(n), np.zeros(n)
+        bars = np.flatnonzero(held)
+        if not bars.size:
+            return rear, front, span
+        seg = np.arange(1, n + 1)                    # segment i joins bars i-1 and i
+        first, last = bars[0], bars[-1]
+        rear[:first] = seg[:first] ** 2 / 2.0        # segments 1..i hang behind bar i
+        front[last:] = (n + 1 - seg[last:]) ** 2 / 2.0
+        for a, b in zip(bars[:-1], bars[1:]):
+            if b - a > 1:
+                x = seg[a:b] - 0.5 - a               # segment middles from bar a
+                span[a:b] = x * ((b - a) - x) / 2.0
+        return rear, front, span
+
+    def gravity_bend(self, commands: np.ndarray) -> np.ndarray:
+        """Cable commands (2N,) with the gravity reflex: where gravity pulls the body off the
+        surface, every segment not held by a leg that is down at both ends hangs: at a free
+        end (behind the first or ahead of the last leg that is down: a cantilever, convex
+        on its ventral side) it shortens its ventral (bottom) cable and lengthens the dorsal
+        one by ``gravity_bend_command`` x the pulled-off share of g; in a span between two
+        legs that are down (which sags, concave on its ventral side) the reverse. Both
+        bend the hanging part back toward the surface."""
+        gain = self.params.gravity_bend_command
+        held = self.has_leg & ~self.leg_lift
+        # The cable filter lags by ~tau: bend the parts that hang in the next step as well
+        # (the legs that step lifts count as lifted).
+        for stride in self.strides:
+            nxt = stride.step + stride.width - 1
+            if nxt <= self.n:
+                held[nxt] = False
+            if stride.step == self.n + 1 - self.params.wave_overlap_steps:
+                held[:self._next_width()] = False
+        if gain <= 0.0 or not held.any() or self._gravity_unit is None:
+            return commands
+        out = np.array(commands, dtype=float).reshape(self.n, 2)
+        rear, front, span = self.hanging_moments(held)
+        # Pulled off the surface, ends droop (bend them ventrally) and spans sag (dorsally);
+        # an end above its support tips over: bend it toward the surface too. Each end reads
+        # the sensor of the bar it hangs from, a span the mean of its two bars.
+        bars = np.flatnonzero(held)
+        pull_r, tip_r = self._pull_and_tip(int(bars[0]))
+        pull_f, tip_f = self._pull_and_tip(int(bars[-1]))
+        span_pull = np.zeros(self.n)
+        for a, b in zip(bars[:-1], bars[1:]):
+            # A span sags when pulled off, and buckles away from the surface when gravity
+            # along it compresses it (a wall): straighten it toward the surface in both.
+            span_pull[a:b] = 0.5 * sum(pull + abs(tip) for pull, tip in
+                                       (self._pull_and_tip(int(a)), self._pull_and_tip(int(b))))
+        sign = ((pull_r + max(-tip_r, 0.0)) * rear + (pull_f + max(tip_f, 0.0)) * front
+                - span_pull * span) / _MOMENT_UNIT
+        out[:, 0] -= gain * sign
+        out[:, 1] += gain * sign
+        # Keep the difference where a command would leave [0, 1]: shift the pair back.
+        out -= np.maximum(out.max(1) - 1.0, 0.0)[:, None]
+        out += np.maximum(-out.min(1), 0.0)[:, None]
+        return np.clip(out, 0.0, 1.0).reshape(2 * self.n)
+
+    def arrivals(self, time_s: float) -> list[int]:
+        """Legless bars that arrive now: in the step that lowers them, once lowered, the
+        segment behind is back to ``arrival_fraction`` of its length before its swing or
+        has stopped lengthening (shorter than one control period before)."""
+        out = []
+        if self._lengths is None:
+            return out
+        for stride in self.strides:
+            bar = stride.step - 1
+            if bar < 1 or self.has_leg[bar] or self.leg_lift[bar]:
+                continue   # a legged bar, or not lowered yet
+            ref, now = self._ref_length[bar], self._lengths[bar - 1]
+            stopped = self._previous is not None and now <= self._previous[bar - 1]
+            if not math.isfinite(ref) or now >= self.params.arrival_fraction * ref or stopped:
+                out.append(bar)
+        return out
+
+    def pending_arrival(self) -> bool:
+        """Some stride waits for a legless bar (the hierarchy must then look every period)."""
+        return any(s.step >= 2 and not self.has_leg[s.step - 1] for s in self.strides)
+
+    def update(self, time_s: float, touchdowns: Sequence[int]) -> None:
+        """Advance steps on arrivals (touchdowns and legless arrivals), then run due actions."""
+        if not self.started:
+            if time_s + 1e-12 < self.start_s:
+                return
+            self.started = True
+            self._new_stride(time_s)
+        for bar in touchdowns:
+            for stride in list(self.strides):
+                if max(stride.step - 1, 0) == bar:
+                    self._advance(stride, time_s)
+        for stride in list(self.strides):
+            self._execute(stride, time_s)
+            if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
+                self.stalled.append((time_s, stride.number, stride.step))
+
+    def quiet_until_s(self) -> float:
+        """A time (s) before which :meth:`update` without arrivals changes nothing."""
+        if not self.started:
+            return self.start_s - 1e-12 - 1e-9
+        if self.pending_arrival():
+            return -math.inf
+        until, freq = math.inf, self.modulation.frequency_scale
+        for stride in self.strides:
+            pending = [act.time_s for k, act in enumerate(self.tables[stride.width][stride.step - 1])
+                       if k not in stride.done]
+            if pending:
+                until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
+            if not self._reported(stride):
+                until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
+        return until
+
+    # --- internals -------------------------------------------------------------------------
+    def _reported(self, stride: _Stride) -> bool:
+        return bool(self.stalled) and self.stalled[-1][1:] == (stride.number, stride.step)
+
+    def _new_stride(self, time_s: float) -> None:
+        number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1
+        self.strides.append(_Stride(number, 1, time_s, self._next_width()))
+        self.step_starts.append((time_s, number, 1))
+
+    def _advance(self, stride: _Stride, time_s: float) -> None:
+        if stride.step == self.n + 1:
+            self.strides.remove(stride)
+            self.completed_strides = max(self.completed_strides, stride.number)
+            if self.params.wave_overlap_steps == 0:
+                self._new_stride(time_s)
+            return
+        stride.step += 1
+        stride.start_s = time_s
+        stride.done = set()
+        self.step_starts.append((time_s, stride.number, stride.step))
+        if stride.step == self.n + 2 - self.params.wave_overlap_steps:
+            self._new_stride(time_s)
+
+    def _execute(self, stride: _Stride, time_s: float) -> None:
+        p, mod = self.params, self.modulation
+        elapsed = (time_s - stride.start_s) * mod.frequency_scale
+        for k, act in enumerate(self.tables[stride.width][stride.step - 1]):
+            if k in stride.done or act.time_s > elapsed + 1e-9:
+                continue
+            if act.kind is Kind.LIFT:
+                self.leg_lift[act.index] = True
+            elif act.kind is Kind.LOWER:
+                self.leg_lift[act.index] = False
+            else:
+                if act.kind is Kind.SHRINK and self._lengths is not None:
+                    self._ref_length[act.index] = self._lengths[act.index - 1]
+                value = {Kind.SHRINK: p.shrink_command, Kind.HOLD: p.hold_command,
+                         Kind.RELAX: p.relax_command}[act.kind]
+                if act.kind is not Kind.RELAX:
+                    value = float(np.clip(value * mod.amplitude_scale, 0.0, 1.0))
+                self.segment_command[act.index] = value
+            stride.done.add(k)

@@ -1,0 +1,38 @@
+# Manduca sexta (5th instar): the animal's body and a wave gait generated from it, merged
+# over the defaults (caterpillar.yaml). Built-in config `manduca` (package data; models/
+# holds a generated copy): `caterpillar-mj crawl --config manduca` or
+# `--config models/manduca.yaml`, load_config("manduca"), or the dm-control suite's config=.
+# Sources: [B] biology (thesis 2.1, 8.1, Table 8.1), [S] thesis model value kept,
+# [T] tuned here; docs/manduca.md names the measurement behind every [T].
+geometry:
+  n_segments: 11             # [B 2.1] 3 thoracic + 8 abdominal segments
+  strut_length_m: 5.54e-3    # [B Table 8.1] stance segment length 5.54 mm (11 x 5.54 = 61 mm)
+masses:
+  segment_mass_kg: 0.18e-3   # [B 8.1] 0.18 g per segment: 1.98 g in all
+cable:
+  rest_length_relaxed_m: 7.5e-3   # [T] L0 at c = 0: the relaxing segment regains 5.54 mm stance
+                                  #     within a 0.25 s step (6.85 mm, the thesis 5.5 x 5.54/4.45,
+                                  #     left it at 5.38 mm)
+  rest_length_shrunk_m: 2.4e-3    # [T] L0 at c = 1: stride 8.59 mm at 33 % length change
+                                  #     (2.2 mm: 9.0 mm; 2.6 mm: 8.2 mm)
+legs:
+  # [B 2.1] legs only where the animal has them. Bar j is the posterior bar of segment
+  # j+1, tail to head A8 (terminal), A7, A6, A5, A4, A3, A2, A1, T3, T2, T1: terminal
+  # prolegs on bar 0, prolegs of A6-A3 on bars 2-5, true legs of T3-T1 on bars 8-10.
+  layout: [0, 2, 3, 4, 5, 8, 9, 10]
+  reach_m: 3.5e-3            # [T] upside down a hanging span stands 2-4 mm off the ceiling:
+                             #     3 mm (thesis model) left a lowering leg 0.4 mm short; 4.5 mm
+                             #     legs pushed the body off the concave foot of the wall
+  search_speed_m_s: 0.03     # [T] upside down: period 4.4 s at 0.01 m/s, 3.5 s at 0.03
+cpg:
+  gait: wave                 # control.wave: the stride generated from the body and its legs
+  wave_segments: 5           # [B/T] 5 segments at ~33 %: 8.59 mm stride (4 reach 8.0 mm only
+                             #     at 42 %, beyond the 40 % the thesis reports; docs/manduca.md)
+  wave_segments_hanging: 4   # [T] gravity pulling off (ceiling): a 5-segment tail end hangs
+                             #     14 mm, beyond the legs' reach; 4 stay attached
+  wave_overlap_steps: 1      # [T] the next stride starts when the last leg (T1) lands: stride
+                             #     duration 2.77 s ~ period 2.78 s, as the animal (2.78 / 2.81)
+  hold_command: 0.72         # [T] L0(0.72) = 3.73 mm; with shrink 1.0 for 0.3 s: 33 % change
+  lower_delay_step1_s: 0.4   # [T] bar 0 lands after the 5 segments have shrunk (0.35 s: 8.2 mm)
+  lower_delay_s: 0.2         # [T] steps of 0.25 s: a new stride every 2.78 s (Table 8.1: 2.81)
+  gravity_bend_command: 0.3  # [T] gravity reflex gain: 0.2 loses the ceiling, 0.4 slows it

@@ -1,0 +1,235 @@
+"""The Manduca model (models/manduca.yaml): the animal's body and legs, the wave gait
+generated from it, its crawl against the biological numbers (thesis Table 8.1) and on
+every terrain; the per-bar leg layout and the generator behind it."""
+
+from __future__ import annotations
+
+import json
+import pathlib
+import subprocess
+import sys
+
+import caterpillar_mj  # noqa: F401  (sets MUJOCO_GL first)
+import mujoco
+import numpy as np
+import pytest
+
+from caterpillar_mj import crawl, load_config, names
+from caterpillar_mj.builder import build_model, build_xml
+from caterpillar_mj.config import ConfigError, default_config
+from caterpillar_mj.control.cpg import step_table
+from caterpillar_mj.control.wave import WaveGenerator, wave_table
+from caterpillar_mj.metrics import BIOLOGICAL
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+MANDUCA = ROOT / "models" / "manduca.yaml"
+LEGS = (0, 2, 3, 4, 5, 8, 9, 10)   # terminal prolegs, A6-A3 prolegs, T3-T1 legs
+# The default run-up (50 mm) is shorter than the 61 mm body: the terrains get 75 mm.
+RUN_UP = "run_up_m=0.075"
+TERRAINS = (f"incline:angle_deg=30,{RUN_UP}", f"incline:angle_deg=60,{RUN_UP}",
+            f"vertical:{RUN_UP}", f"curved:{RUN_UP}", "upside_down")
+# Where the issue's target (velocity >= 80 % of flat) is not reached: docs/manduca.md.
+SHORT_OF_80 = {f"vertical:{RUN_UP}", "upside_down"}
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_config(MANDUCA)
+
+
+@pytest.fixture(scope="module")
+def flat(tmp_path_factory):
+    """The must-show run through the CLI: 60 s on flat ground, its JSON."""
+    out = tmp_path_factory.mktemp("manduca") / "flat.json"
+    proc = subprocess.run([sys.executable, "-m", "caterpillar_mj", "crawl", "--config", str(MANDUCA),
+                           "--duration", "60", "--json", str(out)],
+                          capture_output=True, text=True, cwd=ROOT, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    assert "Manduca model" in proc.stdout   # the table's column beside thesis and animal
+    return json.loads(out.read_text())
+
+
+@pytest.fixture(scope="module")
+def terrain_runs(config):
+    return {t: crawl(t, 60.0, config=config).metrics for t in TERRAINS}
+
+
+# --- body and layout ------------------------------------------------------------------------
+
+def test_builtin_name_and_models_copy_are_the_same_config(config):
+    assert load_config("manduca") == config
+    pkg = ROOT / "caterpillar_mj" / "configs" / "manduca.yaml"
+    assert pkg.read_text() == MANDUCA.read_text()
+
+
+def test_body_is_the_animal(config):
+    g, m = config.geometry, config.masses
+    assert g.n_segments == 11
+    assert config.legs.bars_with_legs(11) == LEGS
+    model = build_model(config)
+    body = model.body_subtreemass[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, names.bar(0))]
+    assert body == pytest.approx(2.0e-3, rel=0.02)          # ~2 g (thesis 8.1)
+    assert g.n_segments * g.strut_length_m == pytest.approx(60e-3, rel=0.03)   # ~60 mm
+    assert m.segment_mass_kg == pytest.approx(0.18e-3)
+
+
+def test_mjcf_has_legs_only_where_the_animal_has_them(config):
+    model = build_model(config)
+    O = mujoco.mjtObj
+    for j in range(12):
+        has = j in LEGS
+        for kind, name in ((O.mjOBJ_BODY, names.leg(j)), (O.mjOBJ_GEOM, names.foot(j)),
+                           (O.mjOBJ_ACTUATOR, names.leg_lift(j)), (O.mjOBJ_EQUALITY, names.grip(j)),
+                           (O.mjOBJ_SENSOR, names.foot_touch(j)),
+                           (O.mjOBJ_SENSOR, names.gravity_sensor(j))):
+            assert (mujoco.mj_name2id(model, kind, name) >= 0) == has, (name, has)
+        assert (mujoco.mj_name2id(model, O.mjOBJ_SENSOR, names.bar_touch(j)) >= 0) == (not has)
+
+
+def test_default_layout_all_is_the_thesis_model():
+    explicit = default_config().replace(**{"legs.layout": list(range(9))})
+    assert build_xml(explicit, robot_only=True) == build_xml(default_config(), robot_only=True)
+    assert build_xml(default_config(), robot_only=True) == (ROOT / "models" / "caterpillar.xml").read_text()
+
+
+@pytest.mark.parametrize("layout, fragment", [
+    ([0, 2, 12], "bar 12 does not exist"),
+    ([0, 3, 2], "increasing"),
+    ([2, 3], "tail bar 0"),
+    ("some", "expected 'all'"),
+])
+def test_bad_layout_names_the_field(config, layout, fragment):
+    with pytest.raises(ConfigError, match="legs.layout") as err:
+        config.replace(**{"legs.layout": layout})
+    assert fragment in str(err.value)
+
+
+def test_thesis_gait_needs_a_leg_on_every_bar(config):
+    with pytest.raises(ConfigError, match="legs.layout.*cpg.gait = wave"):
+        config.replace(**{"cpg.gait": "thesis"})
+
+
+def test_wave_wider_than_the_body_is_refused(config):
+    with pytest.raises(ConfigError, match="cpg.wave_segments"):
+        config.replace(**{"cpg.wave_segments": 11})
+
+
+def test_cli_loads_the_config_and_names_bad_values(tmp_path):
+    proc = subprocess.run([sys.executable, "-m", "caterpillar_mj", "generate", "--config",
+                           str(MANDUCA), "--set", "legs.layout=[0, 20]", "--out", str(tmp_path)],
+                          capture_output=True, text=True, cwd=ROOT, timeout=120)
+    assert proc.returncode == 2 and "legs.layout" in proc.stderr and "Traceback" not in proc.stderr
+    assert not list(tmp_path.iterdir())
+
+
+def test_suite_takes_the_config(config):
+    import caterpillar_mj.suite as cs
+
+    env = cs.make_environment("flat", time_limit=1.0, config=config)
+    step = env.reset()
+    assert step.observation["foot_contact"].shape == (12,)
+    for _ in range(30):
+        step = env.step(np.zeros(env.action_spec().shape))
+    assert np.isfinite(step.observation["cable_length"]).all()
+
+
+# --- the generator ------------------------------------------------------------------------
+
+def test_wave_of_three_on_eight_segments_is_the_thesis_table():
+    """Generated for the thesis body (3 at once, 8 segments), the stride is the thesis
+    step table except step N-1, which the thesis relaxes and lowers later."""
+    p = default_config().cpg
+    thesis, wave = step_table(8, p), wave_table(8, 3, p)
+    assert len(thesis) == len(wave) == 9
+    for k, (a, b) in enumerate(zip(thesis, wave), start=1):
+        if k != 7:
+            assert sorted(a, key=repr) == sorted(b, key=repr), k
+
+
+@pytest.mark.parametrize("n, width", [(6, 2), (11, 4), (11, 5), (16, 6)])
+def test_wave_contracts_width_segments_and_moves_each_bar_once(n, width):
+    p = default_config().cpg
+    table = wave_table(n, width, p)
+    shrunk = [act.index for step in table for act in step if act.kind.value == "shrink"]
+    lifted = [act.index for step in table for act in step if act.kind.value == "lift"]
+    lowered = [act.index for step in table for act in step if act.kind.value == "lower"]
+    assert sorted(shrunk) == list(range(1, n + 1))
+    assert sorted(lifted) == sorted(lowered) == list(range(n + 1))
+    # Steps 2 .. N+1-width hold and shrink exactly `width` segments.
+    for step in table[1:n + 1 - width]:
+        active = {act.index for act in step if act.kind.value in ("hold", "shrink")}
+        assert len(active) == width
+
+
+def test_gravity_reflex_moments():
+    cfg = load_config(MANDUCA)
+    gen = WaveGenerator(cfg)
+    held = np.zeros(12, dtype=bool)
+    held[[5, 8]] = True
+    rear, front, span = gen.hanging_moments(held)
+    assert rear[:5].tolist() == [0.5, 2.0, 4.5, 8.0, 12.5]          # i^2 / 2 behind bar 5
+    assert front[8:].tolist() == [4.5, 2.0, 0.5]                    # ahead of bar 8
+    assert span[5:8].tolist() == [0.625, 1.125, 0.625]              # x (3 - x) / 2, x = 0.5, 1.5, 2.5
+    assert not (rear[5:].any() or front[:8].any())
+
+
+# --- the crawl on flat ground (thesis Table 8.1, the animal) ------------------------------------
+
+@pytest.mark.parametrize("key, target, rel", [
+    ("stride_length_m", 8.52e-3, 0.05), ("stride_period_s", 2.81, 0.05),
+    ("stride_duration_s", 2.78, 0.05), ("velocity_m_s", 8.52e-3 / 2.81, 0.05),
+    ("stance_length_m", 5.54e-3, 0.05),
+])
+def test_flat_crawl_matches_the_animal(flat, key, target, rel):
+    assert flat["metrics"][key] == pytest.approx(target, rel=rel)
+    assert BIOLOGICAL[key] == pytest.approx(target, rel=1e-3)
+
+
+def test_flat_duty_factor_and_contraction(flat):
+    m = flat["metrics"]
+    assert abs(m["duty_factor"] - 0.41) <= 0.05                     # 41 +- 5 points
+    assert 0.27 <= m["length_change"] <= 0.40                       # 5 at once need ~31 %
+    assert m["max_segments_contracting"] == 5
+    assert m["strides"] >= 15 and not m["detached"] and not flat["failed"]
+
+
+@pytest.mark.xfail(strict=True, reason="one contraction wave at a time (stride duration ~ period, "
+                   "as the animal): the body shortens by ~1 stride per cycle (docs/manduca.md)")
+def test_flat_area_change_at_most_8_percent(flat):
+    assert flat["metrics"]["area_change"] <= 0.08
+
+
+@pytest.mark.xfail(strict=True, reason="the 8.5 mm stride needs fast 33 % shrinks: 22 % at "
+                   "8.6 mm, 20 % only at 7.8 mm (docs/manduca.md)")
+def test_flat_cable_force_change_at_most_20_percent(flat):
+    assert flat["metrics"]["cable_force_change"] <= 0.20
+
+
+# --- every terrain, same config and controller -------------------------------------------------
+
+@pytest.mark.parametrize("terrain", TERRAINS)
+def test_terrain_stays_attached(terrain_runs, terrain):
+    m = terrain_runs[terrain]
+    assert not m["detached"]
+    assert m["distance_m"] > 0.02          # it crawled (60 s at >= 1 mm/s)
+
+
+@pytest.mark.parametrize("terrain", [t for t in TERRAINS if t not in SHORT_OF_80])
+def test_terrain_velocity_within_80_percent_of_flat(terrain_runs, flat, terrain):
+    assert terrain_runs[terrain]["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
+
+
+@pytest.mark.xfail(strict=True, reason="vertical: an interior span buckles off the wall and a "
+                   "lowering leg stalls; upside down: 4 segments at once (docs/manduca.md)")
+@pytest.mark.parametrize("terrain", sorted(SHORT_OF_80))
+def test_terrain_velocity_within_80_percent_of_flat_short(terrain_runs, flat, terrain):
+    assert terrain_runs[terrain]["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
+
+
+def test_gravity_sense_keeps_it_on_the_ceiling(config):
+    """Without the gravity reflex and the narrower wave, the body hangs and stalls at once."""
+    on = crawl("upside_down", 20.0, config=config).metrics
+    off = crawl("upside_down", 20.0, config=config.replace(
+        **{"cpg.gravity_bend_command": 0.0, "cpg.wave_segments_hanging": 0})).metrics
+    assert on["distance_m"] > 0.02 and on["strides"] >= 3
+    assert abs(off["distance_m"]) < 0.005
