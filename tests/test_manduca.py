@@ -28,7 +28,7 @@ LEGS = (0, 2, 3, 4, 5, 8, 9, 10)   # terminal prolegs, A6-A3 prolegs, T3-T1 legs
 RUN_UP = "run_up_m=0.075"
 TERRAINS = (f"incline:angle_deg=30,{RUN_UP}", f"incline:angle_deg=60,{RUN_UP}",
             f"vertical:{RUN_UP}", f"curved:{RUN_UP}", "upside_down")
-# Where the target (velocity >= 80 % of flat) is not reached: docs/manduca.md.
+# Where the target velocity (>= 80 % of flat) is not reached: docs/manduca.md.
 SHORT_OF_80 = {f"vertical:{RUN_UP}", "upside_down"}
 
 
