@@ -34,6 +34,7 @@ from .terrain import Terrain, parse_terrain
 
 _VISUAL_GROUP = 1
 _COLLIDE_TERRAIN = 1          # conaffinity bit of the terrain
+_COLLIDE_BODY = 2             # conaffinity bit of the terrain boxes that the bars also touch
 _RGBA_BAR = (0.55, 0.42, 0.25, 1.0)
 _RGBA_CABLE = (0.85, 0.15, 0.15, 1.0)
 _RGBA_STRUT = (0.15, 0.35, 0.85, 1.0)
@@ -154,9 +155,14 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
         body.ipos = [0, 0, 0]
         body.inertia = [i_bar, i_bar, i_axial]
         body.explicitinertial = True
+        # The bar touches the terrain boxes (frictionless: condim 1), so that the body cannot
+        # fold through a wall at a corner, a step or an edge; over the flat ground plane it
+        # stays free (the thesis model, unchanged: the tail bar sags onto the plane when L0
+        # lifts).
         body.add_geom(default=visual, name=f"{names.bar(j)}_geom",
                       type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, -b / 2, 0, 0, b / 2],
-                      size=[g.bar_radius_m, 0, 0], rgba=list(_RGBA_BAR))
+                      size=[g.bar_radius_m, 0, 0], rgba=list(_RGBA_BAR),
+                      contype=_COLLIDE_BODY, condim=1)
         for end, z in (("top", b / 2), ("mid", 0.0), ("bottom", -b / 2)):
             body.add_site(name=names.bar_site(j, end), pos=[0, 0, z])
         if j in legged:
@@ -248,6 +254,7 @@ def _terrain_geoms(spec: mujoco.MjSpec, terrain: Terrain) -> None:
         world.add_geom(name=names.terrain_geom(0), type=mujoco.mjtGeom.mjGEOM_PLANE,
                        size=[0, 0, 0.01], **common)
         return
+    common["conaffinity"] = _COLLIDE_TERRAIN | _COLLIDE_BODY
     for k, (centre, angle, half) in enumerate(terrain.box_geoms()):
         world.add_geom(name=names.terrain_geom(k), type=mujoco.mjtGeom.mjGEOM_BOX,
                        pos=[centre[0], 0.0, centre[1]], quat=_pitch_quat(-angle),
@@ -346,6 +353,10 @@ def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: 
             spec.add_sensor(name=names.velocity_sensor(element), type=S.mjSENS_TENDONVEL,
                             objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=element)
     legged = config.legs.bars_with_legs(n)
+    for j in range(n + 1):
+        # Orientation relative to gravity (world z): the ganglia's terrain fitting reads it.
+        spec.add_sensor(name=names.bar_axis_sensor(j), type=S.mjSENS_FRAMEZAXIS,
+                        objtype=mujoco.mjtObj.mjOBJ_BODY, objname=names.bar(j))
     for j in range(n + 1):
         if j not in legged:
             # A legless bar: the contact of its (non-colliding) bar geom, always 0, so that

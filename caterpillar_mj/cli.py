@@ -68,7 +68,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("crawl", help="simulate a crawl and print its metrics beside the thesis")
     _config_args(p)
-    p.add_argument("--terrain", default="flat", help="flat, incline:angle_deg=30, vertical, curved, upside_down")
+    p.add_argument("--terrain", default="flat", help="flat, incline:angle_deg=30, vertical, curved, "
+                   "upside_down, ledge, step:height_m=0.002, gap:width_m=0.013, rough:rms_m=0.0003")
     p.add_argument("--duration", type=_positive_float, default=30.0, help="simulated seconds")
     p.add_argument("--seed", type=_nonneg_int, default=0)
     p.add_argument("--json", type=pathlib.Path, help="write the metrics as JSON")

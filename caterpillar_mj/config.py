@@ -97,6 +97,20 @@ class _Section:
                                       f"got {list(value)!r}")
                 object.__setattr__(self, f.name, tuple(value))
                 continue
+            elif isinstance(kind, type) and issubclass(kind, _Section):   # a nested section
+                if isinstance(value, Mapping):
+                    known = {g.name for g in dataclasses.fields(kind)}
+                    for sub in value:
+                        if sub not in known:
+                            raise ConfigError(f"{name}.{sub}", f"unknown key; allowed: "
+                                              f"{', '.join(sorted(known))}")
+                    missing = [g for g in sorted(known) if g not in value]
+                    if missing:
+                        raise ConfigError(f"{name}.{missing[0]}", "missing value")
+                    object.__setattr__(self, f.name, kind(**value))
+                elif not isinstance(value, kind):
+                    raise ConfigError(name, f"expected a mapping of keys, got {value!r}")
+                continue
             elif kind is str:
                 if not isinstance(value, str):
                     raise ConfigError(name, f"expected a string, got {value!r}")
@@ -236,6 +250,30 @@ class Ganglia(_Section):
 
 
 @dataclasses.dataclass(frozen=True)
+class Fitting(_Section):
+    """Whole-body terrain fitting of the ganglia (:mod:`caterpillar_mj.control.fitting`)."""
+    enabled: bool = _f(kind=bool)
+    max_bend_deg: float = _f(0.0, 60.0, lo_open=True)   # bound of one segment's wanted bend
+    trigger_deg: float = _f(0.0, 90.0)                  # engage when grip normals differ more
+    no_ground_s: float = _f(0.0, None, lo_open=True)    # lowering without touchdown = no ground
+    level_deg: float = _f(0.0, 90.0)                    # ground within this of level: cantilever
+
+
+@dataclasses.dataclass(frozen=True)
+class Randomize(_Section):
+    """Per-run random model parameters drawn from the run's seed (``sim.randomize``;
+    :mod:`caterpillar_mj.randomize`). Off by default: the thesis crawl is deterministic and
+    the seed then changes nothing. Each ``*_frac`` is the half-width of a uniform factor
+    ``1 +- frac`` applied to the parameter (one draw per run)."""
+    enabled: bool = _f(kind=bool)
+    friction_frac: float = _f(0.0, 0.9)          # legs.friction
+    bar_mass_frac: float = _f(0.0, 0.9)          # masses.segment_mass_kg (every bar's share)
+    strut_force_frac: float = _f(0.0, 0.9)       # strut.force_n
+    cable_stiffness_frac: float = _f(0.0, 0.9)   # cable.stiffness_relaxed_n_m and _shrunk_n_m
+    initial_noise_m: float = _f(0.0, 5e-4)       # std of the initial strut-length noise (m)
+
+
+@dataclasses.dataclass(frozen=True)
 class SimParams(_Section):
     """Simulation settings."""
     timestep_s: float = _f(1e-5, 0.01)
@@ -246,6 +284,7 @@ class SimParams(_Section):
     contact_width_m: float = _pos()           # solimp transition width
     gravity_m_s2: float = _f(0.0, 100.0)
     record_period_s: float = _pos()           # trajectory sampling period
+    randomize: Randomize = _f(kind=Randomize)  # random parameters per seed (off by default)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -285,10 +324,13 @@ def _check_bar_inertia(g: Geometry, m: Masses) -> None:
 
 _SECTIONS: dict[str, type] = {
     "geometry": Geometry, "masses": Masses, "cable": Cable, "strut": Strut,
-    "shear": ShearTorque, "legs": Legs, "cpg": Cpg, "ganglia": Ganglia,
+    "shear": ShearTorque, "legs": Legs, "cpg": Cpg, "ganglia": Ganglia, "fitting": Fitting,
     "sim": SimParams, "controller": Controller,
 }
 _SECTION_NAMES = {cls: name for name, cls in _SECTIONS.items()}
+_SECTION_NAMES[Randomize] = "sim.randomize"
+#: Sections holding a nested section, by key (dotted override ``sim.randomize.enabled=true``).
+_NESTED = {("sim", "randomize")}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -302,6 +344,7 @@ class Config:
     legs: Legs
     cpg: Cpg
     ganglia: Ganglia
+    fitting: Fitting
     sim: SimParams
     controller: Controller
 
@@ -370,6 +413,8 @@ def _merge(base: dict, top: Mapping) -> dict:
         for sub, v in value.items():
             if sub not in known:
                 raise ConfigError(f"{key}.{sub}", f"unknown key; allowed: {', '.join(sorted(known))}")
+            if (key, sub) in _NESTED and isinstance(v, Mapping) and isinstance(section.get(sub), Mapping):
+                v = {**section[sub], **v}   # deep-merge a nested section
             section[sub] = v
         out[key] = section
     return out
@@ -402,8 +447,12 @@ def _dotted_to_nested(overrides: Mapping[str, Any] | Sequence[str] | None) -> di
             items.append((key.strip(), _parse_scalar(value.strip())))
     for key, value in items:
         parts = key.split(".")
+        if len(parts) == 3 and tuple(parts[:2]) in _NESTED and parts[2]:
+            nested.setdefault(parts[0], {}).setdefault(parts[1], {})[parts[2]] = value
+            continue
         if len(parts) != 2 or not all(parts):
-            raise ConfigError(key, "override keys are SECTION.KEY, e.g. strut.force_n")
+            raise ConfigError(key, "override keys are SECTION.KEY, e.g. strut.force_n "
+                              "(or sim.randomize.KEY)")
         nested.setdefault(parts[0], {})[parts[1]] = value
     return nested
 

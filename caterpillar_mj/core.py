@@ -88,6 +88,8 @@ class State:
     com_xz_m: np.ndarray
     area_m2: float
     gravity_m_s2: np.ndarray = None   # (N+1, 3) gravity sensors in their bars' frames (NaN: none)
+    bar_axis_xz: np.ndarray | None = None      # (N+1, 2) orientation sensors (world x, z)
+    grip_normal_xz: np.ndarray | None = None   # (N+1, 2) surface normal felt at each grip
 
 
 def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelController) -> State:
@@ -112,6 +114,7 @@ def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelContro
         com_xz_m=views.centre_of_mass_xz(ix, d),
         area_m2=float(views.segment_areas_m2(ix, d).sum()),
         gravity_m_s2=views.gravity_in_bars(ix, d),
+        bar_axis_xz=views.bar_axis_xz(ix, d), grip_normal_xz=low.grip_normal.copy(),
     )
 
 

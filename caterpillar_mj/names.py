@@ -79,6 +79,11 @@ def grip_anchor(j: int) -> str:
     return f"grip_{j}_anchor"
 
 
+def bar_axis_sensor(j: int) -> str:
+    """Orientation (gravity) sensor of bar j: its z axis (bottom to top) in the world frame."""
+    return f"bar_{j}_zaxis"
+
+
 def length_sensor(element: str) -> str:
     return f"{element}_length"
 

@@ -18,7 +18,7 @@ from typing import Any, Callable
 import mujoco
 import numpy as np
 
-from . import fileio, laws, views
+from . import fileio, laws, randomize, views
 from .config import Config, default_config
 from .core import Core, HighLevel, SimulationError, State, read_state
 from .terrain import Terrain, parse_terrain
@@ -106,10 +106,13 @@ class Simulation:
     Args:
         config: parameters (defaults: the package's ``caterpillar.yaml``).
         terrain: terrain string or :class:`Terrain`.
-        seed: random seed (initial-pose noise of ``initial_noise_m``).
+        seed: random seed (initial-pose noise of ``initial_noise_m``; the profile of a random
+            terrain such as ``rough`` whose string gives no ``seed``, fixed at construction;
+            the parameters drawn by ``sim.randomize``).
         high_level: ``"hierarchy"`` (CPG + ganglia, default), ``None`` (commands stay as set
             with :meth:`set_cable_commands` / :meth:`set_leg_commands`) or a :class:`HighLevel`.
-        initial_noise_m: standard deviation of a random perturbation of the strut lengths (m).
+        initial_noise_m: standard deviation of a random perturbation of the strut lengths (m);
+            0 takes ``sim.randomize.initial_noise_m`` when ``sim.randomize.enabled``.
         spec_hook: optional edit of the ``MjSpec`` before compilation (experiments).
 
     Attributes:
@@ -121,10 +124,11 @@ class Simulation:
                  seed: int = 0, high_level: "str | HighLevel | None" = "hierarchy",
                  initial_noise_m: float = 0.0,
                  spec_hook: "Callable[[mujoco.MjSpec], None] | None" = None):
-        self.config = config or default_config()
-        self.terrain = parse_terrain(terrain)
+        # sim.randomize: this run's parameters drawn from the seed (unchanged when disabled)
+        self.config, noise_m = randomize.draw(config or default_config(), seed)
+        self.terrain = parse_terrain(terrain, seed=seed)   # a random profile: the run's seed
         self.seed = int(seed)
-        self.initial_noise_m = float(initial_noise_m)
+        self.initial_noise_m = float(initial_noise_m) or noise_m
         self.model = Core.compile(self.config, self.terrain, spec_hook)
         self.data = mujoco.MjData(self.model)
         self.core = Core(self.config, self.terrain, self.model, self.data)

@@ -14,6 +14,15 @@ Terrain strings (parameters in SI units / degrees, defaults in brackets):
 * ``vertical`` (radius_m, run_up_m as for incline; a 90 degree incline);
 * ``curved`` (radius_m [0.03], angle_deg [30], run_up_m): a bump, concave-convex-concave;
 * ``upside_down``: the underside of a ceiling, gravity unchanged;
+* ``ledge:height_m=0.03`` (height_m [0.03] in 0.005..0.1, radius_m [0.005] of both corners,
+  run_up_m): a concave corner, a wall of ``height_m`` and a convex edge onto a horizontal top;
+* ``step:height_m=0.002`` (height_m [0.002] in -0.002..0.002, > 0 up, < 0 down, run_up_m):
+  a vertical step with sharp edges (corner radius 50 um, a sixth of the foot radius);
+* ``gap:width_m=0.013`` (width_m [0.013] in 0..0.05, run_up_m): the ground is missing for
+  ``width_m`` (sharp edges, nothing below);
+* ``rough:rms_m=0.0003`` (rms_m [0.0003] in 0..0.002 and <= wavelength_m / 10, wavelength_m [0.01] in 0.002..0.1,
+  run_up_m, seed): a random height profile of that RMS and mean wavelength after the run-up,
+  drawn from ``seed`` (by default the run's seed: :func:`parse_terrain`'s ``seed``);
 * or the path of a ``.yaml`` file holding ``{name: ..., params: {...}}``.
 
 The surface geometry (:meth:`Terrain.project`, :meth:`Terrain.frame_at`) is exact; the
@@ -46,11 +55,14 @@ class Piece:
         start_angle_rad: tangent angle at the start, CCW from +x in the (x, z) plane.
         length_m: arc length of the piece.
         curvature_1_m: signed curvature (1/m); > 0 turns the tangent CCW.
+        solid: False for a missing stretch of surface (a gap): it keeps the arc length
+            continuous (:meth:`Terrain.project`) but has no geom.
     """
     start_xz: tuple[float, float]
     start_angle_rad: float
     length_m: float
     curvature_1_m: float = 0.0
+    solid: bool = True
 
     def point(self, ds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Points and tangent angles at arc lengths ``ds`` from the start."""
@@ -104,11 +116,13 @@ class Piece:
         return np.clip(turn / k, 0.0, self.length_m)
 
 
-def _chain(start_xz, start_angle, spec: list[tuple[float, float]]) -> tuple[Piece, ...]:
-    """Pieces from ``(length_m, curvature_1_m)`` pairs, each starting where the last ended."""
+def _chain(start_xz, start_angle, spec: list[tuple]) -> tuple[Piece, ...]:
+    """Pieces from ``(length_m, curvature_1_m[, solid])`` tuples, each starting where the last
+    ended."""
     pieces, p, a = [], start_xz, start_angle
-    for length, k in spec:
-        piece = Piece((float(p[0]), float(p[1])), float(a), float(length), float(k))
+    for length, k, *solid in spec:
+        piece = Piece((float(p[0]), float(p[1])), float(a), float(length), float(k),
+                      bool(solid[0]) if solid else True)
         pieces.append(piece)
         p, a = piece.end()
     return tuple(pieces)
@@ -192,11 +206,14 @@ class Terrain:
             start += piece.length_m
         raise AssertionError("unreachable")
 
-    def project(self, points_xz: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def project(self, points_xz: np.ndarray, solid_only: bool = False
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Nearest surface points of ``points_xz`` (n, 2), exact for the lines and arcs.
 
         Arc length is continuous along the surface (the pieces join with continuous tangents)
-        and keeps growing linearly past both ends of the modelled surface.
+        and keeps growing linearly past both ends of the modelled surface. Across a gap the
+        missing stretch counts as surface unless ``solid_only`` (then the nearest point of a
+        surface that exists: where a foot can grip).
 
         Returns:
             (arc lengths s [m] (n,), surface points (n, 2) [m], signed normal distances (n,) [m]:
@@ -210,6 +227,9 @@ class Terrain:
         start = 0.0
         last = len(self.pieces) - 1
         for k, piece in enumerate(self.pieces):
+            if solid_only and not piece.solid:
+                start += piece.length_m
+                continue
             ds = piece.nearest(pts, extend_before=k == 0, extend_after=k == last)
             p, a = piece.point(ds)
             d2 = ((pts - p) ** 2).sum(-1)
@@ -238,6 +258,8 @@ class Terrain:
         """
         boxes = []
         for piece in self.pieces:
+            if not piece.solid:
+                continue
             n = 1
             if piece.curvature_1_m != 0.0:
                 radius = 1.0 / abs(piece.curvature_1_m)
@@ -342,8 +364,148 @@ def upside_down(**params) -> Terrain:
                    start_s_m=0.05)
 
 
+#: Corner radius of the "sharp" edges of a step (m): a sixth of the 0.3 mm foot radius, so a
+#: foot meets an edge, yet the surface keeps a continuous tangent (exact projection).
+SHARP_RADIUS_M = 5.0e-5
+#: Rough ground: the random profile covers this much surface after the run-up (m), then it
+#: is flat again (~80 s of crawling at ~2 mm/s).
+ROUGH_LENGTH_M = 0.16
+ROUGH_COMPONENTS = 12        # random sinusoids in the height profile
+ROUGH_KNOTS_PER_WAVELENGTH = 12
+
+
+def ledge(**params) -> Terrain:
+    """A flat run-up, a concave corner, a vertical wall of ``height_m`` and a convex edge onto
+    a horizontal top; both corners have ``radius_m`` (the wall's straight part is
+    ``height_m - 2 radius_m``)."""
+    _no_params("ledge", params, ("height_m", "radius_m", "run_up_m"))
+    height = _float_param(params, "height_m", 0.03, 0.005, 0.1, "ledge")
+    radius = _float_param(params, "radius_m", 0.005, 0.002, height / 2, "ledge")
+    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "ledge")
+    quarter = 0.5 * math.pi * radius
+    spec = [(run_up, 0.0), (quarter, 1.0 / radius), (height - 2 * radius, 0.0),
+            (quarter, -1.0 / radius), (TERRAIN_LENGTH_M, 0.0)]
+    return Terrain("ledge", {"height_m": height, "radius_m": radius, "run_up_m": run_up},
+                   _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
+
+
+def step(**params) -> Terrain:
+    """A flat run-up, then a vertical step of ``height_m`` (> 0 up, < 0 down) with sharp
+    edges (:data:`SHARP_RADIUS_M`), then flat ground at the new height."""
+    _no_params("step", params, ("height_m", "run_up_m"))
+    height = _float_param(params, "height_m", 0.002, -0.002, 0.002, "step")
+    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "step")
+    spec = [(run_up, 0.0)]
+    if height != 0.0:
+        r = min(SHARP_RADIUS_M, abs(height) / 2)
+        k = 1.0 / r if height > 0 else -1.0 / r     # up: concave first; down: convex first
+        quarter = 0.5 * math.pi * r
+        spec += [(quarter, k), (abs(height) - 2 * r, 0.0), (quarter, -k)]
+    spec.append((TERRAIN_LENGTH_M, 0.0))
+    return Terrain("step", {"height_m": height, "run_up_m": run_up},
+                   _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
+
+
+def gap(**params) -> Terrain:
+    """A flat run-up, a missing stretch of ``width_m`` (sharp edges, nothing below), then flat
+    ground at the same height."""
+    _no_params("gap", params, ("width_m", "run_up_m"))
+    width = _float_param(params, "width_m", 0.013, 0.0, 0.05, "gap")
+    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "gap")
+    spec = [(run_up, 0.0)]
+    if width > 0.0:
+        spec.append((width, 0.0, False))
+    spec.append((TERRAIN_LENGTH_M, 0.0))
+    return Terrain("gap", {"width_m": width, "run_up_m": run_up},
+                   _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
+
+
+def rough_profile(rms_m: float, wavelength_m: float, seed: int
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The random height profile of ``rough`` over ``ROUGH_LENGTH_M`` after the run-up.
+
+    A sum of :data:`ROUGH_COMPONENTS` sinusoids with wavelengths drawn uniformly in
+    [0.5, 2] x ``wavelength_m`` and uniform phases (``numpy.random.default_rng(seed)``),
+    scaled to RMS ``rms_m`` over the window, faded in and out over one wavelength (a cosine
+    taper), so the surface meets the flat run-up and the flat ground after it tangentially.
+
+    Returns:
+        (x [m] from the end of the run-up, height z [m], slope dz/dx) at the knots.
+    """
+    rng = np.random.default_rng([int(seed), 0x7265])   # its own stream: not the pose noise
+    waves = rng.uniform(0.5, 2.0, ROUGH_COMPONENTS) * wavelength_m
+    phases = rng.uniform(0.0, 2.0 * math.pi, ROUGH_COMPONENTS)
+    k = 2.0 * math.pi / waves
+    n = int(math.ceil(ROUGH_LENGTH_M / wavelength_m * ROUGH_KNOTS_PER_WAVELENGTH))
+    x = np.linspace(0.0, ROUGH_LENGTH_M, n + 1)
+    base = np.sin(np.outer(x, k) + phases).sum(1)
+    dbase = (np.cos(np.outer(x, k) + phases) * k).sum(1)
+    # cosine taper: 0 at both ends, 1 inside, over one wavelength
+    ramp = np.clip(np.minimum(x, ROUGH_LENGTH_M - x) / wavelength_m, 0.0, 1.0)
+    w = 0.5 - 0.5 * np.cos(math.pi * ramp)
+    dw = np.where((ramp > 0) & (ramp < 1), 0.5 * math.pi / wavelength_m * np.sin(math.pi * ramp)
+                  * np.sign(ROUGH_LENGTH_M / 2 - x), 0.0)
+    inner = ramp >= 1.0
+    scale = rms_m / float(np.sqrt(np.mean((base[inner] - base[inner].mean()) ** 2))) if rms_m > 0 else 0.0
+    return x, scale * w * base, scale * (dw * base + w * dbase)
+
+
+def rough(**params) -> Terrain:
+    """A flat run-up, then ``ROUGH_LENGTH_M`` of random profile (:func:`rough_profile`) of
+    RMS height ``rms_m`` and mean wavelength ``wavelength_m``, drawn from ``seed``, then flat.
+
+    The profile is a chain of circular arcs through the knots' tangent angles (continuous
+    tangent; exact projection), rescaled once so that its own RMS height is ``rms_m``.
+    """
+    _no_params("rough", params, ("rms_m", "wavelength_m", "run_up_m", "seed"))
+    rms = _float_param(params, "rms_m", 3.0e-4, 0.0, 0.002, "rough")
+    wave = _float_param(params, "wavelength_m", 0.01, 0.002, 0.1, "rough")
+    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "rough")
+    if rms > wave / 10:
+        raise TerrainError("rough.rms_m", f"{rms!r} is too steep for wavelength_m={wave!r}: it "
+                           f"must be <= wavelength_m / 10 = {wave / 10:g} (slopes stay below ~40 deg)")
+    seed = _float_param(params, "seed", 0, 0, 2 ** 32 - 1, "rough")
+    if seed != int(seed):
+        raise TerrainError("rough.seed", f"expected an integer >= 0, got {seed!r}")
+    x, _, slope = rough_profile(rms, wave, int(seed))
+    pieces = _rough_chain(x, slope, run_up)
+    if rms > 0:
+        # Once more, so that the arc chain itself has the RMS and ends at height 0: rescale,
+        # and tilt the untapered middle against the height the chain drifted by (steep ones).
+        ratio = rms / _rough_rms(pieces, x, wave, run_up)
+        middle = np.clip(np.minimum(x, x[-1] - x) / wave - 1.0, 0.0, 1.0)
+        drift = pieces[-1].start_xz[1] * ratio / np.trapezoid(middle, x)
+        pieces = _rough_chain(x, slope * ratio - drift * middle, run_up)
+    return Terrain("rough", {"rms_m": rms, "wavelength_m": wave, "run_up_m": run_up,
+                             "seed": int(seed)}, pieces, start_s_m=START_S_M)
+
+
+def _rough_rms(pieces: tuple[Piece, ...], x: np.ndarray, wave: float, run_up: float) -> float:
+    """RMS height (m) of the chain over the untapered part of the rough window."""
+    z = np.concatenate([p.point(np.linspace(0.0, p.length_m, 8))[0] for p in pieces])
+    inner = (z[:, 0] > run_up + wave) & (z[:, 0] < run_up + x[-1] - wave)
+    return float(np.std(z[inner, 1]))
+
+
+def _rough_chain(x: np.ndarray, slope: np.ndarray, run_up: float) -> tuple[Piece, ...]:
+    angle = np.arctan(slope)
+    spec = [(run_up, 0.0)]
+    for k in range(len(x) - 1):
+        # an arc turning from one knot tangent to the next whose chord spans the knot
+        # interval in x: chord c = dx / cos(mean angle), arc length c (turn/2) / sin(turn/2)
+        turn = float(angle[k + 1] - angle[k])
+        chord = float((x[k + 1] - x[k]) / math.cos(0.5 * (angle[k] + angle[k + 1])))
+        length = chord * (0.5 * turn / math.sin(0.5 * turn) if turn else 1.0)
+        spec.append((length, turn / length))
+    spec.append((TERRAIN_LENGTH_M, 0.0))
+    return _chain((0.0, 0.0), 0.0, spec)
+
+
 TERRAINS = {"flat": flat, "incline": incline, "vertical": vertical, "curved": curved,
-            "upside_down": upside_down}
+            "upside_down": upside_down, "ledge": ledge, "step": step, "gap": gap,
+            "rough": rough}
+#: Terrains drawn from a random seed: :func:`parse_terrain` fills in the run's seed.
+SEEDED_TERRAINS = frozenset({"rough"})
 
 
 def _no_params(name: str, params: Mapping[str, Any], allowed: tuple[str, ...]) -> None:
@@ -353,12 +515,16 @@ def _no_params(name: str, params: Mapping[str, Any], allowed: tuple[str, ...]) -
             raise TerrainError(f"{name}.{key}", f"unknown parameter; allowed: {hint}")
 
 
-def parse_terrain(spec: "str | Terrain | Mapping[str, Any]") -> Terrain:
+def parse_terrain(spec: "str | Terrain | Mapping[str, Any]", seed: int | None = None) -> Terrain:
     """Turn ``name:key=value,...``, a YAML file path or a mapping into a :class:`Terrain`.
 
     Args:
         spec: ``incline:angle_deg=45``, ``curved:radius_m=0.02,angle_deg=20``, a ``.yaml`` /
             ``.yml`` file holding ``{name: ..., params: {...}}``, such a mapping, or a Terrain.
+        seed: the run's random seed, for a terrain drawn at random (``rough``) whose spec
+            gives no ``seed`` parameter (default 0). The label then carries the seed used,
+            so that ``parse_terrain(terrain.label)`` gives the same profile back. A Terrain
+            is returned unchanged.
 
     Raises:
         TerrainError: unknown name, unknown or repeated parameter, or a value out of range.
@@ -378,7 +544,7 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]") -> Terrain:
     elif isinstance(spec, str):
         text = spec.strip()
         if text.endswith((".yaml", ".yml")):
-            return parse_terrain(_read_terrain_file(pathlib.Path(text)))
+            return parse_terrain(_read_terrain_file(pathlib.Path(text)), seed)
         name, _, rest = text.partition(":")
         name = name.strip()
         params = {}
@@ -398,6 +564,8 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]") -> Terrain:
     if name not in TERRAINS:
         raise TerrainError("terrain", f"unknown terrain {name!r}; allowed: {', '.join(TERRAINS)} "
                            "or a .yaml file")
+    if name in SEEDED_TERRAINS and "seed" not in params:
+        params["seed"] = 0 if seed is None else int(seed)
     return TERRAINS[name](**params)
 
 

@@ -47,6 +47,7 @@ class ModelIndex:
     shear_act: np.ndarray          # (N,)
     leg_act: np.ndarray            # (N+1,)
     touch_adr: np.ndarray          # (N+1,) sensordata address of foot_j_touch
+    bar_axis_adr: np.ndarray       # (N+1,) sensordata address of bar_j_zaxis (3 values)
     foot_site: np.ndarray          # (N+1,)
     grip_eq: np.ndarray            # (N+1,)
     grip_mocap: np.ndarray         # (N+1,)
@@ -89,6 +90,8 @@ class ModelIndex:
             shear_act=arr(act(names.shear(i)) for i in seg),
             leg_act=arr(leg_or(j, lambda: act(names.leg_lift(j))) for j in legs),
             touch_adr=arr(model.sensor_adr[touch(j)] for j in legs),
+            bar_axis_adr=arr(model.sensor_adr[_id(model, O.mjOBJ_SENSOR, names.bar_axis_sensor(j))]
+                             for j in legs),
             foot_site=arr(site(names.foot(j) if has[j] else names.bar_site(j, "bottom")) for j in legs),
             grip_eq=arr(leg_or(j, lambda: _id(model, O.mjOBJ_EQUALITY, names.grip(j))) for j in legs),
             grip_mocap=arr(leg_or(j, lambda: model.body_mocapid[
@@ -171,6 +174,13 @@ def bar_pitch_rad(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
     """Pitch of every bar about +y (rad), from its world rotation."""
     xmat = data.xmat[ix.bar_body].reshape(-1, 3, 3)
     return np.arctan2(xmat[:, 0, 2], xmat[:, 0, 0])
+
+
+def bar_axis_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """(N+1, 2) x and z of every bar's axis (bottom to top, unit) in the world frame, from
+    the ``bar_j_zaxis`` orientation sensors: (0, 1) is upright against gravity."""
+    adr = ix.bar_axis_adr
+    return np.stack([data.sensordata[adr], data.sensordata[adr + 2]], -1)
 
 
 def segment_areas_m2(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:

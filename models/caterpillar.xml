@@ -34,7 +34,7 @@
       <joint name="root_x" type="slide" axis="1 0 0"/>
       <joint name="root_z" type="slide"/>
       <joint name="root_pitch" axis="0 1 0"/>
-      <geom name="bar_0_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+      <geom name="bar_0_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
       <site name="bar_0_top" pos="0 0 0.0025"/>
       <site name="bar_0_mid"/>
       <site name="bar_0_bottom" pos="0 0 -0.0025"/>
@@ -51,7 +51,7 @@
         <joint name="strut_1_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
         <joint name="strut_1_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
         <joint name="strut_1_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-        <geom name="bar_1_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+        <geom name="bar_1_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
         <site name="bar_1_top" pos="0 0 0.0025"/>
         <site name="bar_1_mid"/>
         <site name="bar_1_bottom" pos="0 0 -0.0025"/>
@@ -67,7 +67,7 @@
           <joint name="strut_2_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
           <joint name="strut_2_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
           <joint name="strut_2_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-          <geom name="bar_2_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+          <geom name="bar_2_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
           <site name="bar_2_top" pos="0 0 0.0025"/>
           <site name="bar_2_mid"/>
           <site name="bar_2_bottom" pos="0 0 -0.0025"/>
@@ -83,7 +83,7 @@
             <joint name="strut_3_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
             <joint name="strut_3_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
             <joint name="strut_3_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-            <geom name="bar_3_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+            <geom name="bar_3_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
             <site name="bar_3_top" pos="0 0 0.0025"/>
             <site name="bar_3_mid"/>
             <site name="bar_3_bottom" pos="0 0 -0.0025"/>
@@ -99,7 +99,7 @@
               <joint name="strut_4_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
               <joint name="strut_4_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
               <joint name="strut_4_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-              <geom name="bar_4_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+              <geom name="bar_4_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
               <site name="bar_4_top" pos="0 0 0.0025"/>
               <site name="bar_4_mid"/>
               <site name="bar_4_bottom" pos="0 0 -0.0025"/>
@@ -115,7 +115,7 @@
                 <joint name="strut_5_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
                 <joint name="strut_5_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
                 <joint name="strut_5_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-                <geom name="bar_5_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+                <geom name="bar_5_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
                 <site name="bar_5_top" pos="0 0 0.0025"/>
                 <site name="bar_5_mid"/>
                 <site name="bar_5_bottom" pos="0 0 -0.0025"/>
@@ -131,7 +131,7 @@
                   <joint name="strut_6_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
                   <joint name="strut_6_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
                   <joint name="strut_6_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-                  <geom name="bar_6_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+                  <geom name="bar_6_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
                   <site name="bar_6_top" pos="0 0 0.0025"/>
                   <site name="bar_6_mid"/>
                   <site name="bar_6_bottom" pos="0 0 -0.0025"/>
@@ -147,7 +147,7 @@
                     <joint name="strut_7_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
                     <joint name="strut_7_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
                     <joint name="strut_7_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-                    <geom name="bar_7_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+                    <geom name="bar_7_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
                     <site name="bar_7_top" pos="0 0 0.0025"/>
                     <site name="bar_7_mid"/>
                     <site name="bar_7_bottom" pos="0 0 -0.0025"/>
@@ -163,7 +163,7 @@
                       <joint name="strut_8_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
                       <joint name="strut_8_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
                       <joint name="strut_8_hinge_anterior" armature="1e-09" axis="0 1 0"/>
-                      <geom name="bar_8_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" rgba="0.55 0.42 0.25 1"/>
+                      <geom name="bar_8_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
                       <site name="bar_8_top" pos="0 0 0.0025"/>
                       <site name="bar_8_mid"/>
                       <site name="bar_8_bottom" pos="0 0 -0.0025"/>
@@ -496,6 +496,15 @@
     <tendonpos tendon="strut_8" name="strut_8_length"/>
 
     <tendonvel tendon="strut_8" name="strut_8_velocity"/>
+    <framezaxis objtype="body" objname="bar_0" name="bar_0_zaxis"/>
+    <framezaxis objtype="body" objname="bar_1" name="bar_1_zaxis"/>
+    <framezaxis objtype="body" objname="bar_2" name="bar_2_zaxis"/>
+    <framezaxis objtype="body" objname="bar_3" name="bar_3_zaxis"/>
+    <framezaxis objtype="body" objname="bar_4" name="bar_4_zaxis"/>
+    <framezaxis objtype="body" objname="bar_5" name="bar_5_zaxis"/>
+    <framezaxis objtype="body" objname="bar_6" name="bar_6_zaxis"/>
+    <framezaxis objtype="body" objname="bar_7" name="bar_7_zaxis"/>
+    <framezaxis objtype="body" objname="bar_8" name="bar_8_zaxis"/>
     <contact geom1="foot_0" body2="world" name="foot_0_touch"/>
     <contact geom1="foot_1" body2="world" name="foot_1_touch"/>
     <contact geom1="foot_2" body2="world" name="foot_2_touch"/>

@@ -20,6 +20,8 @@ from caterpillar_mj import mjcb
 from caterpillar_mj.control.legs import Grip
 
 TASKS = ("crawl", "climb_incline", "climb_vertical", "crawl_curved", "crawl_upside_down")
+# hard ground (tests/test_hard_terrain_crawl.py exercises them)
+HARD_TASKS = ("climb_corner", "climb_ledge", "cross_step", "cross_gap", "crawl_rough")
 CONFIG = caterpillar_mj.load_config()
 PERIOD_S = CONFIG.sim.control_period_s
 N = CONFIG.geometry.n_segments
@@ -78,9 +80,9 @@ del _task, _mode, _name
 # --- registration and loading ---------------------------------------------------------------
 
 def test_domain_is_registered_in_dm_control():
-    assert tuple(cs.SUITE) == TASKS
-    assert dm_suite.TASKS_BY_DOMAIN["caterpillar"] == TASKS
-    ours = {("caterpillar", t) for t in TASKS}
+    assert tuple(cs.SUITE) == TASKS + HARD_TASKS
+    assert dm_suite.TASKS_BY_DOMAIN["caterpillar"] == TASKS + HARD_TASKS
+    ours = {("caterpillar", t) for t in TASKS + HARD_TASKS}
     assert ours <= set(dm_suite.ALL_TASKS) and ours <= set(dm_suite.NO_REWARD_VIZ)
     assert not ours & (set(dm_suite.REWARD_VIZ) | set(dm_suite.BENCHMARKING))
     assert cs.register_with_dm_control()   # idempotent

@@ -61,6 +61,17 @@ cpg:
 ganglia:
   enabled: true              # [S 7.3.2]
   stance_angle_deg: 90.0     # [S 7.3.2] single-segment target angle
+fitting:                     # whole-body terrain fitting (caterpillar_mj/control/fitting.py)
+  enabled: true              # [T] grip normals + bar orientation sensors; off: thesis Mode I only
+  max_bend_deg: 25.0         # [T] bound of one segment's wanted bend (cables allow ~39 deg); measured
+                             #     on vertical:radius_m=0.002 (40 s): 20 and 25 deg 81 %, 30 deg 60 %, 40 deg 26 %
+  trigger_deg: 3.0           # [T] engages when the gripping feet's normals differ by more
+  no_ground_s: 0.6           # [T] a foot lowering this long without touchdown finds no ground
+                             #     (gap, edge): its step ends anyway (lowering + full search
+                             #     take 0.4 s; on ground feet touch within ~0.1 s)
+  level_deg: 30.0            # [T] a foot that finds no ground ahead of a foot gripping level
+                             #     ground (normal within 30 deg of gravity-up): a gap; the
+                             #     unsupported segments are held straight (a cantilever)
 sim:
   timestep_s: 1.25e-3        # [T] docs/performance.md: chapter-8 metrics within 0.5 % of a
                              #     dt/4 reference (up to 2.5 ms passes); a foot holding the body
@@ -73,5 +84,12 @@ sim:
   contact_width_m: 1.0e-5    # [P MJ] solimp transition width
   gravity_m_s2: 9.81         # [S]
   record_period_s: 0.01      # [P] trajectory sampling
+  randomize:                 # per-run parameters drawn from the seed (caterpillar_mj/randomize.py)
+    enabled: false           # off: the seed changes nothing (the thesis crawl is deterministic)
+    friction_frac: 0.2       # [P] legs.friction x U(0.8, 1.2)
+    bar_mass_frac: 0.1       # [P] masses.segment_mass_kg x U(0.9, 1.1)
+    strut_force_frac: 0.1    # [P] strut.force_n x U(0.9, 1.1)
+    cable_stiffness_frac: 0.1  # [P] both cable stiffnesses x U(0.9, 1.1)
+    initial_noise_m: 1.0e-4  # [P] initial strut lengths + N(0, 0.1 mm)
 controller:
   backend: callback          # callback (Python impedance law, reference) or native

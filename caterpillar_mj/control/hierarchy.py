@@ -13,6 +13,7 @@ import numpy as np
 from ..config import Config
 from .. import laws
 from .cpg import CentralPatternGenerator
+from .fitting import BodyFitting, NoGroundWatch
 from .ganglia import Ganglia
 
 
@@ -37,6 +38,13 @@ class HighLevelController:
                                laws.ElementLaw.from_config(config),
                                config.ganglia.stance_angle_deg, config.cpg.stance_command,
                                config.ganglia.enabled)
+        f = config.fitting
+        self.fitting = (BodyFitting(f.max_bend_deg, f.trigger_deg, g.bar_length_m, g.pin_offset_m,
+                                    laws.ElementLaw.from_config(config), f.level_deg)
+                        if f.enabled and config.ganglia.enabled and not self._wave else None)
+        # (the wave gait has its own gravity reflex and arrival rule: neither applies there)
+        self.no_ground = (NoGroundWatch(g.n_segments + 1, f.no_ground_s)
+                          if f.enabled and not self._wave else None)
         self._last = None   # (modulation, quiet-until time, output) of the last update
 
     @property
@@ -46,6 +54,8 @@ class HighLevelController:
     def reset(self, state) -> tuple[np.ndarray, np.ndarray]:
         self.cpg.reset()
         self.ganglia.reset()
+        if self.no_ground is not None:
+            self.no_ground.reset()
         self._last = None
         return self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
 
@@ -64,16 +74,30 @@ class HighLevelController:
         if self._wave:   # proprioception and gravity; legless bars arrive by stretch
             self.cpg.sense(state.cable_length_m, state.gravity_m_s2)
             touchdowns = list(touchdowns) + self.cpg.arrivals(state.time_s)
-        for leg in touchdowns:
+        missing = self.no_ground.due(state.time_s) if self.no_ground is not None else []
+        if self.no_ground is not None:   # touched legs are supported again
+            self.no_ground.unsupported.difference_update(touchdowns)
+        for leg in missing:   # no ground found: the step ends, the foot stays unsupported
             if 1 <= leg <= self.cpg.n:
                 self.cpg.end_swing(leg)
-            self.ganglia.on_touchdown(leg, state.cable_length_m)
-        self.cpg.update(state.time_s, touchdowns)
+        for leg in list(touchdowns) + missing:
+            if leg in touchdowns and 1 <= leg <= self.cpg.n:
+                self.cpg.end_swing(leg)
+            if self.fitting is None or self.fitting.refit(
+                    self.ganglia.stance, state, lambda i: self.cpg.segment_command[i] is not None,
+                    self.no_ground.unsupported) is None:
+                if leg in touchdowns:
+                    self.ganglia.on_touchdown(leg, state.cable_length_m)
+        self.cpg.update(state.time_s, list(touchdowns) + missing)
         cables = self.ganglia.commands(self.cpg.segment_command)
         if self._wave:
             cables = self.cpg.gravity_bend(cables)
         out = cables, self.cpg.leg_lift.copy()
-        self._last = (mod, self.cpg.quiet_until_s(), out)
+        quiet = self.cpg.quiet_until_s()
+        if self.no_ground is not None:
+            self.no_ground.track(state.time_s, self.cpg.leg_lift, touchdowns)
+            quiet = min(quiet, self.no_ground.next_deadline_s() - 1e-9)
+        self._last = (mod, quiet, out)
         return out
 
     def phase(self) -> tuple[int, int]:

@@ -86,6 +86,8 @@ class LowLevelController:
         self._update_law_coefficients()
         self.leg_lift = np.zeros(n + 1, dtype=bool)
         self.grip = [Grip.LIFTED if j in self._legless else Grip.LOCKED for j in range(n + 1)]
+        # surface normal (world x, z) where each foot last locked: what the foot feels
+        self.grip_normal = np.tile([0.0, 1.0], (n + 1, 1))
         self._leg_from = np.full(n + 1, self._lowered_target_m)
         self._leg_to = np.full(n + 1, self._lowered_target_m)
         self._leg_t0 = np.full(n + 1, float(time_s))
@@ -269,9 +271,10 @@ class LowLevelController:
         foot = data.site_xpos[ix.foot_site[j]]
         # Pin the foot centre one foot radius off the terrain surface, not where the (slightly
         # penetrated) foot is, so grip and contact do not fight (docs/mujoco_notes.md).
-        s, surface, _ = self.terrain.project(np.array([[foot[0], foot[2]]]))
+        s, surface, _ = self.terrain.project(np.array([[foot[0], foot[2]]]), solid_only=True)
         _, _, normal = self.terrain.frame_at(float(s[0]))
         pin = surface[0] + normal * self.config.geometry.foot_radius_m
+        self.grip_normal[j] = normal
         data.mocap_pos[ix.grip_mocap[j]] = [pin[0], foot[1], pin[1]]
         data.eq_active[ix.grip_eq[j]] = 1
         self.grip[j] = Grip.LOCKED

@@ -9,7 +9,8 @@ from dm_control import suite
 env = suite.load("caterpillar", "climb_incline")                 # after the import above
 ```
 
-Tasks: ``crawl``, ``climb_incline``, ``climb_vertical``, ``crawl_curved``,
+Tasks: ``crawl``, ``climb_incline``, ``climb_vertical``, ``crawl_curved``, ``climb_corner``,
+``climb_ledge``, ``cross_step``, ``cross_gap``, ``crawl_rough``,
 ``crawl_upside_down`` (:data:`SUITE`). Actions, observations, reward and termination
 are tabled in ``docs/suite.md``.
 

@@ -17,12 +17,14 @@ per action).
 
 from __future__ import annotations
 
+import numpy as np
 from dm_control.rl import control
 from dm_control.utils import containers
 
+from .. import randomize
 from ..builder import build_xml
 from ..config import Config, default_config
-from ..terrain import Terrain
+from ..terrain import Terrain, parse_terrain
 from .physics import Physics, SurfaceState
 from .reference import reference_policy
 from .task import ACTION_MODES, ActionError, Caterpillar, validate_action
@@ -81,6 +83,60 @@ def crawl_upside_down(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment
     """Crawl along the underside of a horizontal ceiling, held by the grips alone."""
     return make_environment("upside_down", time_limit, random, environment_kwargs,
                             action_mode=action_mode, config=config)
+
+
+def _hard_ground(terrain: str, time_limit, random, environment_kwargs, action_mode, config):
+    """A hard-ground task (docs/terrains.md): an integer seed drawn from ``random`` (an
+    integer is used as is) picks the rough profile and, with ``sim.randomize.enabled``, the
+    run's parameters."""
+    if isinstance(random, (int, np.integer)) and not isinstance(random, bool):
+        seed = int(random)
+    else:
+        state = random if isinstance(random, np.random.RandomState) else np.random.RandomState()
+        seed, random = int(state.randint(2 ** 31)), state
+    config = randomize.draw(config or default_config(), seed)[0]
+    return make_environment(parse_terrain(terrain, seed=seed), time_limit, random,
+                            environment_kwargs, action_mode=action_mode, config=config)
+
+
+@SUITE.add("no_reward_visualization")
+def climb_corner(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
+                 action_mode="hierarchy", config=None):
+    """Crawl onto a vertical wall through a sharp (2 mm radius) concave corner."""
+    return _hard_ground("vertical:radius_m=0.002", time_limit, random, environment_kwargs,
+                        action_mode, config)
+
+
+@SUITE.add("no_reward_visualization")
+def climb_ledge(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
+                action_mode="hierarchy", config=None):
+    """Climb a 30 mm wall and crawl over its convex top edge."""
+    return _hard_ground("ledge:height_m=0.03", time_limit, random, environment_kwargs,
+                        action_mode, config)
+
+
+@SUITE.add("no_reward_visualization")
+def cross_step(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
+               action_mode="hierarchy", config=None):
+    """Crawl up a sharp-edged 2 mm step."""
+    return _hard_ground("step:height_m=0.002", time_limit, random, environment_kwargs,
+                        action_mode, config)
+
+
+@SUITE.add("no_reward_visualization")
+def cross_gap(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
+              action_mode="hierarchy", config=None):
+    """Cantilever across a 13 mm gap and keep crawling on the far side."""
+    return _hard_ground("gap:width_m=0.013", time_limit, random, environment_kwargs,
+                        action_mode, config)
+
+
+@SUITE.add("no_reward_visualization")
+def crawl_rough(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
+                action_mode="hierarchy", config=None):
+    """Crawl over rough ground (0.3 mm RMS) whose profile is drawn from ``random``."""
+    return _hard_ground("rough:rms_m=0.0003", time_limit, random, environment_kwargs,
+                        action_mode, config)
 
 
 def make_environment(terrain: "str | Terrain", time_limit: float = _DEFAULT_TIME_LIMIT_S,

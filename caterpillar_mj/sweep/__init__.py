@@ -24,7 +24,8 @@ Output folder::
 
     DIR/runs/<hash>.json   one file per finished run (written atomically, as runs finish)
     DIR/results.csv        one row per run of the spec, rebuilt from the run files at the end
-    DIR/summary.png        velocity per terrain, and velocity vs slope angle if several
+    DIR/summary.png        velocity per terrain (mean +- std), and velocity vs slope angle if several
+    DIR/spread.csv         per terrain: runs, runs ok, velocity mean and std (mm/s) over seeds
 
 Rerunning a spec skips every run whose file exists (failed runs included: they are
 deterministic); killing a sweep loses at most the runs in flight. On SIGTERM or Ctrl-C the
@@ -50,13 +51,13 @@ from __future__ import annotations
 from .spec import Run, SPEC_KEYS, SweepSpec, SweepSpecError, load_spec, parse_spec, run_hash
 from .records import RUNS_DIR, STATUS_ERROR, STATUS_FAILED, STATUS_OK, run_path, run_task
 from .backends import BACKENDS, MAX_POOL_RESTARTS
-from .table import (PLOT_FILE, TABLE_FILE, build_table, read_table, slope_angle_deg, table_columns,
-                    write_summary_plot, write_table)
+from .table import (PLOT_FILE, SPREAD_FILE, TABLE_FILE, build_table, read_table, slope_angle_deg,
+                    table_columns, terrain_spread, write_summary_plot, write_table)
 from .runner import SweepResult, benchmark_throughput, cli_sweep, run_sweep
 
 __all__ = ["BACKENDS", "MAX_POOL_RESTARTS", "PLOT_FILE", "RUNS_DIR", "Run", "SPEC_KEYS",
            "STATUS_ERROR", "STATUS_FAILED", "STATUS_OK", "SweepResult", "SweepSpec",
-           "SweepSpecError", "TABLE_FILE", "benchmark_throughput", "build_table",
+           "SweepSpecError", "SPREAD_FILE", "TABLE_FILE", "terrain_spread", "benchmark_throughput", "build_table",
            "cli_sweep", "load_spec", "parse_spec", "read_table", "run_hash", "run_path",
            "run_sweep", "run_task", "slope_angle_deg", "table_columns",
            "write_summary_plot", "write_table"]

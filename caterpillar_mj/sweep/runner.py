@@ -14,7 +14,8 @@ from typing import Iterable
 from .backends import BACKENDS, _execute_dask, _execute_local, _execute_threads
 from .records import RUNS_DIR, STATUS_OK, _read_run, _write_run
 from .spec import Run, SweepSpec, SweepSpecError, load_spec
-from .table import PLOT_FILE, TABLE_FILE, build_table, write_summary_plot, write_table
+from .table import (PLOT_FILE, SPREAD_FILE, TABLE_FILE, _cell, build_table, terrain_spread,
+                    write_summary_plot, write_table)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -101,6 +102,8 @@ def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike,
     rows = build_table(spec, out_dir)
     table_path = write_table(rows, out_dir / TABLE_FILE)
     plot_path = write_summary_plot(rows, out_dir / PLOT_FILE)
+    spread = [{k: _cell(v) for k, v in row.items()} for row in terrain_spread(rows)]
+    write_table(spread, out_dir / SPREAD_FILE)
     failed = sum(1 for r in rows if r["status"] != STATUS_OK)
     return SweepResult(len(todo), skipped, failed, table_path, plot_path, tuple(rows),
                        time.perf_counter() - t0)
@@ -148,6 +151,9 @@ def cli_sweep(args) -> int:
         signal.signal(signal.SIGTERM, previous)
     print(f"sweep: {len(spec.runs)} runs: {result.executed} executed, {result.skipped} already "
           f"done, {result.failed} failed ({result.wall_s:.1f} s)")
+    for row in terrain_spread(result.rows):
+        print(f"  {row['terrain']}: {row['ok']}/{row['runs']} ok, velocity "
+              f"{row['velocity_mean_mm_s']:.3f} +- {row['velocity_std_mm_s']:.3f} mm/s (mean +- std)")
     print(f"wrote {result.table_path}")
     print(f"wrote {result.plot_path}")
     return 0

@@ -14,7 +14,7 @@ from typing import Any, Mapping
 from ..config import Config, ConfigError, load_config
 from ..errors import FieldError
 from ..fileio import read_yaml
-from ..terrain import Terrain, TerrainError, parse_terrain
+from ..terrain import SEEDED_TERRAINS, Terrain, TerrainError, parse_terrain
 
 
 SPEC_KEYS = ("duration_s", "seeds", "terrains", "overrides", "config", "description")
@@ -122,6 +122,7 @@ def parse_spec(data: Mapping[str, Any], base_dir: str | os.PathLike | None = Non
     for (text, terrain), (overrides, config), seed in itertools.product(
             terrains, zip(combos, configs), seeds):
         config_dict = config.to_dict()
+        terrain = parse_terrain(text, seed=seed) if terrain.name in SEEDED_TERRAINS else terrain
         digest = run_hash(config_dict, terrain.label, seed, duration)
         if digest in seen:   # e.g. "incline" and "incline:angle_deg=30": one run
             continue
@@ -203,7 +204,7 @@ def _override_grid(value: Any) -> list[dict[str, Any]]:
         raise SweepSpecError("overrides", f"expected a mapping of dotted keys, got {value!r}")
     keys, axes = [], []
     for key, v in value.items():
-        if not isinstance(key, str) or key.count(".") != 1:
+        if not isinstance(key, str) or not (key.count(".") == 1 or key.startswith("sim.randomize.")):
             raise SweepSpecError(f"overrides.{key}", "keys are SECTION.KEY, e.g. strut.force_n")
         values = v if isinstance(v, list) else [v]
         if not values:

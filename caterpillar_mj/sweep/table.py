@@ -17,6 +17,7 @@ from .spec import SweepSpec
 
 TABLE_FILE = "results.csv"
 PLOT_FILE = "summary.png"
+SPREAD_FILE = "spread.csv"
 
 
 def table_columns(spec: SweepSpec) -> list[str]:
@@ -97,6 +98,21 @@ def slope_angle_deg(row: Mapping[str, str]) -> float | None:
     return None
 
 
+def terrain_spread(rows: Sequence[Mapping[str, str]]) -> list[dict]:
+    """Spread per terrain (as the spec writes it) over seeds and overrides: run count, runs
+    ok, and velocity mean and sample standard deviation (mm/s) of the runs ok."""
+    out = []
+    for terrain in dict.fromkeys(r["terrain"] for r in rows):
+        mine = [r for r in rows if r["terrain"] == terrain]
+        v = [float(r["velocity_m_s"]) * 1e3 for r in mine
+             if r["status"] == STATUS_OK and r.get("velocity_m_s")]
+        mean = sum(v) / len(v) if v else math.nan
+        std = math.sqrt(sum((x - mean) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else math.nan
+        out.append({"terrain": terrain, "runs": len(mine), "ok": len(v),
+                    "velocity_mean_mm_s": mean, "velocity_std_mm_s": std})
+    return out
+
+
 def write_summary_plot(rows: Sequence[Mapping[str, str]], path: str | os.PathLike) -> pathlib.Path:
     """Velocity (mm/s) per terrain (mean over seeds and overrides, runs as dots, failed runs
     as red crosses) and, when the sweep has several slopes, velocity vs slope angle."""
@@ -116,14 +132,16 @@ def write_summary_plot(rows: Sequence[Mapping[str, str]], path: str | os.PathLik
         ok = [float(r["velocity_m_s"]) * 1e3 for r in mine
               if r["status"] == STATUS_OK and r["velocity_m_s"]]
         if ok:
-            ax.bar(x, sum(ok) / len(ok), color="tab:green", alpha=0.6)
+            mean = sum(ok) / len(ok)
+            std = math.sqrt(sum((v - mean) ** 2 for v in ok) / (len(ok) - 1)) if len(ok) > 1 else 0.0
+            ax.bar(x, mean, yerr=std, capsize=3, color="tab:green", alpha=0.6)
             ax.plot([x] * len(ok), ok, "k.", ms=4)
         bad = [r for r in mine if r["status"] != STATUS_OK]
         if bad:
             ax.plot([x] * len(bad), [0.0] * len(bad), "rx", ms=8)
     ax.set_xticks(range(len(terrains)), terrains, rotation=30, ha="right", fontsize=8)
     ax.set_ylabel("velocity (mm/s)")
-    ax.set_title("crawl velocity per terrain (x: failed)")
+    ax.set_title("crawl velocity per terrain (mean +- std; x: failed)")
     ax.axhline(0.0, color="0.5", lw=0.5)
     if n_panels == 2:
         ax = axes[0, 1]

@@ -1,0 +1,160 @@
+"""The default controller on hard ground: whole-body terrain fitting (grip normals + bar
+orientation sensors), no-ground steps and cantilevers, and the targets of docs/terrains.md.
+
+The targets (velocity as a fraction of the flat crawl's, 40 s crawls, default config) are the
+design targets of the hard-ground work: sharp concave corners >= 70 %, the 20 mm transitions
+still >= 90 %, 2 mm steps >= 70 %, rough ground >= 80 %; the ledge and the gap are crossed.
+"""
+
+import functools
+import math
+
+import numpy as np
+import pytest
+
+import caterpillar_mj as cm
+from caterpillar_mj.control import fitting
+from caterpillar_mj.control.hierarchy import HighLevelController
+from caterpillar_mj.terrain import parse_terrain
+
+
+@functools.lru_cache(maxsize=None)
+def _crawl(terrain: str, duration_s: float = 40.0, overrides: tuple = ()):
+    return cm.crawl(terrain, duration_s, config=cm.load_config(overrides=list(overrides)))
+
+
+def _fraction_of_flat(terrain: str) -> float:
+    flat = _crawl("flat").metrics["velocity_m_s"]
+    return _crawl(terrain).metrics["velocity_m_s"] / flat
+
+
+# --- the fitting's parts ---------------------------------------------------------------------
+
+UP, WALL = (0.0, 1.0), (-1.0, 0.0)
+
+
+def test_level_ground_wants_no_bend():
+    axes = np.tile(UP, (9, 1))
+    assert np.allclose(fitting.wanted_bends_rad(axes, np.tile(UP, (9, 1)), np.ones(9, bool),
+                                                math.radians(25)), 0.0)
+    assert not fitting.engaged(np.tile(UP, (9, 1)), np.ones(9, bool), math.radians(3))
+
+
+def test_a_wall_at_the_head_spreads_a_concave_bend_backwards():
+    """Head feet on a wall (normal -x), the rest on the floor, bars upright: the bars must turn
+    by -90 deg (pitch of the wall's normal) at the head; the turn is spread backwards in
+    concave bends (theta < 0: top cable shorter) of at most the bound."""
+    normals = np.array([UP] * 7 + [WALL] * 2)
+    bound = math.radians(25)
+    theta = fitting.wanted_bends_rad(np.tile(UP, (9, 1)), normals, np.ones(9, bool), bound)
+    assert np.all(theta <= 1e-12) and np.all(theta >= -bound - 1e-12)
+    assert theta.sum() == pytest.approx(-math.pi / 2)
+    assert theta[-1] == pytest.approx(0.0)             # both head bars on the wall
+    assert np.count_nonzero(theta) == 4                # 90 deg over ceil(90 / 25) segments
+    assert fitting.engaged(normals, np.ones(9, bool), math.radians(3))
+    # a foot that does not grip takes its neighbours' wanted pitch
+    free = np.ones(9, bool)
+    free[8] = False
+    theta_free = fitting.wanted_bends_rad(np.tile(UP, (9, 1)), normals, free, bound)
+    assert theta_free[-1] == pytest.approx(0.0) and theta_free.sum() == pytest.approx(-math.pi / 2)
+
+
+def test_no_ground_watch_ends_a_step_once():
+    watch = fitting.NoGroundWatch(3, no_ground_s=0.6)
+    lifted = np.array([False, True, False])
+    watch.track(0.0, lifted, [])
+    watch.track(1.0, np.zeros(3, bool), [])          # leg 1 lowered at t = 1 s
+    assert watch.due(1.5) == [] and watch.next_deadline_s() == pytest.approx(1.6)
+    assert watch.due(1.6) == [1] and watch.unsupported == {1}
+    assert watch.due(5.0) == []                      # reported once
+    watch.track(5.0, np.zeros(3, bool), [1])         # it touched down after all
+    assert watch.unsupported == set()
+
+
+def test_fitting_can_be_switched_off():
+    assert HighLevelController(cm.load_config(overrides=["fitting.enabled=false"])).fitting is None
+    assert HighLevelController(cm.load_config()).fitting is not None
+
+
+def test_flat_crawl_is_the_thesis_crawl_bit_for_bit():
+    """On flat ground the fitting never engages and no foot misses the ground: the crawl is
+    identical with the fitting switched off (the thesis's Mode I only)."""
+    on = _crawl("flat", 12.0)
+    off = _crawl("flat", 12.0, ("fitting.enabled=false",))
+    assert np.array_equal(on.trajectory.qpos, off.trajectory.qpos)
+
+
+# --- crawling -------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("terrain, least", [
+    ("vertical:radius_m=0.002", 0.70), ("incline:angle_deg=60,radius_m=0.002", 0.70),
+    ("vertical", 0.90), ("incline:angle_deg=60", 0.90),
+    ("step:height_m=0.002", 0.70), ("step:height_m=-0.002", 0.70),
+])
+def test_corners_and_steps_keep_the_pace(terrain, least):
+    result = _crawl(terrain)
+    assert not result.trajectory.failed, result.trajectory.error
+    assert not result.metrics["detached"]
+    assert _fraction_of_flat(terrain) >= least
+    # past the feature (it starts at the end of the 50 mm run-up): the whole body for the
+    # step, the head 20 mm up the slope or wall
+    s = _feet_s(result)
+    assert s[-1] > 0.05 + 0.02
+    if terrain.startswith("step"):
+        assert s[0] > 0.05 + 0.002
+
+
+def test_sharp_corner_stalls_without_the_fitting():
+    """The fitting is what climbs the sharp corner: the thesis's Mode I alone stalls there."""
+    result = _crawl("incline:angle_deg=60,radius_m=0.002", 40.0, ("fitting.enabled=false",))
+    flat = _crawl("flat").metrics["velocity_m_s"]
+    assert result.metrics["velocity_m_s"] < 0.3 * flat
+
+
+def _feet_s(result):
+    t = parse_terrain(result.terrain)
+    s, _, _ = t.project(result.trajectory.foot_xz_m[-1])
+    return s
+
+
+def test_crosses_the_13_mm_gap_and_keeps_crawling():
+    result = _crawl("gap:width_m=0.013", 60.0)
+    far_edge = 0.05 + 0.013
+    s = _feet_s(result)
+    assert not result.trajectory.failed
+    assert s[0] > far_edge + 0.02     # the tail is 20 mm past the far edge
+    assert np.all(np.diff(s) > 0)     # the body lies in order along the surface
+
+
+def test_climbs_the_ledge_and_crawls_over_its_top():
+    result = _crawl("ledge:height_m=0.03", 60.0)
+    t = parse_terrain(result.terrain)
+    top_edge = sum(p.length_m for p in t.pieces[:4])
+    s = _feet_s(result)
+    assert s[-1] > top_edge + 0.02    # the head is 20 mm past the top edge
+    assert s[0] > top_edge            # the whole body is on the top
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_rough_ground_keeps_the_pace(seed):
+    result = cm.crawl("rough:rms_m=0.0003", 40.0, seed=seed)
+    assert result.terrain.endswith(f"seed={seed}")
+    assert result.metrics["velocity_m_s"] >= 0.8 * _crawl("flat").metrics["velocity_m_s"]
+
+
+# --- suite ----------------------------------------------------------------------------------
+
+def test_suite_tasks_draw_the_profile_from_random():
+    from caterpillar_mj import suite
+
+    envs = [suite.load("crawl_rough", task_kwargs={"random": k}) for k in (3, 3, 4)]
+    labels = [env.physics.terrain.label for env in envs]
+    assert labels[0] == labels[1] != labels[2]
+    assert labels[0].endswith("seed=3")
+    for task, name in [("climb_corner", "vertical"), ("climb_ledge", "ledge"),
+                       ("cross_step", "step"), ("cross_gap", "gap")]:
+        env = suite.load(task, task_kwargs={"random": 0})
+        assert env.physics.terrain.name == name
+        env.reset()
+        step = env.step(np.zeros(2))
+        assert np.isfinite(step.reward)
