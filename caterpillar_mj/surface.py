@@ -26,6 +26,7 @@ class SurfaceProjector:
     """
 
     def __init__(self, terrain: Terrain):
+        self._terrain = terrain
         self._pieces = []
         start, last = 0.0, len(terrain.pieces) - 1
         for k, p in enumerate(terrain.pieces):
@@ -36,11 +37,13 @@ class SurfaceProjector:
                                  kappa, p.length_m, start, lo, hi))
             start += p.length_m
 
-    def project_one(self, x: float, z: float) -> tuple[float, float, float, float]:
+    def project_one(self, x: float, z: float, pieces=None) -> tuple[float, float, float, float]:
         """(arc length s [m], signed distance [m] (> 0 on the body's side), tangent angle
-        [rad, CCW from +x], curvature [1/m]) of the nearest surface point of (x, z)."""
+        [rad, CCW from +x], curvature [1/m]) of the nearest surface point of (x, z), searched
+        among ``pieces`` (indices; default all)."""
         best = None
-        for x0, z0, a0, c0, s0, k, length, start, lo, hi in self._pieces:
+        table = self._pieces if pieces is None else [self._pieces[k] for k in pieces]
+        for x0, z0, a0, c0, s0, k, length, start, lo, hi in table:
             rx, rz = x - x0, z - z0
             if k == 0.0:
                 ds = min(max(rx * c0 + rz * s0, lo), hi)
@@ -67,5 +70,8 @@ class SurfaceProjector:
                                                       np.ndarray]:
         """:meth:`project_one` for each row of ``points_xz`` (n, 2): arrays (n,) of arc
         length (m), signed distance (m), tangent angle (rad) and curvature (1/m)."""
-        rows = [self.project_one(x, z) for x, z in np.asarray(points_xz, dtype=float).tolist()]
+        points = np.asarray(points_xz, dtype=float)
+        mask = self._terrain.candidate_mask(points)   # exact pruning on long terrains
+        rows = [self.project_one(x, z, None if mask is None else np.flatnonzero(mask[i]))
+                for i, (x, z) in enumerate(points.tolist())]
         return tuple(np.array(col) for col in zip(*rows))

@@ -32,6 +32,7 @@ MuJoCo geoms are boxes whose faces follow it within 2 um (:meth:`Terrain.box_geo
 from __future__ import annotations
 
 import dataclasses
+import functools
 import math
 import pathlib
 from typing import Any, Mapping
@@ -40,6 +41,12 @@ import numpy as np
 
 from .errors import FieldError
 from .fileio import read_yaml
+
+
+#: Terrains of more pieces than this prune the projection by bounding circles.
+_PRUNE_ABOVE_PIECES = 8
+#: Slack of that pruning (m): far above rounding, far below any piece's size.
+_PRUNE_MARGIN_M = 1e-9
 
 
 class TerrainError(FieldError):
@@ -206,6 +213,46 @@ class Terrain:
             start += piece.length_m
         raise AssertionError("unreachable")
 
+    @functools.cached_property
+    def _piece_bounds(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Each piece's middle point (m, 2) [m], half arc length (m,) [m] and start arc length
+        (m,) [m]. Every point of a piece lies within half its arc length of its middle point
+        (a chord is never longer than its arc): a bounding circle."""
+        middles = np.array([p.point(np.array([0.5 * p.length_m]))[0][0] for p in self.pieces])
+        halves = np.array([0.5 * p.length_m for p in self.pieces])
+        starts = np.concatenate([[0.0], np.cumsum([p.length_m for p in self.pieces])[:-1]])
+        return middles, halves, starts
+
+    def candidate_mask(self, points_xz: np.ndarray, solid_only: bool = False
+                       ) -> np.ndarray | None:
+        """(n, m) bool: piece k can hold the nearest surface point of point i; None when the
+        terrain has too few pieces to be worth pruning (every piece is a candidate).
+
+        A piece is a candidate when its bounding circle comes within the far side of the
+        nearest one; the first and last pieces (which continue past the modelled surface) are
+        always candidates. Exact: the nearest point among the candidates is the nearest of all.
+        """
+        m = len(self.pieces)
+        if m <= _PRUNE_ABOVE_PIECES:
+            return None
+        solid = np.array([p.solid for p in self.pieces]) if solid_only else np.ones(m, bool)
+        middles, halves, _ = self._piece_bounds
+        pts = np.atleast_2d(points_xz)
+        dist = np.hypot(pts[:, None, 0] - middles[None, :, 0], pts[:, None, 1] - middles[None, :, 1])
+        upper = np.where(solid, dist + halves, np.inf).min(axis=1, keepdims=True)
+        near = (dist - halves) <= upper + _PRUNE_MARGIN_M
+        near[:, [0, m - 1]] = True
+        return near & solid
+
+    def candidate_pieces(self, points_xz: np.ndarray, solid_only: bool = False) -> np.ndarray:
+        """Indices (increasing) of the pieces that can hold the nearest surface point of any of
+        ``points_xz`` (n, 2) (:meth:`candidate_mask`)."""
+        mask = self.candidate_mask(points_xz, solid_only)
+        if mask is None:
+            keep = [p.solid or not solid_only for p in self.pieces]
+            return np.flatnonzero(keep)
+        return np.flatnonzero(mask.any(axis=0))
+
     def project(self, points_xz: np.ndarray, solid_only: bool = False
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Nearest surface points of ``points_xz`` (n, 2), exact for the lines and arcs.
@@ -224,19 +271,16 @@ class Terrain:
         best_d2 = np.full(n, np.inf)
         best_s, best_p = np.zeros(n), np.zeros((n, 2))
         best_a = np.zeros(n)
-        start = 0.0
         last = len(self.pieces) - 1
-        for k, piece in enumerate(self.pieces):
-            if solid_only and not piece.solid:
-                start += piece.length_m
-                continue
+        starts = self._piece_bounds[2]
+        for k in self.candidate_pieces(pts, solid_only):
+            piece = self.pieces[k]
             ds = piece.nearest(pts, extend_before=k == 0, extend_after=k == last)
             p, a = piece.point(ds)
             d2 = ((pts - p) ** 2).sum(-1)
             better = d2 < best_d2
-            best_d2[better], best_s[better] = d2[better], start + ds[better]
+            best_d2[better], best_s[better] = d2[better], starts[k] + ds[better]
             best_p[better], best_a[better] = p[better], a[better]
-            start += piece.length_m
         normal = np.stack([-np.sin(best_a), np.cos(best_a)], -1)
         dist = ((pts - best_p) * normal).sum(-1)
         return best_s, best_p, dist

@@ -7,7 +7,9 @@ from caterpillar_mj.surface import SurfaceProjector
 from caterpillar_mj.terrain import parse_terrain
 
 TERRAINS = ["flat", "incline:angle_deg=30", "incline:angle_deg=60,radius_m=0.005", "vertical",
-            "curved", "curved:radius_m=0.01,angle_deg=60", "upside_down"]
+            "curved", "curved:radius_m=0.01,angle_deg=60", "upside_down", "ledge:height_m=0.03",
+            "step:height_m=-0.002", "gap:width_m=0.013", "rough:rms_m=0.0003",
+            "rough:rms_m=0.0003,wavelength_m=0.003"]
 
 
 @pytest.mark.parametrize("terrain", TERRAINS)
@@ -25,3 +27,19 @@ def test_projector_matches_terrain_project(terrain):
         assert angle[k] == pytest.approx(np.arctan2(tangent[1], tangent[0]), abs=1e-12)
     curved = np.array([p.curvature_1_m != 0 for p in t.pieces]).any()
     assert bool(np.any(curvature != 0)) == bool(curved)
+
+
+@pytest.mark.parametrize("terrain", ["rough:rms_m=0.0003", "rough:rms_m=0.0003,wavelength_m=0.003",
+                                     "gap:width_m=0.013"])
+def test_pruned_projection_is_the_full_projection(terrain, monkeypatch):
+    """Bounding-circle pruning of long terrains changes nothing: bit for bit the projection
+    over every piece; it fails where the pruning drops a piece that holds a nearest point."""
+    import caterpillar_mj.terrain as T
+
+    t = parse_terrain(terrain)
+    points = np.random.default_rng(2).normal(scale=0.03, size=(4000, 2)) + [0.06, 0.005]
+    pruned = t.project(points) + t.project(points, solid_only=True)
+    monkeypatch.setattr(T, "_PRUNE_ABOVE_PIECES", 10 ** 9)
+    full = t.project(points) + t.project(points, solid_only=True)
+    for a, b in zip(pruned, full):
+        np.testing.assert_array_equal(a, b)
