@@ -84,6 +84,13 @@ def build_parser() -> argparse.ArgumentParser:
                                           "tetanic"])
     p.add_argument("--json", type=pathlib.Path, help="write measured vs predicted as JSON")
 
+    p = sub.add_parser("study", help="multi-run studies of thesis claims (chapters 6, 8, 9)")
+    _config_args(p)
+    p.add_argument("study", choices=["constant-force", "grounded-chain", "tetanic-table",
+                                     "strut-threshold", "ablation", "scaling", "schedule"])
+    p.add_argument("--json", type=pathlib.Path, help="write the rows and checks as JSON")
+    p.add_argument("--plot", type=pathlib.Path, help="write the study's figure (PNG), if it has one")
+
     p = sub.add_parser("render", help="render a crawl (or a saved trajectory) to a video")
     _config_args(p)
     p.add_argument("--terrain", default="flat")
@@ -170,6 +177,19 @@ def cmd_segment(args) -> int:
     return cli_segment(args, _load_config(args))
 
 
+def cmd_study(args) -> int:
+    from .studies import run_study
+
+    result = run_study(args.study, _load_config(args))
+    print(result.format_table())
+    if args.json is not None:
+        result.write_json(args.json)
+    if args.plot is not None:
+        from .studies.plots import plot_study
+        plot_study(result, args.plot)
+    return 0
+
+
 def cmd_render(args) -> int:
     from .render import cli_render
 
@@ -233,6 +253,7 @@ def _check_creatable_dir(path: pathlib.Path | None, option: str) -> None:
 
 # Output paths of each subcommand, checked before the subcommand does any work.
 _OUTPUT_FILES = {"crawl": ("json", "video", "trajectory"), "segment": ("json",),
+                 "study": ("json", "plot"),
                  "render": ("out",), "bench": ("json",)}
 _OUTPUT_DIRS = {"crawl": ("plots",), "generate": ("out",), "sweep": ("out",)}
 
@@ -244,7 +265,7 @@ def _check_outputs(args) -> None:
         _check_creatable_dir(getattr(args, name, None), f"--{name}")
 
 
-COMMANDS = {"generate": cmd_generate, "crawl": cmd_crawl, "segment": cmd_segment,
+COMMANDS = {"generate": cmd_generate, "crawl": cmd_crawl, "segment": cmd_segment, "study": cmd_study,
             "render": cmd_render, "sweep": cmd_sweep, "bench": cmd_bench}
 
 

@@ -132,10 +132,11 @@ class Geometry(_Section):
     """Segment geometry (thesis 5.1, 8.1). Lengths in metres."""
     n_segments: int = _f(1, 64, kind=int)
     bar_length_m: float = _f(1e-5, 1.0)   # b, bar (antecosta) height
-    bar_radius_m: float = _pos()          # visual/inertial radius of a bar
-    strut_length_m: float = _pos()        # initial strut length s (stance length)
-    leg_length_m: float = _pos()          # h, bar bottom to foot bottom when lowered
-    foot_radius_m: float = _pos()
+    bar_radius_m: float = _f(0.0, 1.0, lo_open=True)    # visual/inertial radius of a bar
+    strut_length_m: float = _f(0.0, 1.0, lo_open=True)  # initial strut length s (stance length)
+    leg_length_m: float = _f(0.0, 1.0, lo_open=True)    # h, bar bottom to foot bottom when lowered
+    foot_radius_m: float = _f(0.0, 1.0, lo_open=True)
+    scale: float = _f(0.4, 3.0, default=1.0)            # size factor k, applied when the config is built
 
     @property
     def pin_offset_m(self) -> float:
@@ -198,11 +199,11 @@ class Legs(_Section):
     kp_n_m: float = _pos()                    # position servo stiffness
     kv_n_s_m: float = _f(0.0, None)           # position servo damping
     armature_kg: float = _pos()               # reflected inertia of the lift slide
-    press_m: float = _f(0.0, 1e-3)            # a lowered leg's servo target below nominal (m)
-    reach_m: float = _f(0.0, 5e-3)            # how far a lowering leg may extend past nominal
+    press_m: float = _f(0.0, 1e-2)            # a lowered leg's servo target below nominal (m)
+    reach_m: float = _f(0.0, 5e-2)            # how far a lowering leg may extend past nominal
     search_speed_m_s: float = _pos()          # extension speed after the lowering path
     friction: float = _pos()                  # sliding friction coefficient of a foot
-    grip_reach_m: float = _f(0.0, 1e-3)       # a lowering foot this close to the terrain locks
+    grip_reach_m: float = _f(0.0, 1e-2)       # a lowering foot this close to the terrain locks
     # Bars that carry a leg: "all" (the thesis model) or a list of bar indices 0..N (the
     # animal: true legs on the thoracic, prolegs on A3-A6 and the terminal segment).
     layout: Any = _f(kind=tuple, default="all")
@@ -222,8 +223,8 @@ class Cpg(_Section):
     stance_command: float = _unit()           # initial resting command of every cable
     lift_delay_s: float = _f(0.0, None)       # delay between the lifts of step 1
     lower_delay_step1_s: float = _f(0.0, None)  # when L0 is lowered in step 1
-    lower_delay_s: float = _f(0.0, None)      # when the trailing leg is lowered in steps 2-9
-    lower_delay_step7_s: float = _f(0.0, None)
+    lower_delay_s: float = _f(0.0, None)      # when the trailing leg is lowered in steps 2-N
+    lower_delay_step7_s: float = _f(0.0, None)  # when L(N-2) is lowered in step N-1
     watchdog_s: float = _pos()                # a step longer than this is reported
     # Which level-1 generator runs: "thesis" (the 9-step table of thesis 7.3.1) or "wave"
     # (control.wave: a contraction wave generated from the body and its leg layout).
@@ -240,6 +241,12 @@ class Cpg(_Section):
     gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # wave: gravity reflex, command
                                                               # difference per gravity moment of
                                                               # a hanging 6-segment end (wave.py)
+    lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
+                                                              # step, N+1
+    contact_feedback: bool = _f(kind=bool, default=True)      # False: steps end on timers, not
+                                                              # on touchdowns (ablation, 9.2)
+    open_loop_margin_s: float = _f(0.0, None, default=0.08)   # open loop: a step ends this long
+                                                              # after its leg is commanded down
 
 
 @dataclasses.dataclass(frozen=True)
@@ -457,8 +464,56 @@ def _dotted_to_nested(overrides: Mapping[str, Any] | Sequence[str] | None) -> di
     return nested
 
 
+#: What ``geometry.scale`` = k multiplies, by section and key: (power of k). Lengths k, masses
+#: k^3, rotational inertias k^5, the leg servo so that its static sag and damping ratio are
+#: size-independent (kp k^2: press force kp x press ~ weight k^3; kv k^2.5). Stiffnesses,
+#: dampings and the strut force of the cables, struts and internal torque stay as configured.
+SCALED_KEYS: dict[str, dict[str, int | float]] = {
+    "geometry": {"bar_length_m": 1, "bar_radius_m": 1, "strut_length_m": 1, "leg_length_m": 1,
+                 "foot_radius_m": 1},
+    "masses": {"segment_mass_kg": 3, "leg_mass_kg": 3},
+    "cable": {"rest_length_relaxed_m": 1, "rest_length_shrunk_m": 1},
+    "strut": {"hinge_armature_kg_m2": 5},
+    "legs": {"stroke_m": 1, "press_m": 1, "reach_m": 1, "grip_reach_m": 1, "search_speed_m_s": 1,
+             "kp_n_m": 2, "kv_n_s_m": 2.5, "armature_kg": 3},
+    "sim": {"contact_width_m": 1},
+}
+
+
+def apply_scale(data: Mapping[str, Mapping[str, Any]]) -> dict:
+    """``data`` with ``geometry.scale`` = k applied (:data:`SCALED_KEYS`) and reset to 1."""
+    out = {name: dict(values) for name, values in data.items()}
+    k = out.get("geometry", {}).get("scale", 1.0)
+    if isinstance(k, bool) or not isinstance(k, (int, float)) or k == 1.0:
+        return out
+    if not 0.4 <= k <= 3.0:
+        raise ConfigError("geometry.scale", f"{k!r} is outside the allowed range [0.4, 3]")
+    for name, keys in SCALED_KEYS.items():
+        for key, power in keys.items():
+            value = out.get(name, {}).get(key)
+            if isinstance(value, (int, float)) and not isinstance(value, bool):
+                out[name][key] = float(value) * float(k) ** power   # others: refused below
+    out["geometry"]["scale"] = 1.0
+    return out
+
+
 def from_dict(data: Mapping[str, Mapping[str, Any]]) -> Config:
-    """Build a :class:`Config` from a complete nested dict, validating every field."""
+    """Build a :class:`Config` from a complete nested dict, validating every field.
+
+    A ``geometry.scale`` k other than 1 is applied first (:func:`apply_scale`): the config
+    then holds the scaled values and scale 1, so that ``to_dict`` / ``replace`` round-trip.
+    """
+    k = data.get("geometry", {}).get("scale", 1.0)
+    scaled = apply_scale(data)
+    if scaled.get("geometry", {}).get("scale", 1.0) != k:   # k was applied: name it on errors
+        try:
+            return _build(scaled)
+        except ConfigError as exc:
+            raise ConfigError("geometry.scale", f"{k!r} makes {exc}") from None
+    return _build(scaled)
+
+
+def _build(data: Mapping[str, Mapping[str, Any]]) -> Config:
     sections = {}
     for name, cls in _SECTIONS.items():
         values = dict(data.get(name, {}))

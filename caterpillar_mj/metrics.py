@@ -16,6 +16,15 @@ Definitions:
   * duty factor (thesis footnote 12): swing time / step time;
   * area change: (max - min) / max of the body area;
   * cable force change: max |T - F_s0/2| / (F_s0/2) over both H3 cables;
+  * cable force change vs standing (``cable_force_change_standing``): max over the two H3
+    cables of |T - T_rest| / T_rest, where T_rest is that cable's tension measured on the
+    standing model (same config, flat ground, every foot locked, stance commands, after
+    ``STANDING_S``; thesis Fig. 8.5 "resting force"). Gravity makes T_rest differ from
+    F_s0/2 when the stance command's rest length is not the standing length;
+  * centre-of-mass height (Fig. 8.3): distance of the centre of mass from the surface;
+    ``com_height_stage{1,2,3}_m`` are its means while the newest stride is in step 1
+    (stage 1), steps 2..N-2 (stage 2) and step N-1 (stage 3, until the next stride starts),
+    ``com_height_range_m`` its max - min after settling;
   * max legs lifted: most legs commanded up at once (strides overlap, so up to 5; bars
     without a leg do not count);
   * max segments contracting: most segments at once whose mean cable command is >= 0.5
@@ -26,6 +35,9 @@ Definitions:
 
 from __future__ import annotations
 
+import functools
+import json
+
 import numpy as np
 
 from .control.legs import Grip
@@ -35,7 +47,9 @@ from .terrain import Terrain, parse_terrain
 METRIC_KEYS = ("stride_length_m", "stride_duration_s", "stride_period_s", "velocity_m_s",
                "distance_m", "strides", "stance_length_m", "min_swing_length_m", "length_change",
                "stance_time_s", "swing_time_s", "step_time_s", "duty_factor", "area_change",
-               "cable_force_change", "max_legs_lifted", "max_segments_contracting", "detached")
+               "cable_force_change", "cable_force_change_standing", "max_legs_lifted",
+               "max_segments_contracting", "detached", "com_height_stage1_m",
+               "com_height_stage2_m", "com_height_stage3_m", "com_height_range_m")
 SEGMENT_KEYS = ("segment", "stance_length_m", "min_swing_length_m", "length_change",
                 "stance_time_s", "swing_time_s", "step_time_s", "duty_factor")
 
@@ -76,6 +90,33 @@ def _mean(values) -> float:
 def _surface_s(terrain: Terrain, points_xz: np.ndarray) -> np.ndarray:
     s, _, _ = terrain.project(points_xz)
     return s
+
+
+STANDING_S = 3.0
+"""Settling time (s) of the standing model that gives the resting cable tensions."""
+
+
+@functools.lru_cache(maxsize=32)
+def _standing_tensions(config_json: str) -> tuple[float, ...]:
+    from .config import from_dict
+    from .simulation import Simulation
+
+    from .simulation import SimulationError
+
+    config = from_dict(json.loads(config_json))
+    try:
+        with Simulation(config, "flat", high_level=None) as sim:
+            traj = sim.run(STANDING_S)
+    except (SimulationError, ValueError):   # a config that cannot stand (or fit flat ground)
+        return (float("nan"),) * (2 * config.geometry.n_segments)
+    if traj.failed:
+        return (float("nan"),) * (2 * config.geometry.n_segments)
+    return tuple(float(x) for x in traj.cable_tension_n[-1])
+
+
+def standing_tensions_n(config: dict) -> np.ndarray:
+    """(2N,) cable tensions (N) of the standing model (flat, feet locked, stance commands)."""
+    return np.array(_standing_tensions(json.dumps(config, sort_keys=True)))
 
 
 def swing_windows(traj: Trajectory, segment: int, settle_s: float) -> list[tuple[float, float]]:
@@ -159,12 +200,22 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
     h3 = min(3, n)
     tension = traj.cable_tension_n[after][:, 2 * h3 - 2: 2 * h3] if after.any() else traj.cable_tension_n
     rest = 0.5 * fs0
+    standing = standing_tensions_n(traj.config)[2 * h3 - 2: 2 * h3]
+    h3_tension = traj.cable_tension_n[:, 2 * h3 - 2: 2 * h3]
+    h3_tension = h3_tension[after] if after.any() else h3_tension
     lifted = traj.leg_lift_command[:, legged].sum(1)
     contracting = (traj.cable_command.reshape(len(t), n, 2).mean(2) >= 0.5).sum(1)
     locked_any = (traj.grip_state == int(Grip.LOCKED)).any(1)
     _, _, height = terrain.project(traj.com_xz_m)
     bar = float(traj.config["geometry"]["bar_length_m"])
     detached = bool((~locked_any).any() or (np.abs(height) > 3 * bar).any())
+
+    step = np.asarray(traj.cpg_step)
+    com_h = np.abs(height)
+
+    def stage_mean(mask):
+        mask = mask & after
+        return float(com_h[mask].mean()) if mask.any() else float("nan")
 
     seg_mean = lambda key: _mean([row[key] for row in per_segment])
     metrics = {
@@ -183,9 +234,14 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
         "duty_factor": seg_mean("duty_factor"),
         "area_change": float((area.max() - area.min()) / area.max()),
         "cable_force_change": float(np.abs(tension - rest).max() / rest),
+        "cable_force_change_standing": float(np.max(np.abs(h3_tension - standing) / standing)),
         "max_legs_lifted": int(lifted.max()),
         "max_segments_contracting": int(contracting.max()),
         "detached": detached,
+        "com_height_stage1_m": stage_mean(step == 1),
+        "com_height_stage2_m": stage_mean((step >= 2) & (step <= n - 2)),
+        "com_height_stage3_m": stage_mean(step == n - 1),
+        "com_height_range_m": float(np.ptp(com_h[after])) if after.any() else float("nan"),
     }
     metrics["stride_lengths_m"] = [float(x) for x in stride_lengths]
     return metrics, per_segment
@@ -198,6 +254,7 @@ THESIS = {
     "velocity_m_s": 1.94e-3, "stance_length_m": 4.45e-3, "min_swing_length_m": 3.06e-3,
     "length_change": 0.31, "stance_time_s": 1.17, "swing_time_s": 0.99, "step_time_s": 2.16,
     "duty_factor": 0.46, "area_change": 0.0614, "cable_force_change": 0.138,
+    "cable_force_change_standing": 0.138,
     "max_segments_contracting": 3,
 }
 # This project's Manduca model (models/manduca.yaml: 11 segments, the animal's legs, the

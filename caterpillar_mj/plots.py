@@ -57,18 +57,29 @@ def segment_lengths(result, path: pathlib.Path, window_s: float = 10.0) -> pathl
 
 
 def centre_of_mass(result, path: pathlib.Path) -> pathlib.Path:
-    """Fig. 8.3: centre-of-mass path, a marker every 0.1 s."""
+    """Fig. 8.3: centre-of-mass path coloured by crawl stage (of the newest stride: stage 1 =
+    step 1, stage 2 = steps 2..N-2, stage 3 = step N-1), a marker every 0.1 s."""
     traj = result.trajectory
+    n = traj.n_segments
     fig, ax = _figure(figsize=(8, 3))
     com = traj.com_xz_m * 1e3
-    ax.plot(com[:, 0], com[:, 1], color="tab:blue", lw=0.8)
+    step = np.asarray(traj.cpg_step)
+    stage = np.where(step == 1, 1, np.where((step >= 2) & (step <= n - 2), 2,
+                                            np.where(step == n - 1, 3, 0)))
+    ax.plot(com[:, 0], com[:, 1], color="0.7", lw=0.6)
+    colours = {1: "tab:blue", 2: "tab:green", 3: "tab:red"}
+    for k, c in colours.items():
+        m = stage == k
+        ax.plot(com[m, 0], com[m, 1], ".", color=c, ms=1.5, label=f"stage {k}")
+        starts = np.flatnonzero(m & ~np.roll(m, 1))
+        ax.plot(com[starts, 0], com[starts, 1], "o", mfc="none", color=c, ms=5)
     dt = np.diff(traj.time_s)
-    step = max(1, int(round(0.1 / np.median(dt)))) if dt.size else 1
-    ax.plot(com[::step, 0], com[::step, 1], "k*", ms=3)
+    every = max(1, int(round(0.1 / np.median(dt)))) if dt.size else 1
+    ax.plot(com[::every, 0], com[::every, 1], "k*", ms=2)
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("z (mm)")
-    ax.set_title("Centre of mass (a marker every 0.1 s)")
-    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_title("Centre of mass by stage (circles: stage starts; a star every 0.1 s)")
+    ax.legend(fontsize=7, loc="upper left", markerscale=4)
     return _save(fig, path)
 
 

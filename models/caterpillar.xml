@@ -49,7 +49,7 @@
       <body name="bar_1" pos="0.00445 0 0">
         <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
         <joint name="strut_1_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-        <joint name="strut_1_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
+        <joint name="strut_1_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.35" axis="1 0 0"/>
         <joint name="strut_1_hinge_anterior" armature="1e-09" axis="0 1 0"/>
         <geom name="bar_1_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
         <site name="bar_1_top" pos="0 0 0.0025"/>
@@ -65,7 +65,7 @@
         <body name="bar_2" pos="0.00445 0 0">
           <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
           <joint name="strut_2_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-          <joint name="strut_2_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
+          <joint name="strut_2_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.35" axis="1 0 0"/>
           <joint name="strut_2_hinge_anterior" armature="1e-09" axis="0 1 0"/>
           <geom name="bar_2_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
           <site name="bar_2_top" pos="0 0 0.0025"/>
@@ -81,7 +81,7 @@
           <body name="bar_3" pos="0.00445 0 0">
             <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
             <joint name="strut_3_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-            <joint name="strut_3_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
+            <joint name="strut_3_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.35" axis="1 0 0"/>
             <joint name="strut_3_hinge_anterior" armature="1e-09" axis="0 1 0"/>
             <geom name="bar_3_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
             <site name="bar_3_top" pos="0 0 0.0025"/>
@@ -97,7 +97,7 @@
             <body name="bar_4" pos="0.00445 0 0">
               <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
               <joint name="strut_4_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-              <joint name="strut_4_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
+              <joint name="strut_4_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.35" axis="1 0 0"/>
               <joint name="strut_4_hinge_anterior" armature="1e-09" axis="0 1 0"/>
               <geom name="bar_4_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
               <site name="bar_4_top" pos="0 0 0.0025"/>
@@ -113,7 +113,7 @@
               <body name="bar_5" pos="0.00445 0 0">
                 <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
                 <joint name="strut_5_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-                <joint name="strut_5_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
+                <joint name="strut_5_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.35" axis="1 0 0"/>
                 <joint name="strut_5_hinge_anterior" armature="1e-09" axis="0 1 0"/>
                 <geom name="bar_5_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
                 <site name="bar_5_top" pos="0 0 0.0025"/>
@@ -129,7 +129,7 @@
                 <body name="bar_6" pos="0.00445 0 0">
                   <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
                   <joint name="strut_6_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-                  <joint name="strut_6_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
+                  <joint name="strut_6_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.35" axis="1 0 0"/>
                   <joint name="strut_6_hinge_anterior" armature="1e-09" axis="0 1 0"/>
                   <geom name="bar_6_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
                   <site name="bar_6_top" pos="0 0 0.0025"/>
@@ -145,7 +145,7 @@
                   <body name="bar_7" pos="0.00445 0 0">
                     <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
                     <joint name="strut_7_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-                    <joint name="strut_7_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
+                    <joint name="strut_7_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.35" axis="1 0 0"/>
                     <joint name="strut_7_hinge_anterior" armature="1e-09" axis="0 1 0"/>
                     <geom name="bar_7_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
                     <site name="bar_7_top" pos="0 0 0.0025"/>
@@ -161,7 +161,7 @@
                     <body name="bar_8" pos="0.00445 0 0">
                       <inertial pos="0 0 0" mass="0.000155" diaginertia="3.25339e-10 3.25339e-10 4.84375e-12"/>
                       <joint name="strut_8_hinge_posterior" armature="1e-09" pos="-0.00445 0 0" axis="0 1 0"/>
-                      <joint name="strut_8_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.5" axis="1 0 0"/>
+                      <joint name="strut_8_slide" type="slide" range="-0.00356 0.00445" armature="1e-05" damping="0.35" axis="1 0 0"/>
                       <joint name="strut_8_hinge_anterior" armature="1e-09" axis="0 1 0"/>
                       <geom name="bar_8_geom" class="visual" size="0.00025 0.0025" quat="0 1 0 0" type="capsule" contype="2" condim="1" rgba="0.55 0.42 0.25 1"/>
                       <site name="bar_8_top" pos="0 0 0.0025"/>
@@ -356,22 +356,22 @@
   </equality>
 
   <actuator>
-    <general name="cable_1_top" tendon="cable_1_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_1_bottom" tendon="cable_1_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_2_top" tendon="cable_2_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_2_bottom" tendon="cable_2_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_3_top" tendon="cable_3_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_3_bottom" tendon="cable_3_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_4_top" tendon="cable_4_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_4_bottom" tendon="cable_4_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_5_top" tendon="cable_5_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_5_bottom" tendon="cable_5_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_6_top" tendon="cable_6_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_6_bottom" tendon="cable_6_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_7_top" tendon="cable_7_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_7_bottom" tendon="cable_7_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_8_top" tendon="cable_8_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
-    <general name="cable_8_bottom" tendon="cable_8_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.5"/>
+    <general name="cable_1_top" tendon="cable_1_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_1_bottom" tendon="cable_1_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_2_top" tendon="cable_2_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_2_bottom" tendon="cable_2_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_3_top" tendon="cable_3_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_3_bottom" tendon="cable_3_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_4_top" tendon="cable_4_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_4_bottom" tendon="cable_4_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_5_top" tendon="cable_5_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_5_bottom" tendon="cable_5_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_6_top" tendon="cable_6_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_6_bottom" tendon="cable_6_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_7_top" tendon="cable_7_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_7_bottom" tendon="cable_7_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_8_top" tendon="cable_8_top" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
+    <general name="cable_8_bottom" tendon="cable_8_bottom" ctrlrange="-0.5 0" biastype="affine" biasprm="0 0 -0.35"/>
     <general name="strut_1_slide" joint="strut_1_slide" ctrlrange="0 0.8"/>
     <general name="strut_2_slide" joint="strut_2_slide" ctrlrange="0 0.8"/>
     <general name="strut_3_slide" joint="strut_3_slide" ctrlrange="0 0.8"/>

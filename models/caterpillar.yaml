@@ -9,20 +9,24 @@ geometry:
   strut_length_m: 4.45e-3    # [S Table 8.1] mean stance length
   leg_length_m: 1.2e-3       # [P E10] h, bar bottom to foot bottom
   foot_radius_m: 0.3e-3      # [P]
+  scale: 1.0                 # size factor k: lengths x k, masses x k^3, leg servo follows
+                             # (applied when the config is built; config.SCALED_KEYS)
 masses:
   segment_mass_kg: 0.18e-3   # [S 8.1] 0.18 g per segment; 9 bars share 8 x 0.18 g
   leg_mass_kg: 5.0e-6        # [P] light leg, part of its bar's share
 cable:
   stiffness_relaxed_n_m: 35.0   # [R E2] Kmin; Kmax/Kmin = 1.43 fits Table 8.2
   stiffness_shrunk_n_m: 50.0    # [R E2] Kmax
-  rest_length_relaxed_m: 5.5e-3 # [T] L0 at c = 0 (E10 proposed 5.0 mm: stance then settled at 3.97 mm)
-  rest_length_shrunk_m: 2.15e-3 # [T] L0 at c = 1; L0(0.7) = 3.16 mm gives the 3.06 mm swing minimum
-  damping_n_s_m: 0.5            # [P E10] C; mechanical time constant 3C/2K ~ 15-20 ms << tau
+  rest_length_relaxed_m: 5.8e-3 # [T] L0 at c = 0: relaxing segments reach the 4.45 mm stance within
+                                #     the ~0.25 s steps of Table 8.1 (5.5 mm: stride 3.5 mm at these steps)
+  rest_length_shrunk_m: 2.0e-3  # [T] L0 at c = 1 (docs/model_notes.md: timing calibration)
+  damping_n_s_m: 0.35           # [T] C (E10: 0.5); 3C/2K ~ 12 ms << tau. 0.5 gave a 17.2 % H3 cable
+                                #     change with the Table 8.1 timing, 0.35 gives 16.0 % (thesis 13.8)
   filter_tau_s: 0.305           # [R E2] fits Table 8.2: 50 % at 0.26 s, 80 % at 0.56 s
   max_tension_n: 0.5            # [P] safety clamp, ~6 x the resting tension
 strut:
   force_n: 0.08              # [R E10] F_s0 = 80 mN (stage-1 root moment -> 13.8 % cable change)
-  damping_n_s_m: 0.5         # [S 7.2.2] same C as the cables
+  damping_n_s_m: 0.35        # [S 7.2.2] same C as the cables
   hinge_armature_kg_m2: 1.0e-9  # [T] ~3 x a bar's own rotational inertia (3.3e-10): keeps the shear
                                 #     mode (explicit K_M spring) stable at a 1 ms step; without it
                                 #     a body hanging from one foot self-excites (docs/performance.md)
@@ -48,15 +52,22 @@ legs:
                              #     (foot geom gap: detected, no contact force until touching)
 cpg:
   shrink_command: 1.0        # [P E8] SH: both cables at 1.0 ...
-  hold_command: 0.7          # [P E8] ... then held at 0.7 (L0(0.7) = 3.04 mm ~ 3.06 mm minimum)
+  hold_command: 0.676        # [T] ... then held: L0(0.676) = 3.23 mm gives the 3.06 mm minimum
   shrink_time_s: 0.3         # [P E8 / Fig. 7.7]
   relax_command: 0.0         # [P E8] RX: both cables to 0
-  stance_command: 0.3        # [T] initial resting command: L0(0.3) = 4.495 mm ~ 4.45 mm stance
-  lift_delay_s: 0.05         # [P E8 / Fig. 7.7] L0, L1, L2 lift 0.05 s apart
-  lower_delay_step1_s: 0.325 # [T] L0 lowered 0.325 s into step 1 (E8: 0.25 s)
-  lower_delay_s: 0.225       # [T] trailing leg lowered 0.225 s into steps 2-9 (E8: 0.15 s): the
-                             #     steps then last ~0.31 s and strides start every 2.16 s (Table 8.1)
-  lower_delay_step7_s: 0.275 # [T] L6 lowered 0.275 s into step 7 (E8: 0.20 s)
+  stance_command: 0.355      # [T] initial resting command: L0(0.355) = 4.45 mm, the initial strut
+                             #     length, so the standing model rests at F_s0/2 (40.0 mN)
+  lift_delay_s: 0.125        # [T] L0, L1, L2 lift 0.125 s apart (E8: 0.05; within Fig. 7.7's 0-0.3 s):
+                             #     sets the H2, H3 duty factors of Table 8.1 (swing of H2 = T1 + T2 + T3 - d)
+  lower_delay_step1_s: 0.53  # [T] L0 lowered 0.53 s into step 1 (E8: 0.25 s): step 1 ~0.55 s
+  lower_delay_s: 0.16        # [T] trailing leg lowered 0.16 s into steps 2-8 (E8: 0.15 s): steps ~0.25 s
+  lower_delay_step7_s: 0.31  # [T] L6 lowered 0.31 s into step 7 (E8: 0.20 s): step 7 ~0.38 s
+  lower_delay_last_s: 0.2    # [T] L8 lowered 0.2 s into step 9 (E8: 0.15 s). The five delays were
+                             #     solved from Table 8.1 (docs/model_notes.md): new stride 2.16 s,
+                             #     stride 2.71 s, per-segment swing times 0.76 .. 1.19 s
+  contact_feedback: true     # [S 7.3.1] steps end on touchdown; false: on timers (ablation)
+  open_loop_margin_s: 0.08   # [T] open loop: step ends 0.08 s after its leg is commanded down,
+                             #     the mean lowering-to-touchdown time measured on flat ground
   watchdog_s: 3.0            # [P] a step longer than this is reported (thesis: no timeout)
 ganglia:
   enabled: true              # [S 7.3.2]

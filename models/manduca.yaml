@@ -15,6 +15,9 @@ cable:
                                   #     left it at 5.38 mm)
   rest_length_shrunk_m: 2.4e-3    # [T] L0 at c = 1: stride 8.59 mm at 33 % length change
                                   #     (2.2 mm: 9.0 mm; 2.6 mm: 8.2 mm)
+  damping_n_s_m: 0.5              # [S] the former thesis-model default (that one is now 0.35)
+strut:
+  damping_n_s_m: 0.5              # [S] same C as the cables
 legs:
   # [B 2.1] legs only where the animal has them. Bar j is the posterior bar of segment
   # j+1, tail to head A8 (terminal), A7, A6, A5, A4, A3, A2, A1, T3, T2, T1: terminal
@@ -35,4 +38,8 @@ cpg:
   hold_command: 0.72         # [T] L0(0.72) = 3.73 mm; with shrink 1.0 for 0.3 s: 33 % change
   lower_delay_step1_s: 0.4   # [T] bar 0 lands after the 5 segments have shrunk (0.35 s: 8.2 mm)
   lower_delay_s: 0.2         # [T] steps of 0.25 s: a new stride every 2.78 s (Table 8.1: 2.81)
+  stance_command: 0.3        # the former thesis-model defaults, which this model was tuned with
+  lift_delay_s: 0.05
+  lower_delay_step7_s: 0.275
+  lower_delay_last_s: 0.2
   gravity_bend_command: 0.3  # [T] gravity reflex gain: 0.2 loses the ceiling, 0.4 slows it

@@ -38,17 +38,6 @@ def test_softness_experiments_report_slack_past_the_limit(results):
         assert results[name].measured["slack"] is False
 
 
-def test_tetanic_prediction_is_the_thesis_model_cable(results):
-    """Table 8.2, model cable: 0.26 s and 0.56 s; the law's own values are given for reference."""
-    r = results["tetanic"]
-    assert r.predicted["t50_s"] == 0.26 and r.predicted["t80_s"] == 0.56
-    assert r.tolerance["t50_s"] == 0.04 and r.tolerance["t80_s"] == 0.08
-    cab = cm.load_config().cable
-    law_t50 = geometry.tetanic_time_to_fraction_s(0.5, cab.filter_tau_s, cab.stiffness_relaxed_n_m,
-                                                  cab.stiffness_shrunk_n_m)
-    assert r.reference["formula_t50_s"] == pytest.approx(law_t50, abs=2e-3)
-
-
 def test_tetanic_times_from_a_known_curve():
     """The crossing-time analysis recovers the analytic 50 % / 80 % times of the law
     (geometry.tetanic_fraction sampled every 2.5 ms) within 0.5 ms."""

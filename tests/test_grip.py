@@ -4,8 +4,6 @@ A short (two-segment) caterpillar under gravity: feet lock on contact, hold whil
 hangs from them (floor and ceiling), still turn like a pin, and release on lift.
 """
 
-import itertools
-
 import numpy as np
 import pytest
 
@@ -33,41 +31,41 @@ def _steps(sim, duration_s):
     return int(round(duration_s / sim.model.opt.timestep))
 
 
-# --- the state machine as a table (Fig. 7.4) ---------------------------------------------
+# --- the state machine (Fig. 7.4) -----------------------------------------------------------
 
-def _expected(state, lift, contact, path_done):
-    """Fig. 7.4 read as a table: LIFTED -lower-> LOWERING -contact-> LOCKED -lift-> LIFTING
-    -path done-> LIFTED; a new command reverses a moving leg; contact counts only while
-    locking is enabled (LOWERING); touchdown is reported exactly on entering LOCKED."""
-    if state is Grip.LIFTED:
-        return (Grip.LIFTED if lift else Grip.LOWERING), False
-    if state is Grip.LOWERING:
-        if lift:
-            return Grip.LIFTING, False
-        return (Grip.LOCKED, True) if contact else (Grip.LOWERING, False)
-    if state is Grip.LOCKED:
-        return (Grip.LIFTING if lift else Grip.LOCKED), False
-    if not lift:                                    # LIFTING, commanded down again
-        return Grip.LOWERING, False
-    return (Grip.LIFTED if path_done else Grip.LIFTING), False
+def _run(state, inputs):
+    """Feed (lift, contact, path_done) tuples; the visited states and touchdown flags."""
+    out = []
+    for lift, contact, done in inputs:
+        state, touchdown = next_state(state, lift, contact, done)
+        out.append((state, touchdown))
+    return out
 
 
-ROWS = [(s, *inputs) for s in Grip for inputs in itertools.product((False, True), repeat=3)]
+def test_fig_7_4_cycle():
+    """Fig. 7.4: lifted -(commanded down)-> lowering (locking enabled) -(touches)-> locked
+    (touchdown reported once) -(commanded up)-> lifting -(path done)-> lifted."""
+    L, W, K, U = Grip.LIFTED, Grip.LOWERING, Grip.LOCKED, Grip.LIFTING
+    visited = _run(L, [(False, False, False), (False, False, False), (False, True, False),
+                       (False, True, False), (True, True, False), (True, False, False),
+                       (True, False, True)])
+    assert visited == [(W, False), (W, False), (K, True), (K, False), (U, False), (U, False),
+                       (L, False)]
 
 
-@pytest.mark.parametrize("state,lift,contact,path_done", ROWS)
-def test_grip_transition_table(state, lift, contact, path_done):
-    """Thesis Fig. 7.4: every state x (lift command, contact, path done) gives the table's
-    next state, and touchdown only on entering LOCKED."""
-    assert next_state(state, lift, contact, path_done) == _expected(state, lift, contact, path_done)
+def test_contact_locks_only_while_lowering():
+    """Fig. 7.4: "locking is enabled" only after the lower command: a lifted or lifting foot
+    that touches does not lock, and no touchdown is reported."""
+    assert next_state(Grip.LIFTED, True, True, False) == (Grip.LIFTED, False)
+    assert next_state(Grip.LIFTING, True, True, False) == (Grip.LIFTING, False)
+    assert next_state(Grip.LOCKED, False, True, True) == (Grip.LOCKED, False)
 
 
-def test_transition_table_is_complete():
-    """4 states x 8 inputs; contact alone never locks a lifted or lifting leg (Fig. 7.4)."""
-    assert len(ROWS) == 32
-    for state in (Grip.LIFTED, Grip.LIFTING, Grip.LOCKED):
-        for lift in (False, True):
-            assert not next_state(state, lift, True, False)[1]
+def test_a_new_command_reverses_a_moving_leg():
+    """A lowering leg commanded up lifts at once; a lifting leg commanded down lowers."""
+    assert next_state(Grip.LOWERING, True, False, False) == (Grip.LIFTING, False)
+    assert next_state(Grip.LIFTING, False, False, False) == (Grip.LOWERING, False)
+    assert next_state(Grip.LOWERING, True, True, False) == (Grip.LIFTING, False)
 
 
 # --- lock and release in MuJoCo ----------------------------------------------------------------

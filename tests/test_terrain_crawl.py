@@ -1,9 +1,10 @@
-"""Acceptance: the default crawl handles the thesis terrains with unchanged control.
+"""The default crawl handles the thesis terrains with unchanged control (8.4, 9.2).
 
-Thesis discussion: the model crawls a sharp incline, curved terrain, upside down and up a
-vertical wall with the same controller. Claim checked per terrain: a 40 s crawl with the
-default config does not detach (some foot always locked, the body near the surface) and
-progresses at least 3 of its own stride lengths along the surface.
+Thesis 8.4 / 9.2: the model crawls a sharp incline, curved terrain, upside down and up a
+vertical wall "using the same crawling pattern without adjusting the control scheme".
+Claim checked per terrain: a 40 s crawl with the default config does not detach (some foot
+always locked, the body near the surface) and keeps at least ``MIN_SPEED_OF_FLAT`` of the
+flat crawl's velocity along the surface (measured 90-97 %).
 
 The six crawls (flat is the reference for the velocity ratio) run in parallel through the
 sweep machinery, ~1-2 min on 2 cores. ``CATERPILLAR_TERRAIN_CRAWL_S`` shortens them.
@@ -17,7 +18,7 @@ from caterpillar_mj.sweep import parse_spec, run_sweep
 
 DURATION_S = float(os.environ.get("CATERPILLAR_TERRAIN_CRAWL_S", "40"))
 TERRAINS = ["incline:angle_deg=30", "incline:angle_deg=60", "vertical", "curved", "upside_down"]
-MIN_STRIDES_OF_PROGRESS = 3
+MIN_SPEED_OF_FLAT = 0.85
 
 pytestmark = pytest.mark.slow
 
@@ -53,4 +54,4 @@ def test_crawls_without_detaching(terrain, crawls):
     assert row["status"] == "ok", f"{summary}; {row['error']}"
     assert row["detached"] == "false", summary
     assert stride == stride, f"{summary}: no two touchdowns of L0 after settling (the gait stalled)"
-    assert distance >= MIN_STRIDES_OF_PROGRESS * stride, summary
+    assert velocity >= MIN_SPEED_OF_FLAT * flat_velocity, summary

@@ -2,7 +2,9 @@
 
 A stride is 9 steps (N + 1 for N segments). Step k ends when its leg touches down
 (step 1: L0; step k: L(k-1)) and the next step begins at once: transitions are
-triggered by touchdown, never by a clock. Within a step, commands are timed from
+triggered by touchdown, never by a clock. (Ablation of thesis 9.2: with
+``cpg.contact_feedback`` false each step instead ends ``open_loop_margin_s`` after its
+leg is commanded down, whether or not it has landed.) Within a step, commands are timed from
 the step's start and cut short when the step ends. The next stride begins when
 L(N-2) touches down (L6 for 8 segments), so consecutive strides overlap.
 
@@ -66,7 +68,8 @@ def step_table(n_segments: int, p: Cpg) -> tuple[tuple[Action, ...], ...]:
     step1.append(a(p.lower_delay_step1_s, Kind.LOWER, 0))
     table.append(tuple(sorted(step1, key=lambda x: x.time_s)))
     for k in range(2, n + 2):
-        relax_t, lower_t = (d, p.lower_delay_step7_s) if k == n - 1 else (0.0, p.lower_delay_s)
+        relax_t, lower_t = ((d, p.lower_delay_step7_s) if k == n - 1 else
+                            (0.0, p.lower_delay_last_s) if k == n + 1 else (0.0, p.lower_delay_s))
         rows = [a(0.0, Kind.HOLD, i) for i in (k, k + 1) if i <= n]
         if k + 1 <= n:
             rows.append(a(0.0, Kind.LIFT, k + 1))
@@ -141,10 +144,15 @@ class CentralPatternGenerator:
                 return
             self.started = True
             self._new_stride(time_s)
-        for leg in touchdowns:
+        if self.params.contact_feedback:
+            for leg in touchdowns:
+                for stride in list(self.strides):
+                    if end_leg(stride.step) == leg:
+                        self._advance(stride, time_s)
+        else:   # ablation: each step ends on a timer (its lowering time + a margin)
             for stride in list(self.strides):
-                if end_leg(stride.step) == leg:
-                    self._advance(stride, time_s)
+                while stride in self.strides and time_s + 1e-9 >= self._timer_end_s(stride):
+                    self._advance(stride, self._timer_end_s(stride))
         for stride in self.strides:
             self._execute(stride, time_s)
             if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
@@ -167,7 +175,15 @@ class CentralPatternGenerator:
                 until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
             if not self._reported(stride):
                 until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
+            if not self.params.contact_feedback:
+                until = min(until, self._timer_end_s(stride) - 2e-9)
         return until
+
+    def _timer_end_s(self, stride: _Stride) -> float:
+        """Open loop: when ``stride``'s current step ends (s), its lowering time plus
+        ``open_loop_margin_s`` after the step's start (scaled by the frequency modulation)."""
+        lower = max(a.time_s for a in self.table[stride.step - 1] if a.kind is Kind.LOWER)
+        return stride.start_s + (lower + self.params.open_loop_margin_s) / self.modulation.frequency_scale
 
     def _new_stride(self, time_s: float) -> None:
         number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1

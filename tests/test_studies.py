@@ -1,0 +1,80 @@
+"""Thesis claims that need several simulations (caterpillar_mj.studies): chapter 6
+(constant-force cables, critical K, grounded chain), Table 8.2, 8.5.2 (strut-force
+threshold), 9.2 (contact-feedback ablation, size scaling), the 7.3 / 9.2 schedule.
+
+Each study is run once (module fixtures); every check it reports is a test of its own.
+"""
+
+import json
+
+import pytest
+
+import caterpillar_mj as cm
+from caterpillar_mj.cli import main
+from caterpillar_mj.studies import run_study
+
+CFG = cm.load_config()
+_CACHE = {}
+
+
+def study(name):
+    if name not in _CACHE:
+        _CACHE[name] = run_study(name, CFG)
+    return _CACHE[name]
+
+
+def _checks(name, count):
+    return [pytest.param(name, i, id=f"{name}-{i}") for i in range(count)]
+
+
+@pytest.mark.parametrize("name, index", _checks("constant-force", 4) + _checks("tetanic-table", 4)
+                         + _checks("grounded-chain", 2) + _checks("strut-threshold", 3)
+                         + _checks("ablation", 3) + _checks("scaling", 5)
+                         + _checks("schedule", 2))
+def test_study_check(name, index):
+    s = study(name)
+    assert len(s.checks) > index, f"{name} reports {len(s.checks)} checks"
+    c = s.checks[index]
+    assert c.passed, f"{c.claim}: expected {c.expected}, measured {c.measured}"
+
+
+def test_constant_force_critical_k_is_eq_6_16():
+    """6.1.4: folds below K_crit = 2M/b^2, settles at asin(2M/(K b^2)) above it."""
+    s = study("constant-force")
+    assert s.notes["largest_folding_k_n_m"] < s.notes["k_crit_predicted_n_m"] < \
+        s.notes["smallest_settling_k_n_m"]
+    rows = {r["k_over_k_crit"]: r for r in s.rows}
+    assert rows[0.9]["folded"] and not rows[1.1]["folded"]
+    assert rows[2.0]["theta_deg"] == pytest.approx(30.0, abs=1.0)   # asin(1/2)
+
+
+def test_strut_threshold_independence_above():
+    """8.5.2: x0.2 .. x3 give the x1 stride within 1 % (the prestress cancels in the law)."""
+    s = study("strut-threshold")
+    for r in s.rows:
+        if r["factor"] >= 0.2:
+            assert r["stride_vs_x1"] == pytest.approx(1.0, abs=0.01), r
+    assert 0.1 <= s.notes["threshold_factor"] <= 0.2
+
+
+def test_scaling_same_strut_force_fails_only_past_threshold():
+    """9.2: with 80 mN at k = 2 (threshold ~96 mN) a cable goes slack and the stride drops."""
+    s = study("scaling")
+    same = {r["scale"]: r for r in s.rows if r["mode"] == "same F_s0"}
+    assert same[2.0]["cable_force_change"] >= 1.0          # slack
+    assert same[1.5]["cable_force_change"] < 1.0
+
+
+def test_cli_study_writes_json(tmp_path, capsys):
+    out = tmp_path / "s.json"
+    assert main(["study", "tetanic-table", "--json", str(out)]) == 0
+    assert "Table 8.2" in capsys.readouterr().out
+    data = json.loads(out.read_text())
+    assert data["study"] == "tetanic-table" and len(data["checks"]) == 4
+
+
+def test_cli_study_bad_input_exits_2(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["study", "nonsense"])
+    assert exc.value.code == 2
+    assert main(["study", "tetanic-table", "--json", str(tmp_path / "no" / "s.json")]) == 2
