@@ -8,7 +8,8 @@ segment count N, any wave width W (``cpg.wave_segments``) and any leg layout
   * step 1 lifts the legs of bars 0 .. W-1 and shrinks H1 .. HW, ``lift_delay_s`` apart;
     bar 0 is lowered ``lower_delay_step1_s`` into the step;
   * step k (2 .. N+1) relaxes H(k-1), holds H(k) .. H(k+W-2), lifts bar k+W-2 and
-    shrinks H(k+W-1) (those that exist), and lowers bar k-1 ``lower_delay_s`` into it.
+    shrinks H(k+W-1) (those that exist), and lowers bar k-1 ``lower_delay_s`` into it
+    (the last step: ``lower_delay_last_s``).
 
 The W bars inside the contracted window move forward by the shortening of one segment
 per step, so each bar advances W shortenings per stride: stride ~ W x (stance - swing
@@ -61,7 +62,8 @@ def wave_table(n_segments: int, width: int, cpg) -> tuple[tuple[Action, ...], ..
             rows.append(a(0.0, Kind.LIFT, k + w - 2))
         if k + w - 1 <= n:
             rows += [a(0.0, Kind.SHRINK, k + w - 1), a(cpg.shrink_time_s, Kind.HOLD, k + w - 1)]
-        rows += [a(0.0, Kind.RELAX, k - 1), a(cpg.lower_delay_s, Kind.LOWER, k - 1)]
+        lower = cpg.lower_delay_last_s if k == n + 1 else cpg.lower_delay_s   # as cpg.step_table
+        rows += [a(0.0, Kind.RELAX, k - 1), a(lower, Kind.LOWER, k - 1)]
         table.append(tuple(sorted(rows, key=lambda x: x.time_s)))
     return tuple(table)
 
