@@ -204,6 +204,7 @@ class Legs(_Section):
     search_speed_m_s: float = _pos()          # extension speed after the lowering path
     friction: float = _pos()                  # sliding friction coefficient of a foot
     grip_reach_m: float = _f(0.0, 1e-2)       # a lowering foot this close to the terrain locks
+    edge_span_m: float = _f(0.0, 2e-2)        # near a convex edge a grip is pinned along the mean normal over this
     # Bars that carry a leg: "all" (the thesis model) or a list of bar indices 0..N (the
     # animal: true legs on the thoracic, prolegs on A3-A6 and the terminal segment).
     layout: Any = _f(kind=tuple, default="all")

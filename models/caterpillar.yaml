@@ -50,6 +50,10 @@ legs:
   search_speed_m_s: 0.01     # [T] extension speed after the 0.1 s lowering path
   grip_reach_m: 1.0e-4       # [T] proleg hooks reach 0.1 mm: a lowering foot this close locks
                              #     (foot geom gap: detected, no contact force until touching)
+  edge_span_m: 5.0e-3        # [T] a foot gripping within 2.5 mm of a convex edge (a step's top, a
+                             #     ledge's edge, rough crests) is pinned along the mean surface
+                             #     normal over 5 mm: on a riser it hooks over the edge
+                             #     (control/lowlevel.py edge_grip_normal; docs/terrains.md)
 cpg:
   shrink_command: 1.0        # [P E8] SH: both cables at 1.0 ...
   hold_command: 0.676        # [T] ... then held: L0(0.676) = 3.23 mm gives the 3.06 mm minimum

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import caterpillar_mj as cm
-from caterpillar_mj.control import fitting
+from caterpillar_mj.control import fitting, lowlevel
 from caterpillar_mj.control.hierarchy import HighLevelController
 from caterpillar_mj.terrain import parse_terrain
 
@@ -89,11 +89,7 @@ def test_flat_crawl_is_the_thesis_crawl_bit_for_bit():
 @pytest.mark.parametrize("terrain, least", [
     ("vertical:radius_m=0.002", 0.70), ("incline:angle_deg=60,radius_m=0.002", 0.70),
     ("vertical", 0.90), ("incline:angle_deg=60", 0.90),
-    pytest.param("step:height_m=0.002", 0.70, marks=pytest.mark.xfail(strict=True, reason=(
-        "with the Table 8.1 timing (~0.25 s mid-body steps) the 2 mm step up keeps 65 % of "
-        "flat (79.6 % with the former 0.31 s steps); legs.search_speed_m_s 0.02-0.03 gives "
-        "69-77 % here but drops vertical:radius_m=0.002 to 60-62 % (docs/model_notes.md)"))),
-    ("step:height_m=-0.002", 0.70),
+    ("step:height_m=0.002", 0.70), ("step:height_m=-0.002", 0.70),
 ])
 def test_corners_and_steps_keep_the_pace(terrain, least):
     result = _crawl(terrain)
@@ -106,6 +102,34 @@ def test_corners_and_steps_keep_the_pace(terrain, least):
     assert s[-1] > 0.05 + 0.02
     if terrain.startswith("step"):
         assert s[0] > 0.05 + 0.002
+
+
+def test_step_up_stalls_with_the_feet_pinned_on_the_riser():
+    """What climbs the 2 mm step: feet that land on the riser just below its top edge hook
+    over the edge (legs.edge_span_m). Pinned on the vertical face instead, the head folds
+    up against the riser (65 % of flat, docs/terrains.md)."""
+    result = _crawl("step:height_m=0.002", 40.0, ("legs.edge_span_m=0",))
+    assert result.metrics["velocity_m_s"] < 0.70 * _crawl("flat").metrics["velocity_m_s"]
+
+
+def test_edge_grip_normal_tilts_only_near_a_convex_edge():
+    span = 5e-3
+    up = parse_terrain("step:height_m=0.002")
+    # on the riser 0.2 mm below the top edge (riser from s = 50 to 52 mm): the chord from
+    # s = 49.3 mm (floor, x = 49.3 mm) to 54.3 mm (top, x = 52.3 mm) rises 2 mm over 3 mm
+    n = lowlevel.edge_grip_normal(up, 0.0518, span)
+    assert math.degrees(math.atan2(n[0], n[1])) == pytest.approx(-math.degrees(math.atan2(2, 3)),
+                                                                 abs=0.5)
+    assert np.hypot(*n) == pytest.approx(1.0)
+    # far from the edge, or with no span: the normal at the grip
+    assert np.array_equal(lowlevel.edge_grip_normal(up, 0.06, span), up.frame_at(0.06)[2])
+    riser = up.frame_at(0.0518)[2]
+    assert np.allclose(riser, [-1.0, 0.0])
+    assert np.array_equal(lowlevel.edge_grip_normal(up, 0.0518, 0.0), riser)
+    # a concave corner and its wall (no convex piece): unchanged, so the corners climb as before
+    wall = parse_terrain("vertical:radius_m=0.002")
+    for s in (0.0505, 0.052, 0.06):
+        assert np.array_equal(lowlevel.edge_grip_normal(wall, s, span), wall.frame_at(s)[2])
 
 
 def test_sharp_corner_stalls_without_the_fitting():

@@ -39,6 +39,37 @@ def validate_commands(values, size: int, field: str) -> np.ndarray:
     return arr
 
 
+def edge_grip_normal(terrain: Terrain, s_m: float, edge_span_m: float) -> np.ndarray:
+    """Direction (world x, z unit vector) along which a foot gripping at arc length ``s_m``
+    (m) is pinned off the surface, one foot radius.
+
+    Where the surface within ``edge_span_m / 2`` (m) of the grip turns convex (a piece of
+    negative curvature: a step's top edge, a ledge's edge, the crest of a bump), it is the
+    mean surface normal over that span: the normal of the chord between the surface points
+    ``edge_span_m / 2`` behind and ahead. A foot that lands on a 2 mm riser just below its
+    top edge is then pinned up and over the edge (the proleg hooks its crochets over it)
+    instead of hanging on the vertical face, where the body folded up against the riser.
+    Elsewhere (flat ground, inclines, concave corners, walls, a gap's flat sides) it is the
+    normal at the grip, as before. ``edge_span_m`` 0: always the normal at the grip.
+    """
+    _, _, normal = terrain.frame_at(s_m)
+    if edge_span_m <= 0.0:
+        return normal
+    lo, hi = s_m - 0.5 * edge_span_m, s_m + 0.5 * edge_span_m
+    start = 0.0
+    for piece in terrain.pieces:
+        if start > hi:
+            return normal                       # no convex piece within the span
+        end = start + piece.length_m
+        if piece.curvature_1_m < 0.0 and end > lo:
+            break
+        start = end
+    else:
+        return normal
+    chord = terrain.frame_at(hi)[0] - terrain.frame_at(lo)[0]
+    return np.array([-chord[1], chord[0]]) / math.hypot(chord[0], chord[1])
+
+
 class LowLevelController:
     """Per-element controllers of one simulation (thesis 7.2).
 
@@ -273,7 +304,10 @@ class LowLevelController:
         # penetrated) foot is, so grip and contact do not fight (docs/mujoco_notes.md).
         s, surface, _ = self.terrain.project(np.array([[foot[0], foot[2]]]), solid_only=True)
         _, _, normal = self.terrain.frame_at(float(s[0]))
-        pin = surface[0] + normal * self.config.geometry.foot_radius_m
+        # Near a convex edge the pin lies along the mean normal (edge_grip_normal): the foot
+        # hooks over a step's edge; the normal it reports to the fitting stays the local one.
+        offset = edge_grip_normal(self.terrain, float(s[0]), self.config.legs.edge_span_m)
+        pin = surface[0] + offset * self.config.geometry.foot_radius_m
         self.grip_normal[j] = normal
         data.mocap_pos[ix.grip_mocap[j]] = [pin[0], foot[1], pin[1]]
         data.eq_active[ix.grip_eq[j]] = 1
