@@ -12,6 +12,7 @@ between physics steps, so that equality toggles take effect at the next step.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import mujoco
@@ -105,6 +106,7 @@ class LowLevelController:
         self._legged = np.flatnonzero(has_leg).tolist()
         self._legless = set(range(n + 1)) - set(self._legged)
         self._bound = None   # the MjData whose views _bind cached
+        self._base_law = self.law
         self.reset(0.0)
 
     # --- state ---------------------------------------------------------------------------
@@ -124,6 +126,42 @@ class LowLevelController:
         self._leg_t0 = np.full(n + 1, float(time_s))
         self._leg_search = np.zeros(n + 1, dtype=bool)
         self._moving_legs = set(self._legged)   # legs whose path ctrl must follow (update_legs)
+        self._set_tempo_constants(1.0)
+
+    # --- tempo (stride-frequency control) ----------------------------------------------------
+    def _set_tempo_constants(self, tempo: float) -> None:
+        legs = self.config.legs
+        self.tempo = float(tempo)
+        self._move_time_s = legs.move_time_s / self.tempo
+        self._search_speed_m_s = legs.search_speed_m_s * self.tempo
+        if self.tempo != 1.0 or self.law != self._base_law:
+            self.law = dataclasses.replace(self._base_law,
+                                           filter_tau_s=self._base_law.filter_tau_s / self.tempo)
+        if self._bound is not None:
+            self._inv_tau = 1.0 / self.law.filter_tau_s
+
+    def set_tempo(self, tempo: float, time_s: float) -> None:
+        """Run the low level's clocks ``tempo`` times faster from ``time_s`` (1 = as configured).
+
+        The command filter's time constant becomes ``cable.filter_tau_s / tempo`` and the leg
+        paths take ``legs.move_time_s / tempo`` (search at ``search_speed_m_s * tempo``), so
+        a cable reaches a commanded length, and a leg its stroke, in 1 / tempo of the time.
+        What is under way continues without a jump: the elapsed times of the running filter
+        and leg paths are rescaled, so the filtered commands and leg targets at ``time_s``
+        are unchanged. The task's ``frequency`` action sets it (docs/suite.md).
+
+        Raises:
+            ValueError: ``tempo`` is not a finite number > 0.
+        """
+        tempo = float(tempo)
+        if not (math.isfinite(tempo) and tempo > 0.0):
+            raise ValueError(f"tempo: must be a finite number > 0, got {tempo!r}")
+        if tempo == self.tempo:
+            return
+        ratio = self.tempo / tempo   # new elapsed time per old elapsed time
+        self._t_command = time_s - (time_s - self._t_command) * ratio
+        self._leg_t0 = time_s - (time_s - self._leg_t0) * ratio
+        self._set_tempo_constants(tempo)
 
     def filtered_commands(self, time_s: float) -> np.ndarray:
         """Filtered commands cf at ``time_s`` (2N,)."""
@@ -179,12 +217,12 @@ class LowLevelController:
     def _leg_target(self, j: int, time_s: float) -> float:
         """Servo target of leg ``j`` at ``time_s`` (m): its cubic path, then, for a lowering
         leg past the path, extending at ``search_speed_m_s`` down to ``-reach_m``."""
-        legs = self.config.legs
+        move_s = self._move_time_s
         elapsed = time_s - float(self._leg_t0[j])
         end = float(self._leg_to[j])
-        if self._leg_search[j] and elapsed > legs.move_time_s:
-            return max(end - legs.search_speed_m_s * (elapsed - legs.move_time_s), -self._reach_m)
-        return cubic_path(float(self._leg_from[j]), end, elapsed, legs.move_time_s)
+        if self._leg_search[j] and elapsed > move_s:
+            return max(end - self._search_speed_m_s * (elapsed - move_s), -self._reach_m)
+        return cubic_path(float(self._leg_from[j]), end, elapsed, move_s)
 
     # --- physics callback ----------------------------------------------------------------
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -275,7 +313,7 @@ class LowLevelController:
                 continue   # no transition possible (the common case; a legless bar: never)
             if contacts is None:
                 contacts = views.foot_contacts(ix, data).tolist()
-            done = (t - self._leg_t0[j]) >= self.config.legs.move_time_s
+            done = (t - self._leg_t0[j]) >= self._move_time_s
             new, touchdown = next_state(state, up, contacts[j], done)
             if new == state:
                 continue
@@ -291,7 +329,7 @@ class LowLevelController:
     def _write_moving_targets(self, ctrl: np.ndarray, t: float) -> None:
         """ctrl of every leg on a path = its :meth:`_leg_target` at ``t``; a leg whose path
         has ended (and that does not search) leaves the set after this final write."""
-        acts, duration = self._leg_act_list, self.config.legs.move_time_s
+        acts, duration = self._leg_act_list, self._move_time_s
         for j in list(self._moving_legs):
             ctrl[acts[j]] = self._leg_target(j, t)
             if not self._leg_search[j] and t - float(self._leg_t0[j]) >= duration:

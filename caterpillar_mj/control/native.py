@@ -92,5 +92,15 @@ class NativeLowLevelController(LowLevelController):
         act[self._slow_adr] = slow
         act[self._fast_adr] = fast
 
+    def set_tempo(self, tempo: float, time_s: float) -> None:
+        """Only tempo 1: the filter time constants are compiled into the model here.
+
+        Raises:
+            ValueError: ``tempo`` is not 1 (use the callback backend, as the suite does).
+        """
+        if float(tempo) != 1.0:
+            raise ValueError(f"tempo: the native backend runs at tempo 1 only, got {tempo!r}; "
+                             "use controller.backend: callback")
+
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         raise RuntimeError("the native backend has no physics callback")

@@ -22,9 +22,12 @@ from .physics import Physics, SurfaceState
 
 ACTION_MODES = ("hierarchy", "direct")
 
-#: Full reward from this velocity along the surface (m/s): 77 % of the thesis model's
-#: 1.94 mm/s (Table 8.1), so that the reference crawl earns it without tuning.
-TARGET_VELOCITY_M_S = 1.5e-3
+#: Full reward from this velocity along the surface (m/s): the animal's, 8.52 mm per
+#: 2.81 s stride (thesis 8.2.3), ~3.03 mm/s; the thesis model's 1.94 mm/s (Table 8.1)
+#: earns ~0.6 of it, which leaves room to learn. (Before: 1.5 mm/s, which that crawl
+#: already saturated.)
+ANIMAL_VELOCITY_M_S = 8.52e-3 / 2.81
+TARGET_VELOCITY_M_S = ANIMAL_VELOCITY_M_S
 THESIS_VELOCITY_M_S = THESIS["velocity_m_s"]
 
 #: Standard deviation of the initial strut-length perturbation (m): 0.02 mm, 0.45 % of
@@ -147,7 +150,9 @@ class Caterpillar(base.Task):
         a = validate_action(action, spec)
         core = physics._require_core()
         if self.action_mode == "hierarchy":
-            self.high.modulation.frequency_scale = _FREQUENCY_BASE ** float(a[0])
+            # The low level's clocks (command filter, leg paths) follow the CPG's tempo.
+            core.low.set_tempo(_FREQUENCY_BASE ** float(a[0]), float(physics.data.time))
+            self.high.modulation.frequency_scale = core.low.tempo
             self.high.modulation.amplitude_scale = 1.0 + _AMPLITUDE_GAIN * float(a[1])
             self.touchdowns, self.liftoffs = core.tick(self.high)
         else:
