@@ -1,4 +1,4 @@
-"""caterpillar-mj: caterpillar crawling (Orki 2012) in MuJoCo: generate, crawl, segment, render, sweep, bench.
+"""caterpillar-mj: caterpillar crawling (Orki 2012) in MuJoCo: generate, crawl, segment, render, sweep, train, evaluate, bench.
 
 Exit codes: 0 success, 2 bad input (one-line message, no traceback), 1 simulation
 failure (e.g. divergence). Each subcommand's work lives in the module that owns it;
@@ -112,6 +112,33 @@ def build_parser() -> argparse.ArgumentParser:
                         "in-process threads (pays with --set controller.backend=native)")
     p.add_argument("--scheduler", help="address of an existing Dask scheduler")
 
+    p = sub.add_parser("train", help="learn a linear policy with Augmented Random Search")
+    p.add_argument("task", help="suite task: crawl, climb_incline, climb_vertical, ...")
+    p.add_argument("--action-mode", choices=["hierarchy", "direct"], default="hierarchy")
+    p.add_argument("--iterations", type=_positive_int, required=True)
+    p.add_argument("--out", type=pathlib.Path, required=True,
+                   help="folder for progress.csv and policy.npz")
+    p.add_argument("--workers", type=_positive_int, default=1, help="episode processes")
+    p.add_argument("--seed", type=_nonneg_int, default=0)
+    p.add_argument("--episode-s", type=_positive_float, default=10.0,
+                   help="training episode length (simulated s)")
+    p.add_argument("--directions", type=_positive_int, default=8, help="ARS N")
+    p.add_argument("--top", type=_positive_int, default=4, help="ARS b <= N")
+    p.add_argument("--step-size", type=_positive_float, default=0.02, help="ARS alpha")
+    p.add_argument("--noise", type=_positive_float, default=0.03, help="ARS nu")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    p = sub.add_parser("evaluate", help="a trained policy's return and velocity on held-out seeds")
+    p.add_argument("policy", type=pathlib.Path, help="policy.npz written by train")
+    p.add_argument("task")
+    p.add_argument("--episodes", type=_positive_int, default=5)
+    p.add_argument("--episode-s", type=_positive_float, default=None,
+                   help="episode length (default: the training length)")
+    p.add_argument("--baseline", action="store_true",
+                   help="also run the zero-action thesis controller (hierarchy mode)")
+    p.add_argument("--video", type=pathlib.Path, help="render the first episode to an .mp4")
+    p.add_argument("--json", type=pathlib.Path, help="write the results as JSON")
+
     p = sub.add_parser("bench", help="benchmarks, as ratios measured in one run")
     p.add_argument("--json", type=pathlib.Path)
     p.add_argument("--quick", action="store_true", help="fewer repeats")
@@ -208,6 +235,42 @@ def cmd_bench(args) -> int:
     return cli_bench(args)
 
 
+def cmd_train(args) -> int:
+    from .ars import Hyper, train
+
+    hyper = Hyper(args.directions, args.top, args.step_size, args.noise)
+    policy = train(args.task, args.action_mode, args.iterations, args.out, args.workers,
+                   args.seed, args.episode_s, hyper, progress=not args.no_progress)
+    print(f"wrote {args.out / 'progress.csv'} and {args.out / 'policy.npz'} "
+          f"({policy.iteration} iterations)")
+    return 0
+
+
+def cmd_evaluate(args) -> int:
+    import json
+
+    from .ars import Policy, evaluate, zero_policy
+
+    policy = Policy.load(args.policy)
+    runs = {"policy": evaluate(policy, args.task, args.episodes, args.episode_s, args.video)}
+    if args.baseline:
+        runs["zero_action"] = evaluate(zero_policy(policy), args.task, args.episodes,
+                                       args.episode_s)
+    print(f"{args.task} ({policy.action_mode}, {args.episodes} held-out episodes, seeds "
+          f"{runs['policy'].seeds[0]}..{runs['policy'].seeds[-1]})")
+    print(f"{'controller':<12} {'mean return':>12} {'velocity mm/s':>14} {'min mm/s':>9} "
+          f"{'ended early':>12}")
+    for name, ev in runs.items():
+        s = ev.summary()
+        print(f"{name:<12} {s['mean_return']:12.2f} {s['mean_velocity_m_s'] * 1e3:14.3f} "
+              f"{s['min_velocity_m_s'] * 1e3:9.3f} {s['ended_early']:12d}")
+    if args.json:
+        payload = {name: dict(ev.summary(), returns=ev.returns, velocities_m_s=ev.velocities_m_s,
+                              reasons=ev.reasons, seeds=ev.seeds) for name, ev in runs.items()}
+        args.json.write_text(json.dumps(payload, indent=2))
+    return 0
+
+
 def _probe_folder(folder: pathlib.Path) -> str | None:
     """Why a file cannot be created in ``folder`` (None if it can): tries it, since
     ``os.access`` says yes to root everywhere, /proc included."""
@@ -254,8 +317,8 @@ def _check_creatable_dir(path: pathlib.Path | None, option: str) -> None:
 # Output paths of each subcommand, checked before the subcommand does any work.
 _OUTPUT_FILES = {"crawl": ("json", "video", "trajectory"), "segment": ("json",),
                  "study": ("json", "plot"),
-                 "render": ("out",), "bench": ("json",)}
-_OUTPUT_DIRS = {"crawl": ("plots",), "generate": ("out",), "sweep": ("out",)}
+                 "render": ("out",), "bench": ("json",), "evaluate": ("video", "json")}
+_OUTPUT_DIRS = {"crawl": ("plots",), "generate": ("out",), "sweep": ("out",), "train": ("out",)}
 
 
 def _check_outputs(args) -> None:
@@ -266,7 +329,8 @@ def _check_outputs(args) -> None:
 
 
 COMMANDS = {"generate": cmd_generate, "crawl": cmd_crawl, "segment": cmd_segment, "study": cmd_study,
-            "render": cmd_render, "sweep": cmd_sweep, "bench": cmd_bench}
+            "render": cmd_render, "sweep": cmd_sweep, "bench": cmd_bench,
+            "train": cmd_train, "evaluate": cmd_evaluate}
 
 
 def main(argv: Sequence[str] | None = None) -> int:

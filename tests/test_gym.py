@@ -1,0 +1,177 @@
+"""Gymnasium environments (caterpillar_mj.gym): registration of every suite task, the
+env checker, vectorisation, termination vs truncation, seeding and rendering; the
+reward's headroom; speed control through the hierarchy action's frequency scale."""
+
+from __future__ import annotations
+
+import math
+import warnings
+
+import gymnasium
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import caterpillar_mj.gym as cgym
+from caterpillar_mj import gl, suite
+from caterpillar_mj.suite import caterpillar as cat
+
+EXPECTED_IDS = {"crawl": "caterpillar_mj/Crawl-v0",
+                "climb_incline": "caterpillar_mj/ClimbIncline-v0",
+                "climb_vertical": "caterpillar_mj/ClimbVertical-v0",
+                "crawl_curved": "caterpillar_mj/CrawlCurved-v0",
+                "crawl_upside_down": "caterpillar_mj/CrawlUpsideDown-v0"}
+
+
+def test_every_suite_task_is_registered():
+    for task, gid in EXPECTED_IDS.items():
+        assert cgym.env_id(task) == gid
+        assert gymnasium.spec(gid).kwargs == {"task": task}
+    assert set(cgym.ENV_IDS) == {cgym.env_id(t) for t in suite.SUITE}
+
+
+def test_tasks_added_to_the_suite_later_get_registered():
+    def crawl_test_later(**kwargs):   # a task another module adds with SUITE.add
+        return suite.SUITE["crawl"](**kwargs)
+
+    suite.SUITE.add("no_reward_visualization")(crawl_test_later)
+    try:
+        ids = cgym.register_all()
+        assert "caterpillar_mj/CrawlTestLater-v0" in ids
+        env = gymnasium.make("caterpillar_mj/CrawlTestLater-v0", time_limit_s=0.05)
+        env.reset(seed=0)
+        env.close()
+    finally:
+        suite.SUITE._tasks.pop("crawl_test_later")   # TaggedTasks has no public removal
+        suite.SUITE._tags["no_reward_visualization"].pop("crawl_test_later")
+        gymnasium.registry.pop("caterpillar_mj/CrawlTestLater-v0", None)
+
+
+@pytest.mark.parametrize("task", list(EXPECTED_IDS))
+@pytest.mark.parametrize("mode", suite.ACTION_MODES)
+def test_check_env(task, mode):
+    env = gymnasium.make(EXPECTED_IDS[task], action_mode=mode)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")   # the unbounded observation Box is reported
+        check_env(env.unwrapped, skip_render_check=True)
+    n = 8
+    expected_actions = 2 if mode == "hierarchy" else 3 * n + 1
+    assert env.action_space.shape == (expected_actions,)
+    layout = env.unwrapped.observation_layout
+    assert list(layout) == list(env.unwrapped.dm_env.observation_spec())
+    assert layout["cable_length"] == slice(0, 2 * n)
+    assert max(s.stop for s in layout.values()) == env.observation_space.shape[0]
+    env.close()
+
+
+def test_observation_is_the_dm_control_dict_flattened():
+    env = cgym.CaterpillarEnv("crawl")
+    obs, info = env.reset(seed=3)
+    ts = env.dm_env.step(np.zeros(2))   # the underlying env, one step on
+    obs_gym, *_ = cgym.CaterpillarEnv("crawl").reset(seed=3)
+    np.testing.assert_array_equal(obs, obs_gym)
+    flat = env.flatten(ts.observation)
+    for key, sl in env.observation_layout.items():
+        np.testing.assert_array_equal(flat[sl], ts.observation[key])
+    assert info["velocity_m_s"] == obs[env.observation_layout["velocity"]][0]
+
+
+def test_time_limit_truncates_and_detaching_terminates():
+    env = cgym.CaterpillarEnv("crawl", time_limit_s=0.05)
+    env.reset(seed=0)
+    flags = [env.step(np.zeros(2))[2:4] for _ in range(5)]
+    assert flags[:4] == [(False, False)] * 4 and flags[4] == (False, True)
+    # Direct mode, every leg lifted: no foot locked for 0.05 s ends the episode (discount 0).
+    env = cgym.CaterpillarEnv("crawl", action_mode="direct", time_limit_s=2.0)
+    env.reset(seed=0)
+    lift = np.concatenate([np.full(16, 0.3), np.ones(9)])
+    for k in range(200):
+        obs, reward, terminated, truncated, info = env.step(lift)
+        if terminated or truncated:
+            break
+    assert terminated and not truncated and info["termination_reason"].startswith("detached")
+    assert k * 0.01 < 0.5   # ended early, soon after the lift
+
+
+def test_seeded_episodes_repeat_and_seeds_differ():
+    def run(seed):
+        env = cgym.CaterpillarEnv("crawl_curved", action_mode="direct", time_limit_s=0.3)
+        rng = np.random.default_rng(7)
+        out = [env.reset(seed=seed)[0]]
+        while True:
+            obs, r, term, trunc, _ = env.step(rng.uniform(0, 1, 25))
+            out.append(obs)
+            if term or trunc:
+                return np.array(out)
+    a, b, c = run(11), run(11), run(12)
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a[0], c[0])
+
+
+def test_bad_arguments_name_the_field():
+    for kwargs, field in (({"task": "fly"}, "task"), ({"action_mode": "torque"}, "action_mode"),
+                          ({"render_mode": "human"}, "render_mode"),
+                          ({"time_limit_s": -1.0}, "time_limit_s"),
+                          ({"target_velocity_m_s": math.nan}, "target_velocity_m_s"),
+                          ({"width": 0}, "width")):
+        with pytest.raises(ValueError, match=f"^{field}:"):
+            cgym.CaterpillarEnv(**kwargs)
+
+
+def test_render_rgb_array():
+    try:
+        backend = gl.render_backend()
+    except gl.BackendError as exc:
+        pytest.skip(str(exc))
+    if not backend.in_process:
+        pytest.skip(f"{backend.describe()}: cannot render in this process")
+    env = gymnasium.make("caterpillar_mj/ClimbVertical-v0", render_mode="rgb_array",
+                         width=64, height=48)
+    env.reset(seed=0)
+    env.step(np.zeros(2))
+    frame = env.render()
+    assert frame.shape == (48, 64, 3) and frame.dtype == np.uint8 and frame.std() > 1.0
+    assert cgym.CaterpillarEnv("crawl").render() is None   # no render mode
+    env.close()
+
+
+def test_make_vec_async():
+    envs = gymnasium.make_vec("caterpillar_mj/Crawl-v0", num_envs=4,
+                              vectorization_mode="async", time_limit_s=0.05)
+    try:
+        obs, info = envs.reset(seed=[0, 1, 2, 3])
+        assert obs.shape == (4, 111)
+        assert len({row.tobytes() for row in obs}) == 4   # seeds perturb the start
+        for _ in range(6):   # past the 5-step limit: autoreset
+            obs, reward, terminated, truncated, info = envs.step(np.zeros((4, 2)))
+        assert obs.shape == (4, 111) and reward.shape == (4,)
+    finally:
+        envs.close()
+
+
+# --- reward headroom ----------------------------------------------------------------------------
+
+def test_reward_scale_is_the_animal_velocity():
+    # 8.52 mm per 2.81 s stride (thesis 8.2.3)
+    assert cat.TARGET_VELOCITY_M_S == pytest.approx(3.03e-3, rel=2e-3)
+    env = cgym.CaterpillarEnv("crawl", target_velocity_m_s=1.0e-3)
+    assert env.dm_env.task.target_velocity_m_s == 1.0e-3
+
+
+@pytest.mark.slow
+def test_thesis_crawl_earns_well_below_full_reward():
+    """Zero action (the thesis controller) for 30 s: the mean reward per step is below 0.75;
+    the model crawls at ~1.9 mm/s (Table 8.1: 1.94 mm/s), ~0.63 of 3.03 mm/s, and the
+    reward clips the fast phases at 1, so it cannot exceed that by much: two-sided
+    around 0.63 with +-0.15."""
+    env = cgym.CaterpillarEnv("crawl", time_limit_s=30.0)
+    env.reset(seed=0)
+    rewards = []
+    while True:
+        _, r, term, trunc, _ = env.step(np.zeros(2))
+        rewards.append(r)
+        if term or trunc:
+            break
+    assert not term
+    mean = float(np.mean(rewards))
+    assert 0.48 < mean < 0.75, mean
