@@ -18,6 +18,8 @@ Measured, per repeat, in this order:
    actuators inside MuJoCo);
 4. ``reference``: dm-control suite ``swimmer6`` stepped with ``Physics.step`` (its own
    timestep), zero action: a yardstick for this machine;
+   ``suite_hierarchy`` / ``suite_direct``: the dm-control ``crawl`` task stepped with
+   ``env.step`` (zero action / ``reference_policy``), each as a ratio to (1);
 5. sweep throughput: :data:`BENCH_SWEEP` (8 crawls of 30 s) with 1 and 2 workers from scratch
    (:func:`caterpillar_mj.sweep.benchmark_throughput`); the target is 2 workers <= 0.6 x;
 6. peak memory (max RSS) of one crawl process, measured in a child process.
@@ -119,6 +121,26 @@ def _reference_rtf(duration_s: float) -> tuple[float, float]:
     return n * dt / wall, n / wall
 
 
+def _suite_rtf(config: Config, action_mode: str, duration_s: float) -> float:
+    """RTF of the dm-control ``crawl`` task stepped with ``env.step`` (compilation and reset
+    excluded): hierarchy mode with the zero action, direct mode driven by
+    :func:`caterpillar_mj.suite.reference_policy` (both the thesis crawl)."""
+    from . import suite
+
+    env = suite.load("crawl", task_kwargs={"random": 0, "action_mode": action_mode,
+                                           "config": config, "time_limit": duration_s})
+    ts = env.reset()
+    policy = (suite.reference_policy(env) if action_mode == "direct"
+              else (lambda _ts, zero=np.zeros(2): zero))
+    t0 = time.perf_counter()
+    while not ts.last():
+        ts = env.step(policy(ts))
+    wall = time.perf_counter() - t0
+    simulated = float(env.physics.data.time)
+    env.physics.free()
+    return simulated / wall
+
+
 _MEMORY_CHILD = """
 import json, resource, sys
 import caterpillar_mj as cm
@@ -166,10 +188,12 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
     nat = base.replace(**{"controller.backend": "native"})
     model_cb, states_cb, spc = _tick_states(cb, crawl_s)
     model_nat, states_nat, _ = _tick_states(nat, crawl_s)
-    keys = ("crawl_callback", "bare", "crawl_native", "bare_native", "reference")
+    keys = ("crawl_callback", "bare", "crawl_native", "bare_native", "reference",
+            "suite_hierarchy", "suite_direct")
     per: dict[str, list[float]] = {k: [] for k in keys}
     ratios: dict[str, list[float]] = {"overhead_callback": [], "native_vs_bare": [],
-                                      "native_bare_vs_bare": [], "crawl_native_vs_callback": []}
+                                      "native_bare_vs_bare": [], "crawl_native_vs_callback": [],
+                                      "suite_hierarchy_vs_crawl": [], "suite_direct_vs_crawl": []}
     ref_steps = []
     for r in range(repeats):
         c = _crawl_rtf(cb, crawl_s)
@@ -177,15 +201,20 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
         n = _crawl_rtf(nat, crawl_s)
         bn = _bare_rtf(model_nat, states_nat, spc)
         ref, ref_sps = _reference_rtf(reference_s)
-        for k, v in zip(keys, (c, b, n, bn, ref)):
+        sh = _suite_rtf(cb, "hierarchy", crawl_s)
+        sd = _suite_rtf(cb, "direct", crawl_s)
+        for k, v in zip(keys, (c, b, n, bn, ref, sh, sd)):
             per[k].append(v)
         ref_steps.append(ref_sps)
         ratios["overhead_callback"].append(1.0 - c / b)
         ratios["native_vs_bare"].append(n / b)
         ratios["native_bare_vs_bare"].append(bn / b)
         ratios["crawl_native_vs_callback"].append(n / c)
+        ratios["suite_hierarchy_vs_crawl"].append(sh / c)
+        ratios["suite_direct_vs_crawl"].append(sd / c)
         log(f"repeat {r + 1}/{repeats}: crawl {c:.1f}x, bare {b:.1f}x, native {n:.1f}x, "
-            f"native bare {bn:.1f}x, swimmer6 {ref:.1f}x real time")
+            f"native bare {bn:.1f}x, swimmer6 {ref:.1f}x, suite hierarchy {sh:.1f}x, "
+            f"suite direct {sd:.1f}x real time")
     result: dict[str, Any] = {
         "config": {"timestep_s": base.sim.timestep_s, "control_period_s": base.sim.control_period_s,
                    "contact_timeconst_s": base.sim.contact_timeconst_s,
@@ -244,6 +273,10 @@ def format_table(res: dict[str, Any]) -> str:
          f"{ratio['native_bare_vs_bare']:.2f} x bare rate"),
         ("reference: dm-control swimmer6, Physics.step", f"{rtf['reference']:.1f}x",
          f"{res['steps_per_s']['reference']:.0f} steps/s"),
+        ("suite `crawl`, hierarchy mode, zero action (env.step)", f"{rtf['suite_hierarchy']:.1f}x",
+         f"{ratio['suite_hierarchy_vs_crawl']:.2f} x crawl (target >= 0.85)"),
+        ("suite `crawl`, direct mode, reference_policy (env.step)", f"{rtf['suite_direct']:.1f}x",
+         f"{ratio['suite_direct_vs_crawl']:.2f} x crawl"),
     ]
     if "sweep" in res:
         sw = res["sweep"]
