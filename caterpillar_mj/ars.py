@@ -64,11 +64,22 @@ class Hyper:
         top: b <= N, directions used in the update.
         step_size: alpha.
         noise: nu, the perturbation's standard deviation (in units of u per unit feature).
+        objective: what ranks and steps the directions: ``"return"`` (the episode return)
+            or ``"progress"`` (the distance crawled along the surface, in the return's
+            unit: displacement / (target velocity x control period); see :data:`OBJECTIVES`).
     """
     directions: int = 8
     top: int = 4
     step_size: float = 0.02
     noise: float = 0.03
+    objective: str = "return"
+
+
+#: ``return``: the task's reward summed. ``progress``: the episode's net displacement,
+#: which the reward's clip at 0 does not see: a body that only rocks back and forth earns
+#: reward on every forward swing but makes no progress (found in direct mode, where
+#: rocking is the first thing random search finds).
+OBJECTIVES = ("return", "progress")
 
 
 @dataclasses.dataclass
@@ -159,6 +170,7 @@ class Episode:
     ret: float
     steps: int
     velocity_m_s: float
+    progress: float
     reason: str
     feat_sum: np.ndarray
     feat_sumsq: np.ndarray
@@ -200,8 +212,10 @@ def rollout(env, policy: Policy, weights: np.ndarray | None, seed: int,
         if terminated or truncated:
             reason = info["termination_reason"] if terminated else ""
             break
-    velocity = (physics.surface_state().s_m - s0) / max(info["time_s"] - t0, 1e-12)
-    return Episode(total, steps, velocity, reason, fsum, fsq)
+    displacement = physics.surface_state().s_m - s0
+    velocity = displacement / max(info["time_s"] - t0, 1e-12)
+    progress = displacement / (env.dm_env.task.target_velocity_m_s * env.dm_env.control_timestep())
+    return Episode(total, steps, velocity, progress, reason, fsum, fsq)
 
 
 def _worker_init(task: str, action_mode: str, episode_s: float) -> None:
@@ -288,7 +302,8 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
                              ("--episode-s", episode_s,
                               math.isfinite(episode_s) and 0.0 < episode_s <= 3600.0),
                              ("directions", hyper.directions, hyper.directions >= 1),
-                             ("top", hyper.top, 1 <= hyper.top <= hyper.directions)):
+                             ("top", hyper.top, 1 <= hyper.top <= hyper.directions),
+                             ("--objective", hyper.objective, hyper.objective in OBJECTIVES)):
         if not ok:
             raise LearnError(field, f"got {value!r}; allowed: iterations, workers >= 1, "
                                     f"seed in [0, 2^32), episode-s in (0, 3600] s")
@@ -316,8 +331,9 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
                          (policy, policy.weights - hyper.noise * d, int(s))]
             jobs.append((policy, None, int(seed) % HELD_OUT_SEED_BASE))
             results = runner.map(jobs)
-            plus = np.array([r.ret for r in results[0:-1:2]])
-            minus = np.array([r.ret for r in results[1:-1:2]])
+            score = (lambda r: r.ret) if hyper.objective == "return" else (lambda r: r.progress)
+            plus = np.array([score(r) for r in results[0:-1:2]])
+            minus = np.array([score(r) for r in results[1:-1:2]])
             order = np.argsort(-np.maximum(plus, minus), kind="stable")[:hyper.top]
             sigma = np.concatenate([plus[order], minus[order]]).std()
             if sigma > 0:
@@ -332,7 +348,7 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
             policy.std = np.where(std < STD_FLOOR, np.inf, std)
             policy.iteration = it
             evaluation = results[-1]
-            returns = np.concatenate([plus, minus])
+            returns = np.array([r.ret for r in results[:-1]])
             rows.append((it, it * len(jobs), float(returns.mean()), float(returns.max()),
                          evaluation.ret, evaluation.velocity_m_s,
                          time.perf_counter() - t_start))

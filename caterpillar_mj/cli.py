@@ -126,6 +126,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--top", type=_positive_int, default=4, help="ARS b <= N")
     p.add_argument("--step-size", type=_positive_float, default=0.02, help="ARS alpha")
     p.add_argument("--noise", type=_positive_float, default=0.03, help="ARS nu")
+    p.add_argument("--objective", choices=["return", "progress"], default="return",
+                   help="rank directions by episode return (default) or distance crawled")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     p = sub.add_parser("evaluate", help="a trained policy's return and velocity on held-out seeds")
@@ -238,7 +240,7 @@ def cmd_bench(args) -> int:
 def cmd_train(args) -> int:
     from .ars import Hyper, train
 
-    hyper = Hyper(args.directions, args.top, args.step_size, args.noise)
+    hyper = Hyper(args.directions, args.top, args.step_size, args.noise, args.objective)
     policy = train(args.task, args.action_mode, args.iterations, args.out, args.workers,
                    args.seed, args.episode_s, hyper, progress=not args.no_progress)
     print(f"wrote {args.out / 'progress.csv'} and {args.out / 'policy.npz'} "

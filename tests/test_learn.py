@@ -28,7 +28,7 @@ TINY = ["--iterations", "2", "--episode-s", "0.3", "--directions", "2", "--top",
 def trained(tmp_path_factory):
     out = tmp_path_factory.mktemp("ars") / "run"
     r = run_cli("train", "crawl", "--action-mode", "direct", "--out", str(out),
-                "--workers", "2", "--seed", "5", *TINY)
+                "--workers", "2", "--seed", "5", "--objective", "progress", *TINY)
     assert r.returncode == 0, r.stderr
     return out
 
@@ -49,7 +49,7 @@ def test_train_writes_progress_and_policy(trained):
 
 def test_training_does_not_depend_on_the_worker_count(trained, tmp_path):
     r = run_cli("train", "crawl", "--action-mode", "direct", "--out", str(tmp_path / "one"),
-                "--workers", "1", "--seed", "5", *TINY)
+                "--workers", "1", "--seed", "5", "--objective", "progress", *TINY)
     assert r.returncode == 0, r.stderr
     a, b = ars.Policy.load(trained / "policy.npz"), ars.Policy.load(tmp_path / "one/policy.npz")
     np.testing.assert_array_equal(a.weights, b.weights)
@@ -111,6 +111,8 @@ def test_evaluate_video(trained, tmp_path):
     (["train", "crawl", "--iterations", "1", "--out", "o", "--directions", "2", "--top", "3"],
      "top"),
     (["train", "crawl", "--iterations", "1", "--out", "afile/o"], "afile"),
+    (["train", "crawl", "--iterations", "1", "--out", "o", "--objective", "speed"],
+     "--objective"),
     (["evaluate", "missing.npz", "crawl"], "policy: missing.npz: no such file"),
     (["evaluate", "afile", "crawl"], "not a policy file"),
     (["evaluate", "afile", "crawl", "--episodes", "0"], "--episodes"),
