@@ -102,6 +102,8 @@ class Policy:
     episode_s: float
     iteration: int = 0
     seed: int = 0
+    #: steps the normaliser has seen (its sums are count * mean and count * (std^2 + mean^2))
+    count: int = 0
 
     def act(self, obs: np.ndarray, time_s: float, weights: np.ndarray | None = None) -> np.ndarray:
         z = features(obs, time_s, self.mean, self.std)
@@ -114,6 +116,7 @@ class Policy:
         np.savez(buf, weights=self.weights, mean=self.mean, std=self.std, low=self.low,
                  high=self.high, task=self.task, action_mode=self.action_mode,
                  episode_s=self.episode_s, iteration=self.iteration, seed=self.seed,
+                 count=self.count,
                  clock_period_s=CLOCK_PERIOD_S, clock_harmonics=CLOCK_HARMONICS)
         _atomic_write(path, buf.getvalue())
 
@@ -127,7 +130,8 @@ class Policy:
                     raise LearnError("policy", f"{path}: made with other clock features")
                 return cls(f["weights"], f["mean"], f["std"], f["low"], f["high"],
                            str(f["task"]), str(f["action_mode"]), float(f["episode_s"]),
-                           int(f["iteration"]), int(f["seed"]))
+                           int(f["iteration"]), int(f["seed"]),
+                           int(f["count"]) if "count" in f else 0)
         except LearnError:
             raise
         except FileNotFoundError:
@@ -288,8 +292,11 @@ def initial_policy(env, task: str, action_mode: str, episode_s: float, seed: int
 
 def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, workers: int = 1,
           seed: int = 0, episode_s: float = 10.0, hyper: Hyper | None = None,
-          progress: bool = True) -> Policy:
+          progress: bool = True, init: pathlib.Path | None = None) -> Policy:
     """ARS V2-t; writes ``out/progress.csv`` and ``out/policy.npz`` after every iteration.
+
+    ``init``: continue from this policy file (same task's spaces and action mode), its
+    weights and normaliser (e.g. on longer episodes); iterations count on from its own.
 
     Raises:
         LearnError: a bad argument (named).
@@ -312,8 +319,24 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
     env = make_env(task, action_mode, episode_s)
     policy = initial_policy(env, task, action_mode, episode_s, seed)
     env.close()
-    rng = np.random.default_rng(seed)
     count, s1, s2 = 0, np.zeros(policy.mean.size), np.zeros(policy.mean.size)
+    first = 1
+    if init is not None:
+        start = Policy.load(init)
+        if start.action_mode != action_mode or start.weights.shape != policy.weights.shape:
+            raise LearnError("--init", f"{init}: a {start.action_mode}-mode policy of shape "
+                                       f"{start.weights.shape} does not fit {task!r} in "
+                                       f"{action_mode} mode {policy.weights.shape}")
+        # Files of the first runs lack the count: one 10 ms step per training step so far.
+        count = start.count or int(round(start.iteration * (2 * hyper.directions)
+                                         * start.episode_s / 0.01))
+        finite = np.isfinite(start.std)
+        s1 = start.mean * count
+        s2 = (np.where(finite, start.std, 0.0) ** 2 + start.mean ** 2) * count
+        policy = dataclasses.replace(start, task=task, episode_s=float(episode_s),
+                                     seed=int(seed), count=count)
+        first = start.iteration + 1
+    rng = np.random.default_rng(seed)
     rows, t_start = [], time.perf_counter()
     runner = _Runner(task, action_mode, episode_s, workers)
     bar = None
@@ -322,7 +345,7 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
         bar = tqdm(total=iterations, desc=f"ARS {task} {action_mode}", unit="it",
                    file=sys.stderr, mininterval=2.0)
     try:
-        for it in range(1, iterations + 1):
+        for it in range(first, first + iterations):
             deltas = rng.standard_normal((hyper.directions,) + policy.weights.shape)
             seeds = rng.integers(0, HELD_OUT_SEED_BASE, hyper.directions)
             jobs = []
@@ -344,12 +367,14 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
                 s1 += r.feat_sum
                 s2 += r.feat_sumsq
             policy.mean = s1 / count
+            policy.count = count
             std = np.sqrt(np.maximum(s2 / count - policy.mean ** 2, 0.0))
             policy.std = np.where(std < STD_FLOOR, np.inf, std)
             policy.iteration = it
             evaluation = results[-1]
             returns = np.array([r.ret for r in results[:-1]])
-            rows.append((it, it * len(jobs), float(returns.mean()), float(returns.max()),
+            rows.append((it, (it - first + 1) * len(jobs), float(returns.mean()),
+                         float(returns.max()),
                          evaluation.ret, evaluation.velocity_m_s,
                          time.perf_counter() - t_start))
             policy.save(out / "policy.npz")

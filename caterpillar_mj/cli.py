@@ -128,6 +128,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--noise", type=_positive_float, default=0.03, help="ARS nu")
     p.add_argument("--objective", choices=["return", "progress"], default="return",
                    help="rank directions by episode return (default) or distance crawled")
+    p.add_argument("--init", type=pathlib.Path, help="continue from this policy.npz")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     p = sub.add_parser("evaluate", help="a trained policy's return and velocity on held-out seeds")
@@ -242,7 +243,8 @@ def cmd_train(args) -> int:
 
     hyper = Hyper(args.directions, args.top, args.step_size, args.noise, args.objective)
     policy = train(args.task, args.action_mode, args.iterations, args.out, args.workers,
-                   args.seed, args.episode_s, hyper, progress=not args.no_progress)
+                   args.seed, args.episode_s, hyper, progress=not args.no_progress,
+                   init=args.init)
     print(f"wrote {args.out / 'progress.csv'} and {args.out / 'policy.npz'} "
           f"({policy.iteration} iterations)")
     return 0
