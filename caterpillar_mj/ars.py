@@ -314,8 +314,6 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
         if not ok:
             raise LearnError(field, f"got {value!r}; allowed: iterations, workers >= 1, "
                                     f"seed in [0, 2^32), episode-s in (0, 3600] s")
-    out = pathlib.Path(out)
-    out.mkdir(parents=True, exist_ok=True)
     env = make_env(task, action_mode, episode_s)
     policy = initial_policy(env, task, action_mode, episode_s, seed)
     env.close()
@@ -336,6 +334,8 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
         policy = dataclasses.replace(start, task=task, episode_s=float(episode_s),
                                      seed=int(seed), count=count)
         first = start.iteration + 1
+    out = pathlib.Path(out)
+    out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
     rows, t_start = [], time.perf_counter()
     runner = _Runner(task, action_mode, episode_s, workers)

@@ -135,3 +135,17 @@ def test_policy_must_fit_the_task(trained, tmp_path):
     assert r.returncode == 2 and "policy: weights of shape" in r.stderr
     r = run_cli("evaluate", str(trained / "policy.npz"), "crawl", "--baseline")
     assert r.returncode == 2 and "--baseline" in r.stderr
+
+
+def test_train_continues_from_a_policy(trained, tmp_path):
+    out = tmp_path / "more"
+    r = run_cli("train", "crawl", "--action-mode", "direct", "--out", str(out), "--seed", "6",
+                "--init", str(trained / "policy.npz"), *TINY)
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader((out / "progress.csv").open()))
+    assert [int(x["iteration"]) for x in rows] == [3, 4]
+    start, end = ars.Policy.load(trained / "policy.npz"), ars.Policy.load(out / "policy.npz")
+    assert end.count > start.count > 0
+    r = run_cli("train", "crawl", "--out", str(tmp_path / "h"), "--init",
+                str(trained / "policy.npz"), *TINY)   # a direct policy, hierarchy mode
+    assert r.returncode == 2 and "--init:" in r.stderr and not (tmp_path / "h").exists()
