@@ -5,7 +5,7 @@
 Each RUN_DIR is a ``caterpillar-mj train --out`` folder; the curve is the unperturbed
 policy's return per iteration (``policy_return``) and the mean of the perturbed
 episodes, against episodes run, labelled with the folder's name. A dashed line marks
-each run's iteration-1 unperturbed return (hierarchy mode: the zero-action start).
+each run's first unperturbed return (hierarchy mode: the zero-action start).
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ def main() -> None:
         ax.plot(ep, [float(r["mean_return"]) for r in rows], "-", alpha=0.6,
                 label="mean of perturbed")
         ax.axhline(float(rows[0]["policy_return"]), color="grey", ls="--", lw=0.8,
-                   label="start (iteration 1)")
+                   label=f"first row (iteration {rows[0]['iteration']})")
         hours = float(rows[-1]["wall_s"]) / 3600
         ax.set(title=f"{run.name} ({len(rows)} it., {hours:.2f} h)", xlabel="episodes",
                ylabel="return per training episode")
