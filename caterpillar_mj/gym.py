@@ -73,7 +73,7 @@ class CaterpillarEnv(gymnasium.Env):
 
     def __init__(self, task: str = "crawl", action_mode: str = "hierarchy",
                  render_mode: str | None = None, time_limit_s: float = 30.0,
-                 target_velocity_m_s: float = suite.caterpillar.TARGET_VELOCITY_M_S,
+                 target_velocity_m_s: float = suite.task.TARGET_VELOCITY_M_S,
                  config=None, width: int = 320, height: int = 240, camera: str | int = "track"):
         if task not in suite.SUITE:
             raise ValueError(f"task: unknown caterpillar task {task!r}; "

@@ -14,7 +14,7 @@ from gymnasium.utils.env_checker import check_env
 
 import caterpillar_mj.gym as cgym
 from caterpillar_mj import gl, suite
-from caterpillar_mj.suite import caterpillar as cat
+from caterpillar_mj.suite import task as cat
 
 EXPECTED_IDS = {"crawl": "caterpillar_mj/Crawl-v0",
                 "climb_incline": "caterpillar_mj/ClimbIncline-v0",
@@ -47,10 +47,10 @@ def test_tasks_added_to_the_suite_later_get_registered():
         gymnasium.registry.pop("caterpillar_mj/CrawlTestLater-v0", None)
 
 
-@pytest.mark.parametrize("task", list(EXPECTED_IDS))
+@pytest.mark.parametrize("task", list(suite.SUITE))
 @pytest.mark.parametrize("mode", suite.ACTION_MODES)
 def test_check_env(task, mode):
-    env = gymnasium.make(EXPECTED_IDS[task], action_mode=mode)
+    env = gymnasium.make(cgym.env_id(task), action_mode=mode)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")   # the unbounded observation Box is reported
         check_env(env.unwrapped, skip_render_check=True)
