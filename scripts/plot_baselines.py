@@ -22,9 +22,12 @@ def main() -> None:
     args = ap.parse_args()
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, len(args.runs), figsize=(4.2 * len(args.runs), 3.4),
-                             squeeze=False)
-    for ax, run in zip(axes[0], args.runs):
+    cols = min(3, len(args.runs))
+    nrows = -(-len(args.runs) // cols)
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.6 * cols, 3.4 * nrows), squeeze=False)
+    for ax in axes.flat[len(args.runs):]:
+        ax.set_visible(False)
+    for ax, run in zip(axes.flat, args.runs):
         rows = list(csv.DictReader((run / "progress.csv").open()))
         ep = [int(r["episodes"]) for r in rows]
         ax.plot(ep, [float(r["policy_return"]) for r in rows], "-", label="policy (unperturbed)")
