@@ -1,4 +1,4 @@
-"""caterpillar-mj: caterpillar crawling (Orki 2012) in MuJoCo: generate, crawl, segment, render, sweep, train, evaluate, bench.
+"""caterpillar-mj: caterpillar crawling (Orki 2012) in MuJoCo: generate, crawl, segment, study, render, sweep, train, evaluate, bench.
 
 Exit codes: 0 success, 2 bad input (one-line message, no traceback), 1 simulation
 failure (e.g. divergence). Each subcommand's work lives in the module that owns it;
