@@ -24,7 +24,7 @@ ACTION_MODES = ("hierarchy", "direct")
 
 #: Full reward from this velocity along the surface (m/s): the animal's, 8.52 mm per
 #: 2.81 s stride (thesis 8.2.3), ~3.03 mm/s. The thesis controller (1.94 mm/s, Table 8.1)
-#: then earns ~0.55 per step (30 s, zero action), which leaves room to learn. (Before:
+#: then earns ~0.57 per step (30 s, zero action), which leaves room to learn. (Before:
 #: 1.5 mm/s, which that crawl already saturated.)
 ANIMAL_VELOCITY_M_S = 8.52e-3 / 2.81
 TARGET_VELOCITY_M_S = ANIMAL_VELOCITY_M_S
