@@ -270,12 +270,14 @@ class Physics(mujoco.Physics):
         s, height, angle, curvature = self._projector.project(points)
         # The bar's anterior axis is its body x axis; its angle in the x-z plane is -pitch.
         rel = _wrap(-views.bar_pitch_rad(ix, d) - angle[1:])
-        tangent = np.array([math.cos(angle[0]), math.sin(angle[0])])
         # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning
         # toward the body) moves along the surface at v_t / (1 - k h).
         scale = max(1.0 - float(curvature[0] * height[0]), 0.1)
-        velocity = float(self.centre_of_mass_velocity() @ tangent / scale)
-        return SurfaceState(float(s[0]), float(height[0]), velocity, float(rel.mean()))
+        vx, vz = self.centre_of_mass_velocity().tolist()
+        a0 = float(angle[0])
+        velocity = (vx * math.cos(a0) + vz * math.sin(a0)) / scale
+        return SurfaceState(float(s[0]), float(height[0]), velocity,
+                            float(rel.sum()) / len(rel))
 
 
 def _wrap(angle: np.ndarray) -> np.ndarray:

@@ -7,6 +7,7 @@ The tables (actions, observations, reward terms, termination rules) are in
 from __future__ import annotations
 
 import collections
+import collections.abc
 import math
 
 import numpy as np
@@ -89,7 +90,7 @@ class Caterpillar(base.Task):
         self.target_velocity_m_s = float(target_velocity_m_s)
         self.high: HighLevelController | None = None
         self.termination_reason = ""
-        self.reward_terms: dict[str, float] = {}
+        self.reward_terms: "collections.abc.Mapping[str, float]" = {}
         self.touchdowns: list[int] = []
         self.liftoffs: list[int] = []
         self._unlocked_since: float | None = None
@@ -173,16 +174,12 @@ class Caterpillar(base.Task):
             self._unlocked_since = None
         elif self._unlocked_since is None:
             self._unlocked_since = time_s
-        self.reward_terms = {
-            "velocity": float(rewards.tolerance(
+        self.reward_terms = _RewardTerms(
+            float(rewards.tolerance(
                 surface.velocity_m_s, bounds=(self.target_velocity_m_s, float("inf")),
                 margin=self.target_velocity_m_s, value_at_margin=0.0, sigmoid="linear")),
-            "upright": float(rewards.tolerance(
-                surface.orientation_rad, bounds=(-_UPRIGHT_BOUND_RAD, _UPRIGHT_BOUND_RAD),
-                margin=_UPRIGHT_BOUND_RAD)),
-            "grip": float(locked.mean()),
-            "effort": float(np.mean(state["cable_command"])),
-        }
+            surface.orientation_rad, float(np.count_nonzero(locked)) / locked.size,
+            float(state["cable_command"].sum()) / state["cable_command"].size)
         if not self.termination_reason:
             self.termination_reason = self._termination_reason(physics, time_s, surface)
 
@@ -233,6 +230,36 @@ class Caterpillar(base.Task):
         if not self.reward_terms:   # called before any step was measured
             self.after_step(physics)
         return 0.0 if self.termination_reason else None
+
+
+class _RewardTerms(collections.abc.Mapping):
+    """``task.reward_terms``: the reward (``velocity``) and the logged shaping terms
+    (``upright``, ``grip``, ``effort``), each in [0, 1] (docs/suite.md). The ``upright``
+    tolerance is evaluated only when read: most steps nobody looks."""
+
+    _KEYS = ("velocity", "upright", "grip", "effort")
+
+    def __init__(self, velocity: float, orientation_rad: float, grip: float, effort: float):
+        self._terms = {"velocity": velocity, "grip": grip, "effort": effort}
+        self._orientation_rad = orientation_rad
+
+    def __getitem__(self, key: str) -> float:
+        if key == "upright" and key not in self._terms:
+            self._terms[key] = float(rewards.tolerance(
+                self._orientation_rad, bounds=(-_UPRIGHT_BOUND_RAD, _UPRIGHT_BOUND_RAD),
+                margin=_UPRIGHT_BOUND_RAD))
+        if key not in self._KEYS:
+            raise KeyError(key)
+        return self._terms[key]
+
+    def __iter__(self):
+        return iter(self._KEYS)
+
+    def __len__(self) -> int:
+        return len(self._KEYS)
+
+    def __repr__(self) -> str:
+        return repr(dict(self))
 
 
 def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
