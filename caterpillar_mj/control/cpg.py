@@ -100,7 +100,65 @@ class Modulation:
     amplitude_scale: float = 1.0
 
 
-class CentralPatternGenerator:
+class StrideBook:
+    """Stride bookkeeping shared by the thesis CPG and the wave generator (:mod:`.wave`):
+    the active strides, their phase, the watchdog, and how a timed action is applied.
+
+    Subclasses set ``n``, ``params`` (the ``cpg`` section) and ``modulation``.
+    """
+
+    def _reset_strides(self) -> None:
+        self.strides: list = []
+        self.started = False
+        self.completed_strides = 0
+        self.segment_command: list[float | None] = [None] * (self.n + 1)   # index 1..N
+        self.leg_lift = np.zeros(self.n + 1, dtype=bool)
+        self.stalled: list[tuple[float, int, int]] = []   # (time, stride, step) watchdog reports
+        self.step_starts: list[tuple[float, int, int]] = []  # (time, stride, step)
+
+    def phase(self) -> tuple[int, int]:
+        """(step, stride number) of the newest stride; (0, completed strides) before one."""
+        if not self.strides:
+            return 0, self.completed_strides
+        s = self.strides[-1]
+        return s.step, s.number
+
+    def end_swing(self, segment: int) -> None:
+        """Segment ``segment`` entered stance (its anterior leg touched down)."""
+        self.segment_command[segment] = None
+
+    def _reported(self, stride) -> bool:
+        """The watchdog already reported this stride's current step."""
+        return bool(self.stalled) and self.stalled[-1][1:] == (stride.number, stride.step)
+
+    def _timed_until_s(self, stride, step_actions) -> float:
+        """The earliest time (s) at which ``stride``'s pending actions of its current step
+        (``step_actions``) or its watchdog can change anything (conservative by 2 ns)."""
+        until, freq = math.inf, self.modulation.frequency_scale
+        pending = [act.time_s for k, act in enumerate(step_actions) if k not in stride.done]
+        if pending:
+            until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
+        if not self._reported(stride):
+            until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
+        return until
+
+    def _apply(self, act: Action) -> None:
+        """Carry out one timed action: a leg lift / lowering or a segment command (shrink and
+        hold scaled by the amplitude modulation, clipped to [0, 1])."""
+        p = self.params
+        if act.kind is Kind.LIFT:
+            self.leg_lift[act.index] = True
+        elif act.kind is Kind.LOWER:
+            self.leg_lift[act.index] = False
+        else:
+            value = {Kind.SHRINK: p.shrink_command, Kind.HOLD: p.hold_command,
+                     Kind.RELAX: p.relax_command}[act.kind]
+            if act.kind is not Kind.RELAX:
+                value = float(np.clip(value * self.modulation.amplitude_scale, 0.0, 1.0))
+            self.segment_command[act.index] = value
+
+
+class CentralPatternGenerator(StrideBook):
     """Level 1: contact-triggered strides.
 
     Args:
@@ -118,24 +176,7 @@ class CentralPatternGenerator:
         self.reset()
 
     def reset(self) -> None:
-        self.strides: list[_Stride] = []
-        self.started = False
-        self.completed_strides = 0
-        self.segment_command: list[float | None] = [None] * (self.n + 1)   # index 1..N
-        self.leg_lift = np.zeros(self.n + 1, dtype=bool)
-        self.stalled: list[tuple[float, int, int]] = []   # (time, stride, step) watchdog reports
-        self.step_starts: list[tuple[float, int, int]] = []  # (time, stride, step)
-
-    def phase(self) -> tuple[int, int]:
-        """(step, stride number) of the newest stride; (0, 0) before the first."""
-        if not self.strides:
-            return 0, self.completed_strides
-        s = self.strides[-1]
-        return s.step, s.number
-
-    def end_swing(self, segment: int) -> None:
-        """Segment ``segment`` entered stance (its anterior leg touched down)."""
-        self.segment_command[segment] = None
+        self._reset_strides()
 
     def update(self, time_s: float, touchdowns: Sequence[int]) -> None:
         """Advance steps on touchdown, then execute the due actions of every active stride."""
@@ -158,23 +199,14 @@ class CentralPatternGenerator:
             if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
                 self.stalled.append((time_s, stride.number, stride.step))
 
-    def _reported(self, stride: _Stride) -> bool:
-        """The watchdog already reported this stride's current step."""
-        return bool(self.stalled) and self.stalled[-1][1:] == (stride.number, stride.step)
-
     def quiet_until_s(self) -> float:
         """A time (s) before which :meth:`update` without touchdowns changes nothing: no timed
         action falls due, no watchdog report, no first stride (conservative by 2 ns)."""
         if not self.started:
             return self.start_s - 1e-12 - 1e-9
-        until, freq = math.inf, self.modulation.frequency_scale
+        until = math.inf
         for stride in self.strides:
-            pending = [act.time_s for k, act in enumerate(self.table[stride.step - 1])
-                       if k not in stride.done]
-            if pending:
-                until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
-            if not self._reported(stride):
-                until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
+            until = min(until, self._timed_until_s(stride, self.table[stride.step - 1]))
             if not self.params.contact_feedback:
                 until = min(until, self._timer_end_s(stride) - 2e-9)
         return until
@@ -204,19 +236,9 @@ class CentralPatternGenerator:
             self._new_stride(time_s)
 
     def _execute(self, stride: _Stride, time_s: float) -> None:
-        p, mod = self.params, self.modulation
-        elapsed = (time_s - stride.start_s) * mod.frequency_scale
+        elapsed = (time_s - stride.start_s) * self.modulation.frequency_scale
         for k, act in enumerate(self.table[stride.step - 1]):
             if k in stride.done or act.time_s > elapsed + 1e-9:
                 continue
             stride.done.add(k)
-            if act.kind is Kind.LIFT:
-                self.leg_lift[act.index] = True
-            elif act.kind is Kind.LOWER:
-                self.leg_lift[act.index] = False
-            else:
-                value = {Kind.SHRINK: p.shrink_command, Kind.HOLD: p.hold_command,
-                         Kind.RELAX: p.relax_command}[act.kind]
-                if act.kind is not Kind.RELAX:
-                    value = float(np.clip(value * mod.amplitude_scale, 0.0, 1.0))
-                self.segment_command[act.index] = value
+            self._apply(act)

@@ -38,7 +38,7 @@ from typing import Sequence
 import numpy as np
 
 from ..config import Config
-from .cpg import Action, Kind, Modulation
+from .cpg import Action, Kind, Modulation, StrideBook
 
 
 def wave_table(n_segments: int, width: int, cpg) -> tuple[tuple[Action, ...], ...]:
@@ -81,7 +81,7 @@ class _Stride:
 _MOMENT_UNIT = 18.0
 
 
-class WaveGenerator:
+class WaveGenerator(StrideBook):
     """Level 1 of the wave gait, with the interface of :class:`cpg.CentralPatternGenerator`.
 
     Args:
@@ -104,28 +104,13 @@ class WaveGenerator:
         self.reset()
 
     def reset(self) -> None:
-        self.strides: list[_Stride] = []
-        self.started = False
-        self.completed_strides = 0
-        self.segment_command: list[float | None] = [None] * (self.n + 1)   # index 1..N
-        self.leg_lift = np.zeros(self.n + 1, dtype=bool)
-        self.stalled: list[tuple[float, int, int]] = []
-        self.step_starts: list[tuple[float, int, int]] = []
+        self._reset_strides()
         self._ref_length = np.full(self.n + 1, np.nan)   # mean cable length before each swing
         self._lengths: np.ndarray | None = None
         self._previous: np.ndarray | None = None   # at the previous reading
         self._gravity_unit: np.ndarray | None = None   # (N+1, 3) sensed g directions
 
     # --- what the hierarchy calls --------------------------------------------------------
-    def phase(self) -> tuple[int, int]:
-        if not self.strides:
-            return 0, self.completed_strides
-        s = self.strides[-1]
-        return s.step, s.number
-
-    def end_swing(self, segment: int) -> None:
-        self.segment_command[segment] = None
-
     def sense(self, cable_lengths_m: np.ndarray, gravity: np.ndarray) -> None:
         """Read the proprioceptive (cable lengths, (2N,)) and gravity ((k, 3)) sensors."""
         self._previous = self._lengths
@@ -263,20 +248,12 @@ class WaveGenerator:
             return self.start_s - 1e-12 - 1e-9
         if self.pending_arrival():
             return -math.inf
-        until, freq = math.inf, self.modulation.frequency_scale
+        until = math.inf
         for stride in self.strides:
-            pending = [act.time_s for k, act in enumerate(self.tables[stride.width][stride.step - 1])
-                       if k not in stride.done]
-            if pending:
-                until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
-            if not self._reported(stride):
-                until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
+            until = min(until, self._timed_until_s(stride, self.tables[stride.width][stride.step - 1]))
         return until
 
     # --- internals -------------------------------------------------------------------------
-    def _reported(self, stride: _Stride) -> bool:
-        return bool(self.stalled) and self.stalled[-1][1:] == (stride.number, stride.step)
-
     def _new_stride(self, time_s: float) -> None:
         number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1
         self.strides.append(_Stride(number, 1, time_s, self._next_width()))
@@ -297,21 +274,11 @@ class WaveGenerator:
             self._new_stride(time_s)
 
     def _execute(self, stride: _Stride, time_s: float) -> None:
-        p, mod = self.params, self.modulation
-        elapsed = (time_s - stride.start_s) * mod.frequency_scale
+        elapsed = (time_s - stride.start_s) * self.modulation.frequency_scale
         for k, act in enumerate(self.tables[stride.width][stride.step - 1]):
             if k in stride.done or act.time_s > elapsed + 1e-9:
                 continue
-            if act.kind is Kind.LIFT:
-                self.leg_lift[act.index] = True
-            elif act.kind is Kind.LOWER:
-                self.leg_lift[act.index] = False
-            else:
-                if act.kind is Kind.SHRINK and self._lengths is not None:
-                    self._ref_length[act.index] = self._lengths[act.index - 1]
-                value = {Kind.SHRINK: p.shrink_command, Kind.HOLD: p.hold_command,
-                         Kind.RELAX: p.relax_command}[act.kind]
-                if act.kind is not Kind.RELAX:
-                    value = float(np.clip(value * mod.amplitude_scale, 0.0, 1.0))
-                self.segment_command[act.index] = value
+            if act.kind is Kind.SHRINK and self._lengths is not None:
+                self._ref_length[act.index] = self._lengths[act.index - 1]
+            self._apply(act)
             stride.done.add(k)
