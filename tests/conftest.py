@@ -6,3 +6,20 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 # headless OpenGL backend (MUJOCO_GL=egl, osmesa fallback), which only works before mujoco
 # is first imported.
 import caterpillar_mj  # noqa: E402,F401
+
+
+import pytest  # noqa: E402
+
+
+@pytest.fixture
+def in_process_gl():
+    """Skip unless this process can render (the headless backend works in-process)."""
+    from caterpillar_mj import gl
+
+    try:
+        backend = gl.render_backend()
+    except gl.BackendError as exc:
+        pytest.skip(str(exc))
+    if not backend.in_process:
+        pytest.skip(f"{backend.describe()}: cannot render in this process")
+    return backend

@@ -13,7 +13,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import caterpillar_mj.gym as cgym
-from caterpillar_mj import gl, suite
+from caterpillar_mj import suite
 from caterpillar_mj.suite import task as cat
 
 EXPECTED_IDS = {"crawl": "caterpillar_mj/Crawl-v0",
@@ -118,13 +118,7 @@ def test_bad_arguments_name_the_field():
             cgym.CaterpillarEnv(**kwargs)
 
 
-def test_render_rgb_array():
-    try:
-        backend = gl.render_backend()
-    except gl.BackendError as exc:
-        pytest.skip(str(exc))
-    if not backend.in_process:
-        pytest.skip(f"{backend.describe()}: cannot render in this process")
+def test_render_rgb_array(in_process_gl):
     env = gymnasium.make("caterpillar_mj/ClimbVertical-v0", render_mode="rgb_array",
                          width=64, height=48)
     env.reset(seed=0)

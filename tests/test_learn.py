@@ -12,7 +12,7 @@ import sys
 import numpy as np
 import pytest
 
-from caterpillar_mj import ars, cli, gl
+from caterpillar_mj import ars, cli
 
 
 def run_cli(*args, cwd=None):
@@ -82,13 +82,7 @@ def test_evaluate_zero_action_baseline_in_hierarchy_mode(tmp_path):
     assert result["zero_action"]["ended_early"] == 0
 
 
-def test_evaluate_video(trained, tmp_path):
-    try:
-        backend = gl.render_backend()
-    except gl.BackendError as exc:
-        pytest.skip(str(exc))
-    if not backend.in_process:
-        pytest.skip(f"{backend.describe()}: cannot render in this process")
+def test_evaluate_video(trained, tmp_path, in_process_gl):
     video = tmp_path / "v.mp4"
     r = run_cli("evaluate", str(trained / "policy.npz"), "crawl", "--episodes", "1",
                 "--video", str(video))

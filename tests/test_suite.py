@@ -15,7 +15,7 @@ import pytest
 from dm_control import suite as dm_suite
 from dm_env import specs, test_utils
 
-from caterpillar_mj import gl, names
+from caterpillar_mj import names
 from caterpillar_mj import mjcb
 from caterpillar_mj.control.legs import Grip
 
@@ -258,13 +258,7 @@ def test_reset_returns_to_the_initial_pose():
     assert env.task.termination_reason == ""
 
 
-def test_render_through_dm_control():
-    try:
-        backend = gl.render_backend()
-    except gl.BackendError as exc:
-        pytest.skip(str(exc))
-    if not backend.in_process:
-        pytest.skip(f"{backend.describe()}: cannot render in this process")
+def test_render_through_dm_control(in_process_gl):
     env = make()
     env.reset()
     for _ in range(5):
