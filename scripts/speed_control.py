@@ -9,32 +9,12 @@ Constant actions (frequency a = log2 f, amplitude 0), 35 s episodes, measured ov
 from __future__ import annotations
 
 import argparse
-import math
 
-import numpy as np
 
-import caterpillar_mj.suite as suite
+from caterpillar_mj.studies.speed_control import measure
 
-SETTLE_S, WINDOW_S = 5.0, 30.0
 SCALES = (0.5, 0.625, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0)
 TASKS = ("crawl", "climb_vertical")
-
-
-def measure(task: str, frequency: float, amplitude: float = 0.0, seed: int = 0) -> dict:
-    """Velocity (m/s), stride period (s) and stride length (m) over [5 s, 35 s]."""
-    env = suite.load(task, task_kwargs={"random": seed, "time_limit": SETTLE_S + WINDOW_S})
-    action = np.array([math.log2(frequency), amplitude])
-    ts, s0, t0 = env.reset(), None, None
-    while not ts.last():
-        ts = env.step(action)
-        if s0 is None and env.physics.data.time >= SETTLE_S - 1e-9:
-            s0, t0 = env.physics.surface_state().s_m, float(env.physics.data.time)
-    s1, t1 = env.physics.surface_state().s_m, float(env.physics.data.time)
-    starts = [t for (t, _, step) in env.task.high.cpg.step_starts if step == 1 and t >= t0]
-    velocity = (s1 - s0) / (t1 - t0)
-    period = float(np.diff(starts).mean())
-    return {"velocity_m_s": velocity, "period_s": period, "stride_m": velocity * period,
-            "reason": env.task.termination_reason}
 
 
 def main() -> None:

@@ -10,25 +10,17 @@ import numpy as np
 import pytest
 
 import caterpillar_mj.suite as suite
+from caterpillar_mj.studies import speed_control
 from caterpillar_mj.control.lowlevel import LowLevelController
 from caterpillar_mj.simulation import Simulation
 
-SETTLE_S, WINDOW_S = 5.0, 30.0
 
 
 def measure(task, frequency, amplitude=0.0):
-    env = suite.load(task, task_kwargs={"random": 0, "time_limit": SETTLE_S + WINDOW_S})
-    action = np.array([math.log2(frequency), amplitude])
-    ts, s0, t0 = env.reset(), None, None
-    while not ts.last():
-        ts = env.step(action)
-        if s0 is None and env.physics.data.time >= SETTLE_S - 1e-9:
-            s0, t0 = env.physics.surface_state().s_m, float(env.physics.data.time)
-    assert env.task.termination_reason == ""
-    velocity = (env.physics.surface_state().s_m - s0) / (float(env.physics.data.time) - t0)
-    starts = [t for (t, _, k) in env.task.high.cpg.step_starts if k == 1 and t >= t0]
-    period = float(np.diff(starts).mean())
-    return velocity, velocity * period
+    """(velocity m/s, stride m) of a 35 s episode, measured over the 30 s after 5 s."""
+    r = speed_control.measure(task, frequency, amplitude)
+    assert r["reason"] == ""
+    return r["velocity_m_s"], r["stride_m"]
 
 
 @pytest.mark.slow
