@@ -1,0 +1,106 @@
+"""Engines that step many worlds of one model: MuJoCo's C thread pool, or MJWarp.
+
+An engine holds ``nworld`` simulations of one compiled model and exposes their MjData
+fields as host (numpy) arrays with a leading world axis, ``engine.field(name)`` of shape
+``(nworld, ...)``. The controller of :class:`caterpillar_mj.batch.BatchSimulation` reads and
+writes those arrays between calls to :meth:`Engine.step`; nothing else moves state in or
+out. Two kinds of field:
+
+* **state** (:data:`STATE_FIELDS`): ``time``, ``qpos``, ``qvel``, ``act``, ``ctrl``,
+  ``mocap_pos``, ``eq_active``. Writable; a write is the world's state at its next call.
+  ``eq_active`` is float (1.0 on, 0.0 off), as ``mujoco.batch`` binds it.
+* **derived** (:data:`DERIVED_FIELDS`): ``ten_length``, ``ten_velocity``, ``site_xpos``,
+  ``sensordata``, ``subtree_com``, ``xmat``. Read-only; after :meth:`Engine.step` they are
+  those of the state before the last substep, exactly as ``MjData`` after ``mj_step``, and
+  after :meth:`Engine.forward` those of the current state.
+
+:class:`MujocoBatchEngine` (``mujoco.batch.Batch``) is bit-identical to stepping one
+``MjData`` per world. The MJWarp engine (``caterpillar_mj.engines.warp``, optional
+dependency ``mujoco-warp``) has the same interface.
+"""
+
+from __future__ import annotations
+
+from typing import Protocol, Sequence
+
+import mujoco
+import numpy as np
+
+#: Fields that are the worlds' state: writable between calls.
+STATE_FIELDS = ("time", "qpos", "qvel", "act", "ctrl", "mocap_pos", "eq_active")
+#: Fields computed by the engine: read-only host copies.
+DERIVED_FIELDS = ("ten_length", "ten_velocity", "site_xpos", "sensordata", "subtree_com", "xmat")
+
+
+class EngineError(RuntimeError):
+    """The engine stopped some worlds (``ids``) with an error (``messages``, one per id)."""
+
+    def __init__(self, ids: Sequence[int], messages: Sequence[str]):
+        self.ids, self.messages = [int(i) for i in ids], list(messages)
+        super().__init__("; ".join(f"world {i}: {m}" for i, m in zip(self.ids, self.messages)))
+
+
+class Engine(Protocol):
+    """What :class:`caterpillar_mj.batch.BatchSimulation` needs of an engine."""
+
+    nworld: int
+
+    def field(self, name: str) -> np.ndarray:
+        """Live ``(nworld, ...)`` host array of the MjData field ``name`` (float64)."""
+
+    def set_model_field(self, name: str, values: np.ndarray) -> None:
+        """Per-world values ``(nworld, ...)`` of the MjModel field ``name``."""
+
+    def step(self, ids: np.ndarray | None, nstep: int) -> None:
+        """Advance worlds ``ids`` (all if None) by ``nstep`` calls to ``mj_step``.
+
+        Raises:
+            EngineError: the engine stopped some worlds (their state is that before the call).
+        """
+
+    def forward(self, ids: np.ndarray | None = None) -> None:
+        """``mj_forward`` of worlds ``ids`` (derived fields of the current state)."""
+
+
+class MujocoBatchEngine:
+    """``nworld`` worlds on ``mujoco.batch.Batch`` (C threads; the caller's thread included).
+
+    Args:
+        model: the compiled model (native backend: a Python physics callback is refused).
+        nworld: number of worlds.
+        nthread: threads (None or 0: every CPU).
+    """
+
+    def __init__(self, model: mujoco.MjModel, nworld: int, nthread: int | None = None):
+        import mujoco.batch
+
+        self.nworld = int(nworld)
+        self._batch = mujoco.batch.Batch(model, nsim=self.nworld, nthread=int(nthread or 0))
+        self._fields: dict[str, np.ndarray] = {}
+        for name in STATE_FIELDS + DERIVED_FIELDS:
+            self._fields[name] = self._batch.bind(name)
+
+    @property
+    def nthread(self) -> int:
+        return int(self._batch.nthread)
+
+    def field(self, name: str) -> np.ndarray:
+        return self._fields[name]
+
+    def set_model_field(self, name: str, values: np.ndarray) -> None:
+        self._batch.expand(name)[:] = values
+
+    def step(self, ids: np.ndarray | None, nstep: int) -> None:
+        import mujoco.batch
+
+        try:
+            self._batch.step(ids, nstep=int(nstep))
+        except mujoco.batch.SimulationError as exc:
+            raise EngineError(exc.ids, [self._batch.error(int(i)) for i in exc.ids]) from None
+
+    def forward(self, ids: np.ndarray | None = None) -> None:
+        self._batch.forward(ids)
+
+    def get_data(self, world: int) -> mujoco.MjData:
+        """A new ``MjData`` holding world ``world``'s state (for rendering)."""
+        return self._batch.get_data(int(world))
