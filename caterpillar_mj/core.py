@@ -175,7 +175,10 @@ class Core:
         self._screen_length_m = SCREEN_FRACTION * self.overstretch_m
         self._terrain_check_steps = max(1, int(round(TERRAIN_CHECK_S / dt)))
         # Views into MjData (its arrays never move): warning counts, qpos, qvel, tendon lengths
-        self._screen_views = (data.warning.number, data.qpos, data.qvel, data.ten_length)
+        # (a world of a batch engine has no warning counters: its engine screens it)
+        warning = getattr(data, "warning", None)
+        self._screen_views = (warning.number if warning is not None else np.zeros(1),
+                              data.qpos, data.qvel, data.ten_length)
         self._dispatching = False
         self._last_out = None
         self.events: list[tuple[float, str, int]] = []
@@ -220,15 +223,23 @@ class Core:
     def reset_controller(self) -> None:
         """Low level to rest at the current pose: stance commands, legs lowered, ``mj_forward``
         with no Python callback, and every foot locked where it stands."""
-        d = self.data
-        self.low.reset(d.time)
+        self.begin_reset()
+        with mjcb.suspended():
+            mujoco.mj_forward(self.model, self.data)
+        self.finish_reset()
+
+    def begin_reset(self) -> None:
+        """First half of :meth:`reset_controller`: the low level at rest, counters cleared
+        (a batch runs one ``mj_forward`` for all its worlds, then :meth:`finish_reset`)."""
+        self.low.reset(self.data.time)
         self.step_count = 0
         self._next_terrain_check = 0
         self.events = []
         self._last_out = None
-        with mjcb.suspended():
-            mujoco.mj_forward(self.model, d)
-        self.low.initial_grips(d)
+
+    def finish_reset(self) -> None:
+        """Second half of :meth:`reset_controller` (after ``mj_forward``): every foot locked."""
+        self.low.initial_grips(self.data)
 
     def start(self, high: HighLevel | None) -> None:
         """Apply the high level's first commands (after :meth:`reset_controller`)."""
@@ -325,7 +336,31 @@ class Core:
         ``t_before`` is the time before the last batch of steps (MuJoCo resets the data on
         bad accelerations, so ``data.time`` is then no longer valid).
         """
-        m, d, ix, W = self.model, self.data, self.index, mujoco.mjtWarning
+        d, ix = self.data, self.index
+        if getattr(d, "warning", None) is not None:   # (a batch world: its engine screens)
+            self._check_warnings(t_before)
+        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
+            raise SimulationError("non-finite positions or velocities", t_before, cause="nan")
+        lengths = d.ten_length[ix.cable_tendon]
+        if np.any(lengths > self.overstretch_m):
+            i = int(np.argmax(lengths)) // 2 + 1
+            raise SimulationError(f"cable length {lengths.max() * 1e3:.2f} mm exceeds "
+                                  f"{CABLE_OVERSTRETCH:g} x the relaxed rest length",
+                                  float(d.time), segment=i, cause="cable_overstretch")
+        if self.step_count < self._next_terrain_check and Grip.LOCKED in self.low.grip:
+            # The terrain projection is the costly part: while a foot is locked (pinned to
+            # the surface, so the body cannot be far from it) only every TERRAIN_CHECK_S;
+            # with no foot locked every time.
+            return
+        self._next_terrain_check = self.step_count + self._terrain_check_steps
+        _, _, height = self.terrain.project(views.bar_mid_xz(ix, d))
+        if (np.abs(height) > self.max_height_m).all():
+            raise SimulationError(f"the body left the terrain ({np.abs(height).min() * 1e3:.1f} mm "
+                                  "from the surface)", float(d.time), cause="left_terrain")
+
+    def _check_warnings(self, t_before: float) -> None:
+        """The part of :meth:`check` that reads MuJoCo's warning counters."""
+        m, d, W = self.model, self.data, mujoco.mjtWarning
         # MuJoCo resets the data on each of these (so the state now is the initial one).
         for w, what, cause in ((W.mjWARN_BADQPOS, "position", "nan"),
                                (W.mjWARN_BADQVEL, "velocity", "nan"),
@@ -346,24 +381,6 @@ class Core:
         for w, what in ((W.mjWARN_CNSTRFULL, "constraint"), (W.mjWARN_CONTACTFULL, "contact")):
             if d.warning[w].number > 0:
                 raise SimulationError(f"MuJoCo's {what} buffer overflowed", t_before, cause="overflow")
-        if not (np.all(np.isfinite(d.qpos)) and np.all(np.isfinite(d.qvel))):
-            raise SimulationError("non-finite positions or velocities", t_before, cause="nan")
-        lengths = d.ten_length[ix.cable_tendon]
-        if np.any(lengths > self.overstretch_m):
-            i = int(np.argmax(lengths)) // 2 + 1
-            raise SimulationError(f"cable length {lengths.max() * 1e3:.2f} mm exceeds "
-                                  f"{CABLE_OVERSTRETCH:g} x the relaxed rest length",
-                                  float(d.time), segment=i, cause="cable_overstretch")
-        if self.step_count < self._next_terrain_check and Grip.LOCKED in self.low.grip:
-            # The terrain projection is the costly part: while a foot is locked (pinned to
-            # the surface, so the body cannot be far from it) only every TERRAIN_CHECK_S;
-            # with no foot locked every time.
-            return
-        self._next_terrain_check = self.step_count + self._terrain_check_steps
-        _, _, height = self.terrain.project(views.bar_mid_xz(ix, d))
-        if (np.abs(height) > self.max_height_m).all():
-            raise SimulationError(f"the body left the terrain ({np.abs(height).min() * 1e3:.1f} mm "
-                                  "from the surface)", float(d.time), cause="left_terrain")
 
     def _segment_of_actuator(self, act: int) -> int | None:
         """The segment of the joint or cable that actuator ``act`` drives (None if neither)."""

@@ -271,26 +271,33 @@ class Simulation:
 
 
     def _assemble(self, raw: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        """Trajectory arrays from the raw samples of :meth:`_record` (as :func:`read_state`)."""
-        ix, law, n, m = self.index, self.low.law, self.index.n_segments, self.model
-        state = raw.pop("state").reshape(-1, self._state_size)
-        bounds = np.cumsum([1, m.nq, m.nv, m.neq])
-        time, qpos, qvel, eq, mocap = np.split(state, bounds, axis=1)
-        raw.update(time_s=time[:, 0], qpos=qpos, eq_active=eq.astype(self.data.eq_active.dtype),
-                   mocap_pos=mocap.reshape(len(state), m.nmocap, 3))
-        ten, sites = raw.pop("ten_length"), raw.pop("site_xz")
-        L, strut, shear = ten[:, :2 * n], ten[:, 2 * n:3 * n], ten[:, 3 * n:]
-        feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2], sites[:, 2 * n + 2:]
-        vs, v, cf = qvel[:, ix.slide_dof], raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")
-        out = {k: raw[k] for k in ("time_s", "qpos", "mocap_pos", "eq_active", "cable_command",
-                                   "grip_state", "leg_lift_command", "com_xz_m", "cpg_step", "stride")}
-        out.update(
-            cable_length_m=L, cable_tension_n=laws.cable_tension_n(L, v, cf, law),
-            strut_length_m=strut, strut_force_n=laws.strut_force_n(vs, law),
-            bending_rad=qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos], shear_rad=shear,
-            foot_contact=raw["sensordata"] > 0, foot_xz_m=feet,
-            area_m2=views.quad_areas_m2(top, bottom).sum(-1))
-        return out
+        return assemble(raw, self.index, self.low.law, self.model)
+
+
+def assemble(raw: dict[str, np.ndarray], ix: views.ModelIndex, law: laws.ElementLaw,
+             m: mujoco.MjModel) -> dict[str, np.ndarray]:
+    """Trajectory arrays from raw samples (the ``_RAW`` keys of :meth:`Simulation._record`;
+    ``state`` rows are ``_RECORDED_STATE`` vectors), as :func:`read_state` computes them."""
+    n = ix.n_segments
+    size = mujoco.mj_stateSize(m, _RECORDED_STATE)
+    state = raw.pop("state").reshape(-1, size)
+    bounds = np.cumsum([1, m.nq, m.nv, m.neq])
+    time, qpos, qvel, eq, mocap = np.split(state, bounds, axis=1)
+    raw.update(time_s=time[:, 0], qpos=qpos, eq_active=eq.astype(bool),
+               mocap_pos=mocap.reshape(len(state), m.nmocap, 3))
+    ten, sites = raw.pop("ten_length"), raw.pop("site_xz")
+    L, strut, shear = ten[:, :2 * n], ten[:, 2 * n:3 * n], ten[:, 3 * n:]
+    feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2], sites[:, 2 * n + 2:]
+    vs, v, cf = qvel[:, ix.slide_dof], raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")
+    out = {k: raw[k] for k in ("time_s", "qpos", "mocap_pos", "eq_active", "cable_command",
+                               "grip_state", "leg_lift_command", "com_xz_m", "cpg_step", "stride")}
+    out.update(
+        cable_length_m=L, cable_tension_n=laws.cable_tension_n(L, v, cf, law),
+        strut_length_m=strut, strut_force_n=laws.strut_force_n(vs, law),
+        bending_rad=qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos], shear_rad=shear,
+        foot_contact=raw["sensordata"] > 0, foot_xz_m=feet,
+        area_m2=views.quad_areas_m2(top, bottom).sum(-1))
+    return out
 
 
 class _NoBar:

@@ -1,0 +1,352 @@
+"""Many caterpillars of one model at once: :class:`BatchSimulation`.
+
+N worlds (one per seed) of one compiled model are stepped together by an engine
+(:mod:`caterpillar_mj.engines`: ``mujoco.batch`` on C threads, or MJWarp) between control
+ticks. Per world a :class:`caterpillar_mj.core.Core` runs on a :class:`WorldData`, the
+world's rows of the engine's arrays, so its controller is the same code as a single
+:class:`caterpillar_mj.Simulation`'s; what is the same for every world is done once for
+all of them, on arrays with a leading world axis:
+
+* the physics: one engine call per control tick steps every live world (threads);
+* which worlds need their controller this tick (:meth:`Core.tick_due`, from the leg and
+  grip states and the high level's quiet-until time): a world with no leg on a path, no
+  grip that can change and a quiet high level skips its tick, which is then exactly a no-op;
+* the recorder: one copy per sample of every world's state rows;
+* the divergence screen: finite state, cable lengths and time (MuJoCo resets a world
+  whose accelerations blow up) over all worlds in a few array operations; only a flagged
+  world runs the full :meth:`Core.check`.
+
+A failed world stops alone: it is no longer stepped, its trajectory ends at the failure
+with ``failed=True``, and the others go on.
+
+The laws must be MuJoCo actuators (``controller.backend: native``): an engine cannot call
+a Python physics callback. Each world then matches the serial native-backend
+``Simulation`` of its config and seed bit for bit (``mujoco.batch`` is bit-identical to a
+loop over one ``MjData`` per world).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any, Mapping, Sequence
+
+import mujoco
+import numpy as np
+
+from . import randomize
+from .config import Config, default_config
+from .core import Core, SimulationError
+from .engines import DERIVED_FIELDS, STATE_FIELDS, EngineError, MujocoBatchEngine
+from .simulation import _RAW, Trajectory, _progress, assemble
+from .terrain import Terrain, parse_terrain
+
+__all__ = ["BatchSimulation", "WorldData"]
+
+ENGINES = ("mujoco", "warp")
+
+
+class WorldData:
+    """One world of an engine seen as the ``MjData`` fields the controller uses: each
+    attribute is the world's row of the engine's live array (writes go to the engine)."""
+
+    __slots__ = tuple(f for f in STATE_FIELDS + DERIVED_FIELDS if f != "time") + ("_time", "_w")
+
+    def __init__(self, engine, world: int):
+        for name in STATE_FIELDS + DERIVED_FIELDS:
+            if name != "time":
+                setattr(self, name, engine.field(name)[world])
+        self._time, self._w = engine.field("time"), int(world)
+
+    @property
+    def time(self) -> float:
+        return float(self._time[self._w])
+
+
+def _make_engine(name: str, model: mujoco.MjModel, nworld: int, threads: int | None):
+    if name == "mujoco":
+        return MujocoBatchEngine(model, nworld, threads)
+    if name == "warp":
+        try:
+            from .engines.warp import WarpEngine
+        except ImportError as exc:
+            raise ValueError(f"engine: 'warp' needs the optional dependency mujoco-warp "
+                             f"(pip install 'caterpillar-mj[warp]'): {exc}") from None
+        return WarpEngine(model, nworld)
+    raise ValueError(f"engine: must be one of {', '.join(ENGINES)}, got {name!r}")
+
+
+def _model_differences(base: mujoco.MjModel, other: mujoco.MjModel) -> list[str]:
+    """Names of the expandable model fields whose values differ between two models."""
+    import mujoco.batch
+
+    out = []
+    for name in sorted(mujoco.batch.MODEL_FIELDS):
+        if name.startswith("opt."):
+            a, b = getattr(base.opt, name[4:], None), getattr(other.opt, name[4:], None)
+        else:
+            a, b = getattr(base, name, None), getattr(other, name, None)
+        if a is not None and not np.array_equal(np.asarray(a), np.asarray(b)):
+            out.append(name)
+    return out
+
+
+class BatchSimulation:
+    """``len(seeds)`` caterpillars of one model, stepped together (see the module docstring).
+
+    Args:
+        config: parameters shared by every world (defaults: the package's
+            ``caterpillar.yaml``); ``controller.backend`` must be ``native``.
+        terrain: terrain string or :class:`Terrain` (one for all worlds).
+        seeds: one seed per world: its initial-pose noise and its ``sim.randomize`` draw,
+            exactly as ``Simulation(config, terrain, seed)``.
+        threads: engine threads (None: every CPU).
+        engine: ``mujoco`` (``mujoco.batch``, C threads) or ``warp`` (MJWarp; optional
+            dependency ``mujoco-warp``).
+        overrides: optional per-world config overrides, ``{dotted.key: value}`` per world,
+            applied after the world's randomization (e.g. one world's ``strut.force_n``).
+        initial_noise_m: as :class:`Simulation`'s (m).
+
+    Raises:
+        ValueError: no seeds, a callback backend, an unknown engine, or worlds whose configs
+            compile to models of different structure (only parameter values may differ).
+    """
+
+    def __init__(self, config: Config | None = None, terrain: "str | Terrain" = "flat",
+                 seeds: Sequence[int] = (0,), threads: int | None = None,
+                 engine: str = "mujoco",
+                 overrides: Sequence[Mapping[str, Any] | None] | None = None,
+                 initial_noise_m: float = 0.0):
+        base = config or default_config()
+        seeds = [int(s) for s in seeds]
+        if not seeds:
+            raise ValueError("seeds: need at least one seed (one world each)")
+        if base.controller.backend != "native":
+            raise ValueError("controller.backend: a batch steps the laws as MuJoCo actuators; "
+                             f"use 'native', got {base.controller.backend!r}")
+        if overrides is not None and len(overrides) != len(seeds):
+            raise ValueError(f"overrides: expected one per seed ({len(seeds)}), got {len(overrides)}")
+        self.seeds, self.nworld = seeds, len(seeds)
+        self.configs, noise = [], []
+        for w, seed in enumerate(seeds):
+            cfg, noise_m = randomize.draw(base, seed)
+            if overrides is not None and overrides[w]:
+                cfg = cfg.replace(**dict(overrides[w]))
+            self.configs.append(cfg)
+            noise.append(float(initial_noise_m) or noise_m)
+        self.initial_noise_m = noise
+        self.terrain = parse_terrain(terrain, seed=seeds[0])
+        # One model per distinct config; the first is the engine's, the others' differing
+        # (parameter) fields become the engine's per-world expanded fields.
+        compiled: dict[str, mujoco.MjModel] = {}
+        self.models = []
+        for cfg in self.configs:
+            key = repr(cfg.to_dict())
+            if key not in compiled:
+                compiled[key] = Core.compile(cfg, self.terrain)
+            self.models.append(compiled[key])
+        self.model = self.models[0]
+        for m in self.models[1:]:
+            if (m.nq, m.nv, m.nu, m.na, m.neq, m.nmocap, m.ntendon) != (
+                    self.model.nq, self.model.nv, self.model.nu, self.model.na,
+                    self.model.neq, self.model.nmocap, self.model.ntendon):
+                raise ValueError("overrides: every world must compile to the same structure "
+                                 "(only parameter values may differ)")
+        self.engine = _make_engine(engine, self.model, self.nworld, threads)
+        self.engine_name = engine
+        self._expand_model_fields()
+        self.worlds = [WorldData(self.engine, w) for w in range(self.nworld)]
+        self.cores = [Core(cfg, self.terrain, m, wd)
+                      for cfg, m, wd in zip(self.configs, self.models, self.worlds)]
+        from .control.hierarchy import HighLevelController
+        self.highs = [HighLevelController(cfg) for cfg in self.configs]
+        self.index = self.cores[0].index
+        core = self.cores[0]
+        self.steps_per_control = core.steps_per_control
+        self._screen_length_m = np.array([c._screen_length_m for c in self.cores])
+        self.failed = np.zeros(self.nworld, dtype=bool)
+        self.errors = [""] * self.nworld
+        ix = self.index
+        self._rec_tendons = np.concatenate([ix.cable_tendon, ix.strut_tendon, ix.shear_tendon])
+        self._rec_sites = np.concatenate([ix.foot_site, ix.bar_top_site, ix.bar_bottom_site])
+        self.reset()
+
+    def _expand_model_fields(self) -> None:
+        """Per-world values of the model fields in which the worlds' models differ."""
+        names = sorted({n for m in self.models[1:] if m is not self.model
+                        for n in _model_differences(self.model, m)})
+        for name in names:
+            if name.startswith("opt."):
+                values = np.stack([np.asarray(getattr(m.opt, name[4:])) for m in self.models])
+            else:
+                values = np.stack([np.asarray(getattr(m, name)) for m in self.models])
+            self.engine.set_model_field(name, values)
+        self.expanded_fields = names
+
+    # --- lifecycle -----------------------------------------------------------------------
+    def reset(self) -> None:
+        """Every world back to its initial pose (as :meth:`Simulation.reset`)."""
+        e, m = self.engine, self.model
+        reset = getattr(e, "reset", None)
+        if reset is not None:
+            reset()
+        else:
+            e.field("time")[:] = 0.0
+            for name, value in (("qpos", m.qpos0), ("qvel", 0.0), ("act", 0.0), ("ctrl", 0.0),
+                                ("eq_active", m.eq_active0),
+                                ("mocap_pos", m.body_pos[m.body_mocapid >= 0])):
+                e.field(name)[:] = value
+        for w, core in enumerate(self.cores):
+            if self.initial_noise_m[w] > 0:
+                core.perturb_struts(np.random.default_rng(self.seeds[w]), self.initial_noise_m[w])
+            core.begin_reset()
+        e.forward(None)
+        for core, high in zip(self.cores, self.highs):
+            core.finish_reset()
+            core.start(high)
+        self.failed[:] = False
+        self.errors = [""] * self.nworld
+
+    # --- stepping --------------------------------------------------------------------------
+    @property
+    def alive(self) -> np.ndarray:
+        """Indices of the worlds still running."""
+        return np.flatnonzero(~self.failed)
+
+    def step(self, n: int = 1) -> None:
+        """Advance every live world ``n`` physics steps, the control ticks as they fall due."""
+        per_control, remaining = self.steps_per_control, int(n)
+        while remaining > 0:
+            alive = self.alive
+            if alive.size == 0:
+                return
+            phase = self.cores[alive[0]].step_count % per_control
+            if phase == 0:
+                for w in alive.tolist():
+                    self.cores[w].tick(self.highs[w])
+            k = min(remaining, per_control - phase)
+            self._step_engine(alive, k)
+            remaining -= k
+
+    def _step_engine(self, alive: np.ndarray, k: int) -> None:
+        e = self.engine
+        time = e.field("time")
+        t_before = time[alive].copy()
+        ids = None if alive.size == self.nworld else alive
+        try:
+            e.step(ids, k)
+        except EngineError as exc:
+            for w, msg in zip(exc.ids, exc.messages):
+                self._fail(w, SimulationError(f"MuJoCo stopped: {msg}",
+                                              float(t_before[np.searchsorted(alive, w)]),
+                                              cause="mujoco_error"))
+            alive = self.alive
+            t_before = time[alive]
+        for w in alive.tolist():
+            self.cores[w].step_count += k
+        self._screen(alive, t_before, k)
+
+    def _screen(self, alive: np.ndarray, t_before: np.ndarray, k: int) -> None:
+        """Vectorised :meth:`Core.screen` over the live worlds; flagged ones run
+        :meth:`Core.check`. A world whose time went back was reset by MuJoCo (NaN, Inf or
+        huge accelerations): it failed."""
+        e, ix = self.engine, self.index
+        qpos, qvel, ten = e.field("qpos")[alive], e.field("qvel")[alive], e.field("ten_length")[alive]
+        dt = self.model.opt.timestep
+        reset = e.field("time")[alive] < t_before + 0.5 * k * dt
+        bad = ~np.isfinite(qpos.sum(axis=1) + qvel.sum(axis=1))
+        long = ten[:, ix.cable_tendon].max(axis=1) > self._screen_length_m[alive]
+        free = ~(e.field("eq_active")[alive][:, ix.grip_eq[ix.has_leg]] > 0).any(axis=1)
+        core0 = self.cores[alive[0]]
+        due = core0.step_count >= core0._next_terrain_check
+        flagged = reset | bad | long | free | due
+        for i in np.flatnonzero(flagged).tolist():
+            w = int(alive[i])
+            if reset[i]:
+                self._fail(w, SimulationError("the simulation diverged (MuJoCo reset the world: "
+                                              "NaN, Inf or huge position, velocity or "
+                                              "acceleration)", float(t_before[i]), cause="nan"))
+                continue
+            try:
+                self.cores[w].check(float(t_before[i]))
+            except SimulationError as exc:
+                self._fail(w, exc)
+
+    def _fail(self, w: int, exc: SimulationError) -> None:
+        self.failed[w] = True
+        self.errors[w] = str(exc)
+
+    # --- running -----------------------------------------------------------------------------
+    def run(self, duration_s: float, progress: bool = False) -> list[Trajectory]:
+        """Simulate ``duration_s`` more seconds; one :class:`Trajectory` per world, recorded
+        every ``sim.record_period_s`` (a failed world's ends at its failure, ``failed=True``)."""
+        if not (isinstance(duration_s, (int, float)) and math.isfinite(duration_s) and duration_s > 0):
+            raise ValueError(f"duration_s: must be a positive number of seconds, got {duration_s!r}")
+        dt = self.config_of(0).sim.timestep_s
+        per_sample = max(1, int(round(self.config_of(0).sim.record_period_s / dt)))
+        n_samples = int(round(duration_s / dt)) // per_sample
+        rows = _Recorder(self)
+        bar = _progress(n_samples, progress, f"batch of {self.nworld} {self.terrain.label}")
+        try:
+            rows.record(self.alive)
+            for _ in range(n_samples):
+                if self.failed.all():
+                    break
+                self.step(per_sample)
+                rows.record(self.alive)
+                bar.update(1)
+        finally:
+            bar.close()
+        return [rows.trajectory(w) for w in range(self.nworld)]
+
+    def config_of(self, world: int) -> Config:
+        """The config world ``world`` simulates (its randomization and overrides applied)."""
+        return self.configs[world]
+
+
+class _Recorder:
+    """Samples of every live world: the engine's rows copied once for all worlds per
+    sample; the controller's per-world values (commands, grips, CPG phase) per world."""
+
+    def __init__(self, sim: BatchSimulation):
+        self.sim = sim
+        self.samples: list[tuple[np.ndarray, dict[str, np.ndarray]]] = []
+        self.per_world: list[dict[str, list]] = [
+            {k: [] for k in ("cable_filtered_command", "cable_command", "grip_state",
+                             "leg_lift_command", "cpg_step", "stride")} for _ in range(sim.nworld)]
+
+    def record(self, alive: np.ndarray) -> None:
+        s, e, ix = self.sim, self.sim.engine, self.sim.index
+        W = s.nworld
+        state = np.concatenate([e.field("time")[:, None], e.field("qpos"), e.field("qvel"),
+                                e.field("eq_active"), e.field("mocap_pos").reshape(W, -1)], axis=1)
+        block = {
+            "state": state,
+            "ten_length": e.field("ten_length")[:, s._rec_tendons],
+            "cable_velocity_m_s": e.field("ten_velocity")[:, ix.cable_tendon],
+            "site_xz": e.field("site_xpos")[:, s._rec_sites][:, :, ::2],
+            "sensordata": e.field("sensordata")[:, ix.touch_adr],
+            "com_xz_m": e.field("subtree_com")[:, ix.bar_body[0]][:, ::2],
+        }
+        self.samples.append((alive.copy(), block))
+        for w in alive.tolist():
+            core, high, rows = s.cores[w], s.highs[w], self.per_world[w]
+            low = core.low
+            phase = high.phase()
+            rows["cable_filtered_command"].append(low.filtered_commands(s.worlds[w].time))
+            rows["cable_command"].append(low.command.copy())
+            rows["grip_state"].append(low.grip_states)
+            rows["leg_lift_command"].append(low.leg_lift.copy())
+            rows["cpg_step"].append(phase[0])
+            rows["stride"].append(phase[1])
+
+    def trajectory(self, w: int) -> Trajectory:
+        s = self.sim
+        picked = [block for alive, block in self.samples if w in alive]
+        raw = {k: np.asarray([b[k][w] for b in picked]) for k in _RAW
+               if k not in self.per_world[w]}
+        raw.update({k: np.asarray(v) for k, v in self.per_world[w].items()})
+        core = s.cores[w]
+        arrays = assemble(raw, s.index, core.low.law, s.models[w])
+        return Trajectory(**arrays, events=list(core.events), terrain=s.terrain.label,
+                          config=s.configs[w].to_dict(), seed=s.seeds[w],
+                          failed=bool(s.failed[w]), error=s.errors[w])
