@@ -33,11 +33,13 @@ from typing import Any, Mapping, Sequence
 import mujoco
 import numpy as np
 
-from . import randomize
+from . import laws, randomize, views
 from .config import Config, default_config
-from .core import Core, SimulationError
+from .control.legbank import LegBank
+from .control.lowlevel import LowLevelController
+from .core import Core, SimulationError, make_low_level
 from .engines import DERIVED_FIELDS, STATE_FIELDS, EngineError, MujocoBatchEngine
-from .simulation import _RAW, Trajectory, _progress, assemble
+from .simulation import Trajectory, _progress, assemble
 from .terrain import Terrain, parse_terrain
 
 __all__ = ["BatchSimulation", "WorldData"]
@@ -155,11 +157,17 @@ class BatchSimulation:
         self.engine_name = engine
         self._expand_model_fields()
         self.worlds = [WorldData(self.engine, w) for w in range(self.nworld)]
-        self.cores = [Core(cfg, self.terrain, m, wd)
-                      for cfg, m, wd in zip(self.configs, self.models, self.worlds)]
+        self.index = ix = views.ModelIndex.from_model(self.model)
+        # One leg bank for every world's legs and grips: a tick moves them all at once.
+        self.legs = LegBank(self.nworld, LowLevelController._has_leg(ix), ix.leg_act,
+                            ix.grip_eq, ix.touch_adr)
+        self.cores = []
+        for w, (cfg, m, wd) in enumerate(zip(self.configs, self.models, self.worlds)):
+            low = make_low_level(cfg, ix, self.terrain, m, wd, legs=(self.legs, w))
+            self.cores.append(Core(cfg, self.terrain, m, wd, ix, low))
         from .control.hierarchy import HighLevelController
         self.highs = [HighLevelController(cfg) for cfg in self.configs]
-        self.index = self.cores[0].index
+        self._idle_until = np.full(self.nworld, -np.inf)   # the high levels' quiet times (s)
         core = self.cores[0]
         self.steps_per_control = core.steps_per_control
         self._screen_length_m = np.array([c._screen_length_m for c in self.cores])
@@ -203,6 +211,7 @@ class BatchSimulation:
         for core, high in zip(self.cores, self.highs):
             core.finish_reset()
             core.start(high)
+        self._idle_until[:] = -np.inf
         self.failed[:] = False
         self.errors = [""] * self.nworld
 
@@ -221,11 +230,33 @@ class BatchSimulation:
                 return
             phase = self.cores[alive[0]].step_count % per_control
             if phase == 0:
-                for w in alive.tolist():
-                    self.cores[w].tick(self.highs[w])
+                self._tick(alive)
             k = min(remaining, per_control - phase)
             self._step_engine(alive, k)
             remaining -= k
+
+    def _tick(self, alive: np.ndarray) -> None:
+        """The control tick of every live world: all legs and grips at once
+        (:meth:`LegBank.update`), the touchdowns locked, then the events and the high level
+        of each world that has an event or whose high level is due (:meth:`Core.after_legs`);
+        the others' high levels would return their last output unchanged."""
+        e = self.engine
+        time = e.field("time")
+        worlds = None if alive.size == self.nworld else alive
+        tw, tj, ow, oj = self.legs.update(time, e.field("ctrl"), e.field("sensordata"),
+                                          e.field("eq_active"), worlds)
+        touch: dict[int, list[int]] = {}
+        off: dict[int, list[int]] = {}
+        for w, j in zip(tw.tolist(), tj.tolist()):
+            self.cores[w].low._lock(self.worlds[w], j)
+            touch.setdefault(w, []).append(j)
+        for w, j in zip(ow.tolist(), oj.tolist()):
+            off.setdefault(w, []).append(j)
+        due = time[alive] >= self._idle_until[alive]
+        for w in set(alive[due].tolist()) | touch.keys() | off.keys():
+            high = self.highs[w]
+            self.cores[w].after_legs(high, touch.get(w, []), off.get(w, []))
+            self._idle_until[w] = high.idle_until_s()
 
     def _step_engine(self, alive: np.ndarray, k: int) -> None:
         e = self.engine
@@ -256,9 +287,18 @@ class BatchSimulation:
         bad = ~np.isfinite(qpos.sum(axis=1) + qvel.sum(axis=1))
         long = ten[:, ix.cable_tendon].max(axis=1) > self._screen_length_m[alive]
         free = ~(e.field("eq_active")[alive][:, ix.grip_eq[ix.has_leg]] > 0).any(axis=1)
+        flagged = reset | bad | long | free
         core0 = self.cores[alive[0]]
-        due = core0.step_count >= core0._next_terrain_check
-        flagged = reset | bad | long | free | due
+        if core0.step_count >= core0._next_terrain_check:   # the periodic terrain check, at once
+            mids = e.field("site_xpos")[alive][:, ix.bar_mid_site][:, :, ::2]
+            _, _, height = self.terrain.project(mids.reshape(-1, 2))
+            height = height.reshape(alive.size, -1)
+            for i, w in enumerate(alive.tolist()):
+                core = self.cores[w]
+                core._next_terrain_check = core.step_count + core._terrain_check_steps
+                error = core.terrain_error(height[i])
+                if error is not None and not flagged[i]:
+                    self._fail(w, error)
         for i in np.flatnonzero(flagged).tolist():
             w = int(alive[i])
             if reset[i]:
@@ -304,15 +344,14 @@ class BatchSimulation:
 
 
 class _Recorder:
-    """Samples of every live world: the engine's rows copied once for all worlds per
-    sample; the controller's per-world values (commands, grips, CPG phase) per world."""
+    """Samples of every live world: the engine's rows and the leg bank copied once for all
+    worlds per sample; each world's command filter state and CPG phase per world (the
+    filtered commands are evaluated at the end, all samples at once)."""
 
     def __init__(self, sim: BatchSimulation):
         self.sim = sim
         self.samples: list[tuple[np.ndarray, dict[str, np.ndarray]]] = []
-        self.per_world: list[dict[str, list]] = [
-            {k: [] for k in ("cable_filtered_command", "cable_command", "grip_state",
-                             "leg_lift_command", "cpg_step", "stride")} for _ in range(sim.nworld)]
+        self.per_world: list[list[tuple]] = [[] for _ in range(sim.nworld)]
 
     def record(self, alive: np.ndarray) -> None:
         s, e, ix = self.sim, self.sim.engine, self.sim.index
@@ -325,26 +364,27 @@ class _Recorder:
             "cable_velocity_m_s": e.field("ten_velocity")[:, ix.cable_tendon],
             "site_xz": e.field("site_xpos")[:, s._rec_sites][:, :, ::2],
             "sensordata": e.field("sensordata")[:, ix.touch_adr],
-            "com_xz_m": e.field("subtree_com")[:, ix.bar_body[0]][:, ::2],
+            "com_xz_m": e.field("subtree_com")[:, ix.bar_body[0], ::2].copy(),
+            "grip_state": s.legs.grip.copy(),
+            "leg_lift_command": s.legs.lift.copy(),
         }
         self.samples.append((alive.copy(), block))
+        cores, highs, rows = s.cores, s.highs, self.per_world
         for w in alive.tolist():
-            core, high, rows = s.cores[w], s.highs[w], self.per_world[w]
-            low = core.low
-            phase = high.phase()
-            rows["cable_filtered_command"].append(low.filtered_commands(s.worlds[w].time))
-            rows["cable_command"].append(low.command.copy())
-            rows["grip_state"].append(low.grip_states)
-            rows["leg_lift_command"].append(low.leg_lift.copy())
-            rows["cpg_step"].append(phase[0])
-            rows["stride"].append(phase[1])
+            low = cores[w].low
+            rows[w].append((low.command.copy(), low._cf_start, low._t_command,
+                            low.law.filter_tau_s) + highs[w].phase())
 
     def trajectory(self, w: int) -> Trajectory:
         s = self.sim
         picked = [block for alive, block in self.samples if w in alive]
-        raw = {k: np.asarray([b[k][w] for b in picked]) for k in _RAW
-               if k not in self.per_world[w]}
-        raw.update({k: np.asarray(v) for k, v in self.per_world[w].items()})
+        raw = {k: np.asarray([b[k][w] for b in picked]) for k in picked[0]}
+        command, cf_start, t_command, tau, step, stride = (np.asarray(v) for v in
+                                                           zip(*self.per_world[w]))
+        elapsed = raw["state"][:, 0] - t_command
+        raw.update(cable_command=command, cpg_step=step, stride=stride,
+                   cable_filtered_command=laws.filtered_command(
+                       command, cf_start, elapsed[:, None], tau[:, None]))
         core = s.cores[w]
         arrays = assemble(raw, s.index, core.low.law, s.models[w])
         return Trajectory(**arrays, events=list(core.events), terrain=s.terrain.label,

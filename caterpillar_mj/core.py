@@ -33,7 +33,6 @@ from . import laws, mjcb
 from . import views
 from .builder import build_model
 from .config import Config
-from .control.legs import Grip
 from .control.lowlevel import LowLevelController
 from .terrain import Terrain
 
@@ -133,12 +132,14 @@ class HighLevel(Protocol):
 
 
 def make_low_level(config: Config, index: views.ModelIndex, terrain: Terrain,
-                   model: mujoco.MjModel, data: mujoco.MjData) -> LowLevelController:
-    """The low-level controller of ``config.controller.backend`` for ``data``."""
+                   model: mujoco.MjModel, data: mujoco.MjData,
+                   legs=None) -> LowLevelController:
+    """The low-level controller of ``config.controller.backend`` for ``data`` (``legs``: a
+    row of a shared leg bank, see :class:`LowLevelController`)."""
     if config.controller.backend == "native":
         from .control.native import NativeLowLevelController
-        return NativeLowLevelController(config, index, terrain, model, data)
-    return LowLevelController(config, index, terrain)
+        return NativeLowLevelController(config, index, terrain, model, data, legs)
+    return LowLevelController(config, index, terrain, legs)
 
 
 class Core:
@@ -199,7 +200,7 @@ class Core:
                 id(self.index): self.index, id(self.low.law): self.low.law,
                 id(self.data): data, id(self.model): model}
         low = copy.deepcopy(self.low, memo)
-        low._bound = None   # re-bind the callback's cached views to the new data
+        low._bound = low._rows = None   # re-bind the cached views of data to the new data
         new = Core(self.config, self.terrain, model, data, self.index, low)
         new.events, new.step_count = list(self.events), self.step_count
         new._next_terrain_check = self._next_terrain_check
@@ -264,6 +265,13 @@ class Core:
             (touchdowns, lift-offs) of this tick (leg indices).
         """
         touchdowns, liftoffs = self.low.update_legs(self.data)
+        self.after_legs(high, touchdowns, liftoffs)
+        return touchdowns, liftoffs
+
+    def after_legs(self, high: HighLevel | None, touchdowns: list[int],
+                   liftoffs: list[int]) -> None:
+        """The rest of :meth:`tick` once the legs have moved: the events, then ``high``'s
+        commands (a batch moves every world's legs at once, then calls this per world)."""
         if touchdowns or liftoffs:
             t = float(self.data.time)
             self.events.extend((t, "touchdown", j) for j in touchdowns)
@@ -273,7 +281,6 @@ class Core:
             if out is not self._last_out:   # the same tuple object: unchanged
                 self._last_out = out
                 self.apply(*out)
-        return touchdowns, liftoffs
 
     # --- stepping ----------------------------------------------------------------------------
     @contextlib.contextmanager
@@ -326,7 +333,7 @@ class Core:
         if (warnings.any() or not math.isfinite(qpos.sum() + qvel.sum())
                 or lengths[self.index.cable_tendon].max() > self._screen_length_m
                 or self.step_count >= self._next_terrain_check
-                or Grip.LOCKED not in self.low.grip):   # free body: may leave the terrain
+                or not self.low.any_locked()):   # free body: may leave the terrain
             self.check(t_before)
 
     def check(self, t_before: float) -> None:
@@ -347,16 +354,25 @@ class Core:
             raise SimulationError(f"cable length {lengths.max() * 1e3:.2f} mm exceeds "
                                   f"{CABLE_OVERSTRETCH:g} x the relaxed rest length",
                                   float(d.time), segment=i, cause="cable_overstretch")
-        if self.step_count < self._next_terrain_check and Grip.LOCKED in self.low.grip:
+        if self.step_count < self._next_terrain_check and self.low.any_locked():
             # The terrain projection is the costly part: while a foot is locked (pinned to
             # the surface, so the body cannot be far from it) only every TERRAIN_CHECK_S;
             # with no foot locked every time.
             return
         self._next_terrain_check = self.step_count + self._terrain_check_steps
         _, _, height = self.terrain.project(views.bar_mid_xz(ix, d))
-        if (np.abs(height) > self.max_height_m).all():
-            raise SimulationError(f"the body left the terrain ({np.abs(height).min() * 1e3:.1f} mm "
-                                  "from the surface)", float(d.time), cause="left_terrain")
+        error = self.terrain_error(height)
+        if error is not None:
+            raise error
+
+    def terrain_error(self, height_m: np.ndarray) -> SimulationError | None:
+        """The error for bar midpoints at ``height_m`` (N+1,) (m) from the surface, if every
+        one is farther than ``max_height_m`` (the body left the terrain), else None."""
+        if (np.abs(height_m) > self.max_height_m).all():
+            return SimulationError(f"the body left the terrain ({np.abs(height_m).min() * 1e3:.1f} "
+                                   "mm from the surface)", float(self.data.time),
+                                   cause="left_terrain")
+        return None
 
     def _check_warnings(self, t_before: float) -> None:
         """The part of :meth:`check` that reads MuJoCo's warning counters."""

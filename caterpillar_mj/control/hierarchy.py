@@ -6,6 +6,7 @@ lift commands. Touchdown events (from the grip state machines) drive both levels
 
 from __future__ import annotations
 
+import math
 from typing import Sequence
 
 import numpy as np
@@ -99,6 +100,13 @@ class HighLevelController:
             quiet = min(quiet, self.no_ground.next_deadline_s() - 1e-9)
         self._last = (mod, quiet, out)
         return out
+
+    def idle_until_s(self) -> float:
+        """Until this time (s) :meth:`update` returns its last output unchanged unless a
+        touchdown arrives (or the modulation changes): the batch skips it meanwhile."""
+        last = self._last
+        mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
+        return last[1] if last is not None and last[0] == mod else -math.inf
 
     def phase(self) -> tuple[int, int]:
         """(CPG step, stride number) of the newest stride."""

@@ -21,7 +21,8 @@ import numpy as np
 from .. import laws, views
 from ..config import Config
 from ..terrain import Terrain
-from .legs import Grip, cubic_path, next_state
+from .legbank import LegBank
+from .legs import Grip
 
 
 class CommandError(ValueError):
@@ -78,33 +79,32 @@ class LowLevelController:
         config: model parameters.
         index: element ids of the compiled model.
         terrain: the surface, to pin grips on it.
+        legs: (bank, world): this controller's legs are row ``world`` of a shared
+            :class:`~caterpillar_mj.control.legbank.LegBank` (a batch of worlds); None: a bank
+            of its own with one world.
     """
 
-    def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain):
+    def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain,
+                 legs: "tuple[LegBank, int] | None" = None):
         self.config = config
         self.index = index
         self.terrain = terrain
         self.law = laws.ElementLaw.from_config(config)
         n = index.n_segments
         self._n_cables = 2 * n
-        legs = config.legs
-        # Leg slide: 0 is the nominal (lowered) length, +stroke lifted, down to -reach extended.
-        # A lowering leg follows the cubic path to -press in move_time_s, then keeps extending
-        # at search_speed until it touches or reaches -reach; a leg that locks returns from its
-        # touchdown length to -press along the cubic path (kp * press ~ the body weight per leg).
-        self._lowered_target_m = -legs.press_m
-        self._lifted_target_m = legs.stroke_m
-        self._reach_m = legs.reach_m
+        # Leg paths and grips (control.legbank): kp * press ~ the body weight per leg.
+        if legs is None:
+            legs = (LegBank(1, self._has_leg(index), index.leg_act, index.grip_eq,
+                            index.touch_adr), 0)
+        self.bank, self.world = legs
+        self._rows = None   # (data, 2-D views of its ctrl, sensordata, eq_active): a bank of one
         self._shear_gain = -2.0 * self.law.shear_stiffness_n_m_rad   # f = 2M = -2 K_M beta
         self._law_tendons = np.concatenate([index.cable_tendon, index.shear_tendon])
         self._law_acts = np.concatenate([index.cable_act, index.shear_act])
         self._n_law = len(self._law_tendons)
-        self._leg_act_list = index.leg_act.tolist()
         # Bars with a leg (legs.layout); a legless bar's lift command is kept (and recorded)
         # but drives nothing, and its grip stays LIFTED.
-        has_leg = index.has_leg if index.has_leg is not None else np.ones(n + 1, dtype=bool)
-        self._legged = np.flatnonzero(has_leg).tolist()
-        self._legless = set(range(n + 1)) - set(self._legged)
+        self._legged = np.flatnonzero(self._has_leg(index)).tolist()
         self._bound = None   # the MjData whose views _bind cached
         self._base_law = self.law
         self.reset(0.0)
@@ -117,23 +117,40 @@ class LowLevelController:
         self._cf_start = self.command.copy()
         self._t_command = float(time_s)
         self._update_law_coefficients()
-        self.leg_lift = np.zeros(n + 1, dtype=bool)
-        self.grip = [Grip.LIFTED if j in self._legless else Grip.LOCKED for j in range(n + 1)]
-        # surface normal (world x, z) where each foot last locked: what the foot feels
-        self.grip_normal = np.tile([0.0, 1.0], (n + 1, 1))
-        self._leg_from = np.full(n + 1, self._lowered_target_m)
-        self._leg_to = np.full(n + 1, self._lowered_target_m)
-        self._leg_t0 = np.full(n + 1, float(time_s))
-        self._leg_search = np.zeros(n + 1, dtype=bool)
-        self._moving_legs = set(self._legged)   # legs whose path ctrl must follow (update_legs)
         self._set_tempo_constants(1.0)
+        self.bank.reset(self.world, float(time_s))
+
+    @staticmethod
+    def _has_leg(index: views.ModelIndex) -> np.ndarray:
+        n = index.n_segments
+        return index.has_leg if index.has_leg is not None else np.ones(n + 1, dtype=bool)
+
+    @property
+    def leg_lift(self) -> np.ndarray:
+        """Lift commands (N+1,) bool (a view of the bank's row)."""
+        return self.bank.lift[self.world]
+
+    @property
+    def grip(self) -> list[Grip]:
+        """Grip state of each leg, (N+1,) :class:`Grip`."""
+        return [Grip(g) for g in self.bank.grip[self.world].tolist()]
+
+    @property
+    def grip_normal(self) -> np.ndarray:
+        """(N+1, 2) surface normal (world x, z) where each foot last locked: what it feels."""
+        return self.bank.grip_normal[self.world]
+
+    def any_locked(self) -> bool:
+        """True while at least one foot is locked."""
+        return bool((self.bank.grip[self.world] == Grip.LOCKED).any())
 
     # --- tempo (stride-frequency control) ----------------------------------------------------
     def _set_tempo_constants(self, tempo: float) -> None:
         legs = self.config.legs
         self.tempo = float(tempo)
         self._move_time_s = legs.move_time_s / self.tempo
-        self._search_speed_m_s = legs.search_speed_m_s * self.tempo
+        self.bank.configure(self.world, legs.press_m, legs.stroke_m, legs.reach_m,
+                            self._move_time_s, legs.search_speed_m_s * self.tempo)
         if self.tempo != 1.0 or self.law != self._base_law:
             self.law = dataclasses.replace(self._base_law,
                                            filter_tau_s=self._base_law.filter_tau_s / self.tempo)
@@ -160,7 +177,7 @@ class LowLevelController:
             return
         ratio = self.tempo / tempo   # new elapsed time per old elapsed time
         self._t_command = time_s - (time_s - self._t_command) * ratio
-        self._leg_t0 = time_s - (time_s - self._leg_t0) * ratio
+        self.bank.rescale_clocks(self.world, time_s, ratio)
         self._set_tempo_constants(tempo)
 
     def filtered_commands(self, time_s: float) -> np.ndarray:
@@ -204,25 +221,12 @@ class LowLevelController:
         lift = np.asarray(lift)
         if lift.shape != self.leg_lift.shape:
             raise CommandError(f"leg commands: expected shape {self.leg_lift.shape}, got {lift.shape}")
-        lift = lift.astype(bool)
-        changed = [j for j in np.flatnonzero(lift != self.leg_lift).tolist() if j not in self._legless]
-        for j in changed:
-            self._leg_from[j] = self._leg_target(j, time_s)
-            self._leg_to[j] = self._lifted_target_m if lift[j] else self._lowered_target_m
-            self._leg_t0[j] = time_s
-            self._leg_search[j] = not lift[j]
-        self._moving_legs.update(changed)
-        self.leg_lift = lift
+        self.bank.set_lift(self.world, lift.astype(bool), float(time_s))
 
     def _leg_target(self, j: int, time_s: float) -> float:
-        """Servo target of leg ``j`` at ``time_s`` (m): its cubic path, then, for a lowering
-        leg past the path, extending at ``search_speed_m_s`` down to ``-reach_m``."""
-        move_s = self._move_time_s
-        elapsed = time_s - float(self._leg_t0[j])
-        end = float(self._leg_to[j])
-        if self._leg_search[j] and elapsed > move_s:
-            return max(end - self._search_speed_m_s * (elapsed - move_s), -self._reach_m)
-        return cubic_path(float(self._leg_from[j]), end, elapsed, move_s)
+        """Servo target of leg ``j`` at ``time_s`` (m) (:meth:`LegBank.targets`)."""
+        return float(self.bank.targets(np.array([self.world]), np.array([j]),
+                                       np.array([float(time_s)]))[0])
 
     # --- physics callback ----------------------------------------------------------------
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -288,54 +292,36 @@ class LowLevelController:
         """Lock every foot where it stands (call after ``mj_forward``)."""
         for j in self._legged:
             self._lock(data, j)
-        self._write_moving_targets(data.ctrl, data.time)
+        bank = self.bank
+        _, j, values = bank.path_targets(np.full(bank.nworld, float(data.time)),
+                                         np.array([self.world]))
+        data.ctrl[bank.leg_act[j]] = values
 
     def update_legs(self, data: mujoco.MjData) -> tuple[list[int], list[int]]:
-        """Advance every leg's grip state machine; write leg targets and grip toggles.
-
-        Only legs on a path (moving, searching, or just arrived) get a new target
-        (:meth:`_leg_target`); the others keep their final one in ``ctrl``.
+        """Advance every leg's path and grip state machine (:meth:`LegBank.update`); lock
+        the feet that touched down.
 
         Returns:
             (touchdowns, lift-offs): leg indices that locked / released in this period.
-        """
-        ix = self.index
-        t = data.time
-        if self._moving_legs:
-            self._write_moving_targets(data.ctrl, t)
-        touchdowns, liftoffs = [], []
-        locked, lifted = Grip.LOCKED, Grip.LIFTED
-        lift = self.leg_lift.tolist()
-        contacts = None
-        for j, state in enumerate(self.grip):
-            up = lift[j]
-            if (state is locked and not up) or (state is lifted and up) or j in self._legless:
-                continue   # no transition possible (the common case; a legless bar: never)
-            if contacts is None:
-                contacts = views.foot_contacts(ix, data).tolist()
-            done = (t - self._leg_t0[j]) >= self._move_time_s
-            new, touchdown = next_state(state, up, contacts[j], done)
-            if new == state:
-                continue
-            if touchdown:
-                self._lock(data, j)
-                touchdowns.append(j)
-            elif state == Grip.LOCKED:
-                data.eq_active[ix.grip_eq[j]] = 0
-                liftoffs.append(j)
-            self.grip[j] = new
-        return touchdowns, liftoffs
 
-    def _write_moving_targets(self, ctrl: np.ndarray, t: float) -> None:
-        """ctrl of every leg on a path = its :meth:`_leg_target` at ``t``; a leg whose path
-        has ended (and that does not search) leaves the set after this final write."""
-        acts, duration = self._leg_act_list, self._move_time_s
-        for j in list(self._moving_legs):
-            ctrl[acts[j]] = self._leg_target(j, t)
-            if not self._leg_search[j] and t - float(self._leg_t0[j]) >= duration:
-                self._moving_legs.discard(j)
+        Raises:
+            RuntimeError: the legs are a row of a shared bank (its batch updates them).
+        """
+        rows = self._rows
+        if rows is None or rows[0] is not data:
+            if self.bank.nworld != 1:
+                raise RuntimeError("these legs are a row of a batch's leg bank: the batch "
+                                   "updates them (LegBank.update)")
+            rows = self._rows = (data, data.ctrl[None], data.sensordata[None],
+                                 data.eq_active[None])
+        _, touch, _, off = self.bank.update(np.array([data.time]), rows[1], rows[2], rows[3])
+        touchdowns = touch.tolist()
+        for j in touchdowns:
+            self._lock(data, j)
+        return touchdowns, off.tolist()
 
     def _lock(self, data: mujoco.MjData, j: int) -> None:
+        """Pin foot ``j`` to the terrain (its grip on) and start its return path."""
         ix = self.index
         foot = data.site_xpos[ix.foot_site[j]]
         # Pin the foot centre one foot radius off the terrain surface, not where the (slightly
@@ -346,20 +332,15 @@ class LowLevelController:
         # hooks over a step's edge; the normal it reports to the fitting stays the local one.
         offset = edge_grip_normal(self.terrain, float(s[0]), self.config.legs.edge_span_m)
         pin = surface[0] + offset * self.config.geometry.foot_radius_m
-        self.grip_normal[j] = normal
+        self.bank.grip_normal[self.world, j] = normal
         data.mocap_pos[ix.grip_mocap[j]] = [pin[0], foot[1], pin[1]]
         data.eq_active[ix.grip_eq[j]] = 1
-        self.grip[j] = Grip.LOCKED
         # Stop searching; the leg returns from its touchdown length to nominal (pressed) along
         # the cubic path: a leg that searched pulls its pinned bar back to standing height (on
         # a ceiling, up against gravity), one that touched down half-lifted pushes it up.
-        self._leg_from[j] = float(data.qpos[ix.leg_qpos[j]])
-        self._leg_to[j] = self._lowered_target_m
-        self._leg_t0[j] = float(data.time)
-        self._leg_search[j] = False
-        self._moving_legs.add(j)
+        self.bank.start_return(self.world, j, float(data.qpos[ix.leg_qpos[j]]), float(data.time))
 
     @property
     def grip_states(self) -> np.ndarray:
         """Grip state per leg (:class:`Grip` values), (N+1,) int8."""
-        return np.array(self.grip, dtype=np.int8)   # Grip is an IntEnum
+        return self.bank.grip[self.world].copy()

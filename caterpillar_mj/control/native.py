@@ -55,7 +55,7 @@ class NativeLowLevelController(LowLevelController):
     """
 
     def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain,
-                 model: mujoco.MjModel, data: mujoco.MjData):
+                 model: mujoco.MjModel, data: mujoco.MjData, legs=None):
         self._data = data
         self._act_adr = np.asarray(model.actuator_actadr[index.cable_act], dtype=np.int64)
         if np.any(self._act_adr < 0):
@@ -69,7 +69,7 @@ class NativeLowLevelController(LowLevelController):
         self._slow_act, self._fast_act = ids["slow"], ids["fast"]
         self._slow_adr = np.asarray(model.actuator_actadr[self._slow_act], dtype=np.int64)
         self._fast_adr = np.asarray(model.actuator_actadr[self._fast_act], dtype=np.int64)
-        super().__init__(config, index, terrain)
+        super().__init__(config, index, terrain, legs)
 
     def reset(self, time_s: float) -> None:
         super().reset(time_s)

@@ -1,0 +1,249 @@
+"""Legs of many worlds at once: the lift/lower paths and grip state machines as arrays.
+
+:class:`LegBank` holds every leg's path and grip state for W worlds of N+1 legs, in arrays
+with a leading world axis, and advances all of them in one call per control period
+(:meth:`LegBank.update`): the servo targets of every leg on a path, then one transition of
+every grip state machine (thesis Fig. 7.4, :func:`caterpillar_mj.control.legs.next_state`,
+here as array masks). A single :class:`~caterpillar_mj.control.lowlevel.LowLevelController`
+is world 0 of a bank of one; a :class:`caterpillar_mj.batch.BatchSimulation` shares one bank
+among its worlds' controllers, so a control tick costs about the same for 64 worlds as for 1.
+
+Leg slide coordinates (m): 0 is the nominal (lowered) length, ``+stroke`` lifted, down to
+``-reach`` extended. A lowering leg follows the cubic path to ``-press`` in
+``move_time_s``, then keeps extending at ``search_speed_m_s`` until it touches or reaches
+``-reach``; a leg that locks returns from its touchdown length to ``-press`` along the cubic
+path. The grip itself (pinning a foot to the terrain) needs the terrain and the world's
+data: the bank reports touchdowns and the world's controller locks them.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .legs import Grip, next_state
+
+_LIFTED, _LOWERING, _LOCKED, _LIFTING = (np.int8(g) for g in
+                                         (Grip.LIFTED, Grip.LOWERING, Grip.LOCKED, Grip.LIFTING))
+_NONE = np.zeros(0, dtype=np.int64)
+_EMPTY = np.zeros(0)
+
+
+class LegBank:
+    """Leg paths and grips of ``nworld`` worlds with ``has_leg.size`` bars each.
+
+    Args:
+        nworld: number of worlds.
+        has_leg: (N+1,) bool, the bars that carry a leg (the same layout in every world).
+        leg_act: (N+1,) actuator id of each leg's servo (-1 where none).
+        grip_eq: (N+1,) equality id of each leg's grip (-1 where none).
+        touch_adr: (N+1,) sensordata address of each foot's contact sensor.
+
+    Attributes (arrays, world axis first):
+        grip (W, N+1) int8 :class:`Grip` values; lift (W, N+1) bool lift commands;
+        leg_from / leg_to (W, N+1) path end points (m); leg_t0 (W, N+1) path start times (s);
+        search (W, N+1) bool, extending past the path while lowering; moving (W, N+1) bool,
+        legs whose servo target follows a path; grip_normal (W, N+1, 2) surface normal
+        (world x, z) where each foot last locked; per world: lowered_m (-press), lifted_m
+        (+stroke), reach_m, move_time_s and search_speed_m_s (the latter two at the world's
+        tempo).
+    """
+
+    def __init__(self, nworld: int, has_leg: np.ndarray, leg_act: np.ndarray,
+                 grip_eq: np.ndarray, touch_adr: np.ndarray):
+        W, L = int(nworld), int(len(has_leg))
+        self.nworld, self.n_legs = W, L
+        self.has_leg = np.asarray(has_leg, dtype=bool)
+        self.leg_act = np.asarray(leg_act, dtype=np.int64)
+        self.grip_eq = np.asarray(grip_eq, dtype=np.int64)
+        self.touch_adr = np.asarray(touch_adr, dtype=np.int64)
+        self.grip = np.full((W, L), _LIFTED, dtype=np.int8)
+        self.lift = np.zeros((W, L), dtype=bool)
+        self.leg_from = np.zeros((W, L))
+        self.leg_to = np.zeros((W, L))
+        self.leg_t0 = np.zeros((W, L))
+        self.search = np.zeros((W, L), dtype=bool)
+        self.moving = np.zeros((W, L), dtype=bool)
+        self.grip_normal = np.tile([0.0, 1.0], (W, L, 1))
+        self.lowered_m = np.zeros(W)
+        self.lifted_m = np.zeros(W)
+        self.reach_m = np.zeros(W)
+        self.move_time_s = np.ones(W)
+        self.search_speed_m_s = np.zeros(W)
+        # (W, 1) views of the per-world constants, and work buffers of update()
+        self._move_col, self._speed_col = self.move_time_s[:, None], self.search_speed_m_s[:, None]
+        self._reach_col = self.reach_m[:, None]
+        self._buf = {k: np.empty((W, L)) for k in ("elapsed", "u", "h", "q", "out")}
+
+    # --- per world -----------------------------------------------------------------------------
+    def configure(self, w: int, press_m: float, stroke_m: float, reach_m: float,
+                  move_time_s: float, search_speed_m_s: float) -> None:
+        """World ``w``'s leg constants (m, s, m/s) at its current tempo."""
+        self.lowered_m[w], self.lifted_m[w], self.reach_m[w] = -press_m, stroke_m, reach_m
+        self.move_time_s[w], self.search_speed_m_s[w] = move_time_s, search_speed_m_s
+
+    def reset(self, w: int, time_s: float) -> None:
+        """World ``w`` at rest: legged feet locked (the caller pins them), legs lowered and
+        on their (finished) path to ``-press``; legless bars LIFTED."""
+        has = self.has_leg
+        self.grip[w] = np.where(has, _LOCKED, _LIFTED)
+        self.lift[w] = False
+        self.leg_from[w] = self.lowered_m[w]
+        self.leg_to[w] = self.lowered_m[w]
+        self.leg_t0[w] = time_s
+        self.search[w] = False
+        self.moving[w] = has
+        self.grip_normal[w] = (0.0, 1.0)
+
+    def rescale_clocks(self, w: int, time_s: float, ratio: float) -> None:
+        """World ``w``'s path clocks for a tempo change: elapsed times x ``ratio``."""
+        self.leg_t0[w] = time_s - (time_s - self.leg_t0[w]) * ratio
+
+    def targets(self, w: np.ndarray, j: np.ndarray, time_s: np.ndarray) -> np.ndarray:
+        """Servo targets (m) of legs ``j`` of worlds ``w`` at times ``time_s`` (one per pair):
+        the cubic path h0 + (h1 - h0)(3u^2 - 2u^3), u = elapsed / move_time clipped to [0, 1]
+        (zero end velocities); a lowering leg past its path extends at ``search_speed_m_s``
+        down to ``-reach_m``."""
+        move = self.move_time_s[w]
+        elapsed = time_s - self.leg_t0[w, j]
+        start, end = self.leg_from[w, j], self.leg_to[w, j]
+        u = np.minimum(np.maximum(elapsed / move, 0.0), 1.0)
+        out = start + (end - start) * (u * u * (3.0 - 2.0 * u))   # 3u^2 - 2u^3
+        past = self.search[w, j] & (elapsed > move)
+        if past.any():
+            wp = w[past]
+            out[past] = np.maximum(end[past] - self.search_speed_m_s[wp] * (elapsed[past] - move[past]),
+                                   -self.reach_m[wp])
+        return out
+
+    def set_lift(self, w: int, lift: np.ndarray, time_s: float) -> None:
+        """World ``w``'s lift commands (N+1,) bool from ``time_s``: each legged bar whose
+        command changed starts a path from its current target to lifted or lowered."""
+        changed = np.flatnonzero((lift != self.lift[w]) & self.has_leg)
+        if changed.size:
+            ws = np.full(changed.size, w)
+            self.leg_from[w, changed] = self.targets(ws, changed, np.full(changed.size, time_s))
+            up = lift[changed]
+            self.leg_to[w, changed] = np.where(up, self.lifted_m[w], self.lowered_m[w])
+            self.leg_t0[w, changed] = time_s
+            self.search[w, changed] = ~up
+            self.moving[w, changed] = True
+        self.lift[w] = lift
+
+    def start_return(self, w: int, j: int, from_m: float, time_s: float) -> None:
+        """After leg ``j`` of world ``w`` locks: back from its touchdown length ``from_m`` (m)
+        to ``-press`` along the cubic path (no more searching)."""
+        self.grip[w, j] = _LOCKED
+        self.leg_from[w, j] = from_m
+        self.leg_to[w, j] = self.lowered_m[w]
+        self.leg_t0[w, j] = time_s
+        self.search[w, j] = False
+        self.moving[w, j] = True
+
+    # --- all worlds at once ----------------------------------------------------------------
+    def path_targets(self, time_s: np.ndarray, worlds: np.ndarray | None = None
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(w, j, target) of every leg on a path in worlds ``worlds`` (all if None) at
+        ``time_s`` (W,); a leg whose path has ended (and that does not search) then leaves
+        the moving set (its final target is the one returned now)."""
+        return self._path_targets(self._all_targets(time_s), worlds)
+
+    def _all_targets(self, time_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(elapsed path time (s), target (m)) of every leg of every world, (W, N+1) each:
+        :meth:`targets` on whole arrays, into preallocated buffers (each numpy call costs
+        about a microsecond whatever its size, so one tick costs about the same for 1 world
+        as for 64)."""
+        b = self._buf
+        e = np.subtract(time_s[:, None], self.leg_t0, out=b["elapsed"])
+        u = np.divide(e, self._move_col, out=b["u"])
+        np.maximum(u, 0.0, out=u)
+        np.minimum(u, 1.0, out=u)
+        h = np.multiply(u, -2.0, out=b["h"])
+        h += 3.0                                   # 3 - 2u
+        q = np.multiply(u, u, out=b["q"])
+        q *= h                                     # 3u^2 - 2u^3 (as u * u * (3 - 2u))
+        out = np.subtract(self.leg_to, self.leg_from, out=b["out"])
+        out *= q
+        out += self.leg_from                       # h0 + (h1 - h0)(3u^2 - 2u^3)
+        past = self.search & (e > self._move_col)
+        if past.any():   # lowering past the path: extending at the search speed, to -reach
+            ext = self.leg_to - self._speed_col * (e - self._move_col)
+            np.maximum(ext, -self._reach_col, out=ext)
+            np.copyto(out, ext, where=past)
+        return e, out
+
+    def _path_targets(self, elapsed_targets, worlds):
+        e, out = elapsed_targets
+        moving = self.moving if worlds is None else self.moving & _rows(worlds, self.nworld)
+        if not moving.any():
+            return _NONE, _NONE, _EMPTY
+        w, j = np.nonzero(moving)
+        values = out[w, j]
+        ended = moving & ~self.search & (e >= self._move_col)
+        if ended.any():
+            self.moving &= ~ended
+        return w, j, values
+
+    def update(self, time_s: np.ndarray, ctrl: np.ndarray, sensordata: np.ndarray,
+               eq_active: np.ndarray, worlds: np.ndarray | None = None
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """One control period of the worlds ``worlds`` (all if None).
+
+        Writes the servo target of every leg on a path into ``ctrl`` (W, nu) (a leg whose
+        path has ended, and that does not search, then leaves the moving set), then advances
+        every grip state machine: LOWERING -> LIFTING on a lift command or -> LOCKED on foot
+        contact (``sensordata`` (W, nsensor), the touch sensors); LOCKED -> LIFTING on a
+        lift command (its grip ``eq_active`` (W, neq) switched off here); LIFTING ->
+        LOWERING on a lower command or -> LIFTED when its path is done; LIFTED -> LOWERING
+        on a lower command.
+
+        Returns:
+            (touch_w, touch_j, off_w, off_j): the (world, leg) pairs that touched down (the
+            caller locks them: :meth:`start_return` and the pin) and that lifted off, in
+            world-then-leg order.
+        """
+        elapsed_targets = self._all_targets(time_s)
+        w, j, values = self._path_targets(elapsed_targets, worlds)
+        if w.size:
+            ctrl[w, self.leg_act[j]] = values
+        # One transition of every grip, looked up in the table of legs.next_state.
+        g, up = self.grip, self.lift
+        contact = sensordata[:, self.touch_adr] > 0
+        done = elapsed_targets[0] >= self._move_col
+        new = _NEXT[g, up.view(np.uint8), contact.view(np.uint8), done.view(np.uint8)]
+        changed = (new != g) & self.has_leg
+        if worlds is not None:
+            changed &= _rows(worlds, self.nworld)
+        if not changed.any():
+            return _NONE, _NONE, _NONE, _NONE
+        w, j = np.nonzero(changed)
+        before, after = g[w, j], new[w, j]
+        touch = after == _LOCKED                # entering LOCKED is a touchdown (the caller locks)
+        off = before == _LOCKED                 # leaving LOCKED is a lift-off
+        keep = ~touch
+        g[w[keep], j[keep]] = after[keep]
+        if off.any():
+            eq_active[w[off], self.grip_eq[j[off]]] = 0
+        return w[touch], j[touch], w[off], j[off]
+
+
+def _transition_table() -> np.ndarray:
+    """NEXT[state, lift, contact, path_done] = the new state, from :func:`legs.next_state`."""
+    table = np.zeros((4, 2, 2, 2), dtype=np.int8)
+    for state in Grip:
+        for lift in (0, 1):
+            for contact in (0, 1):
+                for done in (0, 1):
+                    new, touchdown = next_state(state, bool(lift), bool(contact), bool(done))
+                    # (entering LOCKED happens only by a touchdown: update() relies on it)
+                    assert touchdown == (new == Grip.LOCKED and state != Grip.LOCKED)
+                    table[state, lift, contact, done] = new
+    return table
+
+
+_NEXT = _transition_table()
+
+
+def _rows(worlds: np.ndarray, nworld: int) -> np.ndarray:
+    mask = np.zeros((nworld, 1), dtype=bool)
+    mask[worlds] = True
+    return mask
