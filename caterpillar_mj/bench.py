@@ -22,7 +22,13 @@ Measured, per repeat, in this order:
    ``env.step`` (zero action / ``reference_policy``), each as a ratio to (1);
 5. sweep throughput: :data:`BENCH_SWEEP` (8 crawls of 30 s) with 1 and 2 workers from scratch
    (:func:`caterpillar_mj.sweep.benchmark_throughput`); the target is 2 workers <= 0.6 x;
-6. peak memory (max RSS) of one crawl process, measured in a child process.
+6. peak memory (max RSS) of one crawl process, measured in a child process;
+7. batched worlds: :class:`caterpillar_mj.BatchSimulation` of :data:`BATCH_WORLDS` native
+   crawls (flat, seeds 0..63) on :data:`BATCH_THREADS` threads, the aggregate simulated
+   seconds per wall second as a ratio to the serial bare native ``mj_step`` rate (3) measured
+   just before it in the same repeat (target >= 1.7); and the engine alone stepping the same
+   worlds as long (no controller, no recording): the controller's share of the batch's wall
+   time = 1 - batch / engine-only (target <= 15 %).
 
 ``caterpillar-mj bench [--quick] [--json FILE]`` prints the table; ``scripts/benchmark.py``
 does the same.
@@ -101,6 +107,29 @@ def _bare_rtf(model: mujoco.MjModel, states: np.ndarray, steps_per_state: int) -
     return len(states) * steps_per_state * model.opt.timestep / wall
 
 
+#: Worlds and threads of the batched-worlds benchmark (7).
+BATCH_WORLDS, BATCH_THREADS = 64, 2
+
+
+def _batch_rtf(config: Config, nworld: int, threads: int, duration_s: float
+               ) -> tuple[float, float]:
+    """(aggregate RTF of ``BatchSimulation.run``, aggregate RTF of its engine stepping the
+    same worlds as long with the controls held): construction and reset excluded."""
+    from .batch import BatchSimulation
+
+    sim = BatchSimulation(config, "flat", list(range(nworld)), threads=threads)
+    t0 = time.perf_counter()
+    sim.run(duration_s)
+    batch = nworld * duration_s / (time.perf_counter() - t0)
+    steps = int(round(duration_s / config.sim.timestep_s))
+    per = sim.steps_per_control
+    t0 = time.perf_counter()
+    for _ in range(steps // per):
+        sim.engine.step(None, per)
+    engine = nworld * (steps // per) * per * config.sim.timestep_s / (time.perf_counter() - t0)
+    return batch, engine
+
+
 def _reference_rtf(duration_s: float) -> tuple[float, float]:
     """(RTF, steps/s) of dm-control's swimmer6 stepped with zero action."""
     from dm_control import suite
@@ -171,6 +200,7 @@ def _median(xs):
 def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 10.0,
               reference_s: float = 10.0, sweep_repeats: int = 2,
               sweep_spec: "str | os.PathLike | dict | None" = None, memory_crawl_s: float = 40.0,
+              batch_repeats: int | None = None,
               log: Callable[[str], None] | None = None) -> dict[str, Any]:
     """Run the benchmarks; returns medians, per-repeat values and ratios (see module doc).
 
@@ -181,6 +211,7 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
         crawl_s: simulated seconds per crawl measurement (also the bare stepping span).
         sweep_repeats: repeats of the 1- vs 2-worker sweep (0 skips it).
         memory_crawl_s: crawl length of the peak-memory child (0 skips it).
+        batch_repeats: repeats of the batched-worlds benchmark (None: ``repeats``; 0 skips).
     """
     log = log or (lambda s: None)
     base = config or default_config()
@@ -251,6 +282,19 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
                            "wall_s_1_worker": _median(walls[1]), "wall_s_2_workers": _median(walls[2]),
                            "ratio_2_vs_1": _median(sweep_ratio), "ratio_per_repeat": sweep_ratio,
                            "tables_equal": out["tables_equal"]}
+    batch_repeats = repeats if batch_repeats is None else batch_repeats
+    if batch_repeats > 0:
+        rows: dict[str, list[float]] = {"bare_native": [], "batch": [], "engine": [],
+                                        "batch_vs_bare": [], "controller_share": []}
+        for r in range(batch_repeats):
+            bn = _bare_rtf(model_nat, states_nat, spc)
+            b, e = _batch_rtf(nat, BATCH_WORLDS, BATCH_THREADS, crawl_s)
+            for k, v in zip(rows, (bn, b, e, b / bn, 1.0 - b / e)):
+                rows[k].append(v)
+            log(f"batch {r + 1}/{batch_repeats}: {BATCH_WORLDS} worlds on {BATCH_THREADS} "
+                f"threads {b:.1f}x aggregate, engine alone {e:.1f}x, serial bare {bn:.1f}x")
+        result["batch"] = {"worlds": BATCH_WORLDS, "threads": BATCH_THREADS,
+                           **{k: _median(v) for k, v in rows.items()}, "per_repeat": rows}
     if memory_crawl_s > 0:
         result["peak_memory_mib"] = {
             "callback": peak_memory_mib(cb, memory_crawl_s),
@@ -283,6 +327,13 @@ def format_table(res: dict[str, Any]) -> str:
         rows.append((f"sweep of {sw['runs']} crawls ({sw['spec']}), 1 / 2 workers",
                      f"{sw['wall_s_1_worker']:.1f} s / {sw['wall_s_2_workers']:.1f} s",
                      f"2 workers = {sw['ratio_2_vs_1']:.2f} x (target <= 0.6)"))
+    if "batch" in res:
+        bt = res["batch"]
+        rows.append((f"BatchSimulation, {bt['worlds']} native crawls on {bt['threads']} threads "
+                     "(aggregate)", f"{bt['batch']:.1f}x",
+                     f"{bt['batch_vs_bare']:.2f} x serial bare native mj_step (target >= 1.7)"))
+        rows.append(("its engine alone (mujoco.batch, controls held)", f"{bt['engine']:.1f}x",
+                     f"controller share {100 * bt['controller_share']:.0f} % (target <= 15 %)"))
     if "peak_memory_mib" in res:
         pm = res["peak_memory_mib"]
         rows.append((f"peak memory of one {pm['crawl_s']:g} s crawl process (max RSS)",

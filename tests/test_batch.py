@@ -1,0 +1,72 @@
+"""Batched worlds (caterpillar_mj.batch): each world of a BatchSimulation is the serial
+native-backend Simulation of its config and seed.
+
+``mujoco.batch`` is bit-identical to one MjData per world and the controller is the same
+code on the world's rows (the legs of all worlds in one LegBank), so the bound below
+(1 nm after 20 s; measured 0) leaves room for rounding only.
+"""
+
+import numpy as np
+import pytest
+
+import caterpillar_mj as cm
+from caterpillar_mj.batch import BatchSimulation
+from caterpillar_mj.metrics import compute_metrics
+
+POSITION_BOUND_M = 1e-9
+
+
+def _native(randomize=True):
+    return cm.load_config(overrides={"controller.backend": "native",
+                                     "sim.randomize.enabled": randomize})
+
+
+@pytest.mark.parametrize("terrain", ["flat", "vertical"])
+def test_each_world_matches_the_serial_simulation(terrain):
+    config, seeds, duration_s = _native(), [0, 1, 2, 3, 4, 5, 6, 7], 20.0
+    batch = BatchSimulation(config, terrain, seeds, threads=2)
+    assert batch.expanded_fields, "randomized worlds must differ in their model fields"
+    trajs = batch.run(duration_s)
+    strides = set()
+    for seed, tr in zip(seeds, trajs):
+        with cm.Simulation(config, terrain, seed=seed) as sim:
+            ref = sim.run(duration_s)
+        assert not ref.failed and not tr.failed
+        assert tr.qpos.shape == ref.qpos.shape
+        assert np.abs(tr.qpos - ref.qpos).max() <= POSITION_BOUND_M
+        assert np.abs(tr.cable_tension_n - ref.cable_tension_n).max() <= 1e-6
+        assert tr.events == ref.events
+        m_ref, seg_ref = compute_metrics(ref)
+        m, seg = compute_metrics(tr)
+        assert m["strides"] == m_ref["strides"] >= 5
+        for key, value in m_ref.items():   # every chapter-8 measure
+            assert m[key] == pytest.approx(value, rel=1e-9, abs=1e-12, nan_ok=True), key
+        assert [s["duty_factor"] for s in seg] == pytest.approx(
+            [s["duty_factor"] for s in seg_ref], rel=1e-9)
+        strides.add(round(m["stride_length_m"], 9))
+    assert len(strides) > 1, "different seeds (randomized parameters) must crawl differently"
+
+
+def test_a_divergent_world_fails_alone():
+    overrides = [None, {"strut.force_n": 1e9}, None]
+    batch = BatchSimulation(_native(), "flat", [0, 1, 2], threads=2, overrides=overrides)
+    trajs = batch.run(3.0)
+    assert [t.failed for t in trajs] == [False, True, False]
+    assert "diverged" in trajs[1].error and trajs[1].time_s[-1] < 0.1
+    assert trajs[0].time_s[-1] == pytest.approx(3.0) and trajs[2].time_s[-1] == pytest.approx(3.0)
+    with cm.Simulation(_native(), "flat", seed=0) as sim:   # the others are unaffected
+        np.testing.assert_array_equal(trajs[0].qpos, sim.run(3.0).qpos)
+    assert batch.failed.tolist() == [False, True, False]
+
+
+def test_bad_arguments_name_the_field():
+    with pytest.raises(ValueError, match="^controller.backend"):
+        BatchSimulation(cm.load_config(), "flat", [0])
+    with pytest.raises(ValueError, match="^seeds"):
+        BatchSimulation(_native(), "flat", [])
+    with pytest.raises(ValueError, match="^overrides"):
+        BatchSimulation(_native(), "flat", [0, 1], overrides=[None])
+    with pytest.raises(ValueError, match="^engine"):
+        BatchSimulation(_native(), "flat", [0], engine="cuda")
+    with pytest.raises(ValueError, match="^duration_s"):
+        BatchSimulation(_native(), "flat", [0]).run(-1.0)
