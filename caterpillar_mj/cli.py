@@ -107,9 +107,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("spec", type=pathlib.Path)
     p.add_argument("--out", type=pathlib.Path, required=True)
     p.add_argument("--workers", type=_positive_int, default=1)
-    p.add_argument("--backend", choices=["local", "dask", "threads"], default="local",
+    p.add_argument("--backend", choices=["local", "dask", "threads", "batch"], default="local",
                    help="local: a process per run (default); dask: a Dask cluster; threads: "
-                        "in-process threads (pays with --set controller.backend=native)")
+                        "in-process threads (pays with --set controller.backend=native); "
+                        "batch: runs of one model as one BatchSimulation on --workers threads "
+                        "(needs controller.backend: native)")
     p.add_argument("--scheduler", help="address of an existing Dask scheduler")
 
     p = sub.add_parser("train", help="learn a linear policy with Augmented Random Search")

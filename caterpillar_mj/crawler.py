@@ -57,15 +57,20 @@ def crawl(terrain="flat", duration_s: float = 30.0, config: Config | None = None
             or not (math.isfinite(duration_s) and duration_s > 0)):
         raise ValueError(f"duration_s: expected a positive number of seconds, got {duration_s!r}")
     terrain = parse_terrain(terrain, seed=seed)
-    shortest = min_duration_s(config)
-    if duration_s < shortest:
-        raise FieldError("duration_s", f"{duration_s!r} s is shorter than the metrics need: at "
-                         f"least {shortest:g} s (sim.settle_time_s + 2 x sim.record_period_s)")
+    check_duration(config, duration_s)
     with Simulation(config, terrain, seed=seed) as sim:
         traj = sim.run(duration_s, progress=progress)
         config = sim.config   # as simulated (sim.randomize: the parameters drawn from the seed)
     metrics, per_segment = compute_metrics(traj, terrain)
     return CrawlResult(terrain.label, float(duration_s), int(seed), config, traj, metrics, per_segment)
+
+
+def check_duration(config: Config, duration_s: float) -> None:
+    """Raise :class:`FieldError` on ``duration_s`` shorter than the metrics need (s)."""
+    shortest = min_duration_s(config)
+    if duration_s < shortest:
+        raise FieldError("duration_s", f"{duration_s!r} s is shorter than the metrics need: at "
+                         f"least {shortest:g} s (sim.settle_time_s + 2 x sim.record_period_s)")
 
 
 _ROWS = [  # key, label, scale, unit

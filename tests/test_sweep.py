@@ -250,6 +250,22 @@ def test_threads_backend_runs_native_crawls_like_processes(tmp_path):
     assert b",ok," in tables[0]
 
 
+def test_batch_backend_runs_native_crawls_like_processes(tmp_path):
+    """Runs of one model as the worlds of one BatchSimulation (randomized: every seed its
+    own parameters) give the process backend's table; callback runs are refused."""
+    spec = sweep.parse_spec({"duration_s": 2.0, "seeds": [0, 1, 2], "terrains": ["flat", "vertical"],
+                             "overrides": {"sim.settle_time_s": 0.5, "sim.randomize.enabled": True,
+                                           "controller.backend": "native"}})
+    tables = [run_sweep(spec, tmp_path / backend, workers=2, backend=backend,
+                        progress=False).table_path.read_bytes()
+              for backend in ("local", "batch")]
+    assert tables[0] == tables[1]
+    assert tables[0].count(b",ok,") == 6
+    callback = sweep.parse_spec({"duration_s": 2.0, "seeds": [0], "terrains": ["flat"]})
+    with pytest.raises(sweep.SweepSpecError, match="^backend"):
+        run_sweep(callback, tmp_path / "cb", backend="batch", progress=False)
+
+
 def test_worker_exception_is_recorded():
     """An exception inside a run (not a divergence) becomes an ``error`` record."""
     record = sweep.run_task({"hash": "x", "terrain": "moon", "seed": 0, "duration_s": 1.0,

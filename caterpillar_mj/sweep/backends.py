@@ -1,5 +1,6 @@
-"""Where the runs execute: ``local`` worker processes, ``dask``, or ``threads``; the
-local workers' exit when the sweep process is killed or interrupted."""
+"""Where the runs execute: ``local`` worker processes, ``dask``, ``threads``, or ``batch``
+(runs of one model as the worlds of one :class:`caterpillar_mj.BatchSimulation`); the local
+workers' exit when the sweep process is killed or interrupted."""
 
 from __future__ import annotations
 
@@ -9,11 +10,13 @@ import os
 import time
 from typing import Callable, Sequence
 
-from .records import _error_record, run_task
+from .records import _error_record, run_batch, run_task
 from .spec import Run
 
 
-BACKENDS = ("local", "dask", "threads")
+BACKENDS = ("local", "dask", "threads", "batch")
+#: The batch backend's largest batch (worlds per BatchSimulation).
+MAX_BATCH_WORLDS = 64
 # A worker process that dies (e.g. a segfault) breaks the whole local pool; its runs are
 # resubmitted to a fresh pool this many times before they are recorded as errors.
 MAX_POOL_RESTARTS = 2
@@ -124,3 +127,20 @@ def _execute_threads(runs: Sequence[Run], workers: int, scheduler, finished: Cal
         except BaseException:
             pool.shutdown(wait=False, cancel_futures=True)   # running crawls finish first
             raise
+
+
+def _execute_batch(runs: Sequence[Run], workers: int, scheduler, finished: Callable) -> None:
+    """Runs grouped by model (config, terrain, duration: only the seed differs) into batches
+    of at most :data:`MAX_BATCH_WORLDS` worlds, each stepped on ``workers`` threads by
+    ``mujoco.batch`` with one vectorised controller (native-backend runs only)."""
+    import json
+
+    groups: dict[str, list[Run]] = {}
+    for run in runs:
+        key = json.dumps([run.config, run.terrain_label, run.duration_s], sort_keys=True)
+        groups.setdefault(key, []).append(run)
+    for group in groups.values():
+        for i in range(0, len(group), MAX_BATCH_WORLDS):
+            chunk = group[i:i + MAX_BATCH_WORLDS]
+            for run, record in zip(chunk, run_batch([r.task() for r in chunk], workers)):
+                finished(run, record)

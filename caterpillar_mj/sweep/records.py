@@ -48,6 +48,37 @@ def run_task(task: Mapping[str, Any]) -> dict:
     return record
 
 
+def run_batch(tasks: "list[Mapping[str, Any]]", threads: int) -> list[dict]:
+    """Simulate runs of one model (the same config, terrain and duration; one seed each) as
+    the worlds of one :class:`caterpillar_mj.BatchSimulation`; one record per task, as
+    :func:`run_task` makes it (a world that fails is recorded alone)."""
+    from ..batch import BatchSimulation
+    from ..crawler import check_duration
+    from ..metrics import compute_metrics
+
+    t0 = time.perf_counter()
+    records = [{"hash": t["hash"], "status": STATUS_OK, "error": "", "metrics": {}} for t in tasks]
+    try:
+        first = tasks[0]
+        config = from_dict(first["config"])
+        check_duration(config, first["duration_s"])
+        sim = BatchSimulation(config, first["terrain"], [t["seed"] for t in tasks], threads=threads)
+        trajs = sim.run(first["duration_s"])
+        for record, traj in zip(records, trajs):
+            metrics, _ = compute_metrics(traj, sim.terrain)
+            record["metrics"] = json_safe(metrics)
+            if traj.failed:
+                record["status"], record["error"] = STATUS_FAILED, traj.error
+    except Exception as exc:   # recorded, never fatal to the sweep
+        for record in records:
+            record.update(status=STATUS_ERROR, error=f"{type(exc).__name__}: {exc}",
+                          traceback=traceback.format_exc(limit=8), metrics={})
+    wall = (time.perf_counter() - t0) / len(tasks)
+    for record in records:
+        record["wall_s"], record["pid"] = wall, os.getpid()
+    return records
+
+
 def _error_record(run: Run, exc: BaseException) -> dict:
     return {"hash": run.hash, "status": STATUS_ERROR, "error": f"{type(exc).__name__}: {exc}",
             "metrics": {}, "wall_s": None}

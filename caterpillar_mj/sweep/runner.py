@@ -11,7 +11,7 @@ import tempfile
 import time
 from typing import Iterable
 
-from .backends import BACKENDS, _execute_dask, _execute_local, _execute_threads
+from .backends import BACKENDS, _execute_batch, _execute_dask, _execute_local, _execute_threads
 from .records import RUNS_DIR, STATUS_OK, _read_run, _write_run
 from .spec import Run, SweepSpec, SweepSpecError, load_spec
 from .table import (PLOT_FILE, SPREAD_FILE, TABLE_FILE, _cell, build_table, terrain_spread,
@@ -50,7 +50,9 @@ def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike,
         out_dir: output folder (created if needed).
         workers: worker processes (local backend, or a new Dask ``LocalCluster``), or
             threads (``threads`` backend).
-        backend: ``local``, ``dask`` or ``threads`` (in-process, for native-backend runs).
+        backend: ``local``, ``dask``, ``threads`` (in-process, for native-backend runs) or
+            ``batch`` (native-backend runs of one model as the worlds of one batch, stepped
+            on ``workers`` threads).
         scheduler: address of a running Dask scheduler (``dask`` backend only).
         progress: show a progress bar (tqdm, on stderr).
         retry_failed: also rerun runs recorded as failed or errored.
@@ -70,6 +72,9 @@ def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike,
         raise SweepSpecError("scheduler", "joining a scheduler needs the dask backend")
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise SweepSpecError("workers", f"expected a positive integer, got {workers!r}")
+    if backend == "batch" and any(r.config["controller"]["backend"] != "native" for r in spec.runs):
+        raise SweepSpecError("backend", "batch steps the laws as MuJoCo actuators: set "
+                             "controller.backend: native in the spec's overrides")
     out_dir = pathlib.Path(out_dir)
     (out_dir / RUNS_DIR).mkdir(parents=True, exist_ok=True)
     for stale in (out_dir / RUNS_DIR).glob(".*.tmp"):   # a writer killed mid-write
@@ -86,7 +91,7 @@ def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike,
     try:
         if todo:
             execute = {"local": _execute_local, "dask": _execute_dask,
-                       "threads": _execute_threads}[backend]
+                       "threads": _execute_threads, "batch": _execute_batch}[backend]
 
             def finished(run: Run, record: dict) -> None:
                 _write_run(out_dir, run, record)
