@@ -161,9 +161,14 @@ class BatchSimulation:
         # One leg bank for every world's legs and grips: a tick moves them all at once.
         self.legs = LegBank(self.nworld, LowLevelController._has_leg(ix), ix.leg_act,
                             ix.grip_eq, ix.touch_adr)
+        # Per-world filter time constants (the tempo of stride-frequency control), where the
+        # engine has per-world model fields.
+        field = getattr(self.engine, "model_field", None)
+        dynprm = field("actuator_dynprm") if field is not None else [None] * self.nworld
         self.cores = []
         for w, (cfg, m, wd) in enumerate(zip(self.configs, self.models, self.worlds)):
-            low = make_low_level(cfg, ix, self.terrain, m, wd, legs=(self.legs, w))
+            low = make_low_level(cfg, ix, self.terrain, m, wd, legs=(self.legs, w),
+                                 dynprm=dynprm[w])
             self.cores.append(Core(cfg, self.terrain, m, wd, ix, low))
         from .control.hierarchy import HighLevelController
         self.highs = [HighLevelController(cfg) for cfg in self.configs]

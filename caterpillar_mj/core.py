@@ -133,12 +133,13 @@ class HighLevel(Protocol):
 
 def make_low_level(config: Config, index: views.ModelIndex, terrain: Terrain,
                    model: mujoco.MjModel, data: mujoco.MjData,
-                   legs=None) -> LowLevelController:
+                   legs=None, dynprm=None) -> LowLevelController:
     """The low-level controller of ``config.controller.backend`` for ``data`` (``legs``: a
-    row of a shared leg bank, see :class:`LowLevelController`)."""
+    row of a shared leg bank, see :class:`LowLevelController`; ``dynprm``: where a native
+    controller sets its filter time constants, by default ``model.actuator_dynprm``)."""
     if config.controller.backend == "native":
         from .control.native import NativeLowLevelController
-        return NativeLowLevelController(config, index, terrain, model, data, legs)
+        return NativeLowLevelController(config, index, terrain, model, data, legs, dynprm)
     return LowLevelController(config, index, terrain, legs)
 
 
@@ -200,7 +201,7 @@ class Core:
                 id(self.index): self.index, id(self.low.law): self.low.law,
                 id(self.data): data, id(self.model): model}
         low = copy.deepcopy(self.low, memo)
-        low._bound = low._rows = None   # re-bind the cached views of data to the new data
+        low.rebind(model, data)
         new = Core(self.config, self.terrain, model, data, self.index, low)
         new.events, new.step_count = list(self.events), self.step_count
         new._next_terrain_check = self._next_terrain_check

@@ -104,3 +104,27 @@ def test_native_model_layout():
     shear = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_TENDON, "shear_3")
     assert m.tendon_stiffness[shear] == pytest.approx(2 * cfg.shear.stiffness_n_m_rad)
 
+
+
+def test_tempo_changes_match_the_callback_backend():
+    """Stride-frequency control on the native backend: the filter time constants become
+    tau / tempo in the model (actuator_dynprm) at each change; 15 s of the suite's crawl
+    with a new random frequency action every second agrees with the callback backend
+    (measured 7e-14 m)."""
+    from caterpillar_mj import suite
+
+    qpos = {}
+    for backend in ("callback", "native"):
+        cfg = cm.load_config(overrides={"controller.backend": backend})
+        env = suite.load("crawl", task_kwargs={"random": 0, "config": cfg})
+        env.reset()
+        rng, rows, tempi = np.random.default_rng(3), [], set()
+        for i in range(1500):
+            if i % 100 == 0:
+                action = rng.uniform(-1.0, 1.0, 2)
+            env.step(action)
+            rows.append(env.physics.data.qpos.copy())
+            tempi.add(env.physics.low.tempo)
+        qpos[backend] = np.array(rows)
+        assert len(tempi) >= 10   # the tempo did change
+    assert np.abs(qpos["callback"] - qpos["native"]).max() <= STATE_BOUND_M

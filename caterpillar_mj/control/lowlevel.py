@@ -120,6 +120,10 @@ class LowLevelController:
         self._set_tempo_constants(1.0)
         self.bank.reset(self.world, float(time_s))
 
+    def rebind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """Forget the cached views of the old ``data`` (after a copy onto ``model`` / ``data``)."""
+        self._bound = self._rows = None
+
     @staticmethod
     def _has_leg(index: views.ModelIndex) -> np.ndarray:
         n = index.n_segments

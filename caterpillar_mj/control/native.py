@@ -51,12 +51,16 @@ class NativeLowLevelController(LowLevelController):
 
     Not a physics callback: the simulation installs none for this backend. Bound to one
     ``MjData`` (``data``), whose cable ``ctrl`` / ``act`` it keeps in step with the
-    commands; it writes them only when a command changes.
+    commands; it writes them only when a command changes. The tempo (:meth:`set_tempo`)
+    sets the filter time constants in ``dynprm`` (the model's ``actuator_dynprm``, or a
+    batch world's row of it).
     """
 
     def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain,
-                 model: mujoco.MjModel, data: mujoco.MjData, legs=None):
+                 model: mujoco.MjModel, data: mujoco.MjData, legs=None,
+                 dynprm: np.ndarray | None = None):
         self._data = data
+        self._dynprm = model.actuator_dynprm if dynprm is None else dynprm
         self._act_adr = np.asarray(model.actuator_actadr[index.cable_act], dtype=np.int64)
         if np.any(self._act_adr < 0):
             raise ValueError("the model has no filter state on its cable actuators: build it "
@@ -92,15 +96,21 @@ class NativeLowLevelController(LowLevelController):
         act[self._slow_adr] = slow
         act[self._fast_adr] = fast
 
-    def set_tempo(self, tempo: float, time_s: float) -> None:
-        """Only tempo 1: the filter time constants are compiled into the model here.
+    def rebind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        super().rebind(model, data)
+        self._data, self._dynprm = data, model.actuator_dynprm
 
-        Raises:
-            ValueError: ``tempo`` is not 1 (use the callback backend, as the suite does).
-        """
-        if float(tempo) != 1.0:
-            raise ValueError(f"tempo: the native backend runs at tempo 1 only, got {tempo!r}; "
-                             "use controller.backend: callback")
+    def _set_tempo_constants(self, tempo: float) -> None:
+        """As the callback backend's, and the filter actuators' time constants: tau / tempo
+        for the cable filters (cf) and the slow cf^2 part, half that for its fast part. The
+        filter states are continuous across the change, and ``filterexact`` goes on
+        integrating them exactly with the new constants: cf = c + (cf_c - c) e and the cf^2
+        parts (c^2 + 2 c a e, a^2 e^2) stay exact when e decays at the new rate from then on."""
+        super()._set_tempo_constants(tempo)
+        tau, dyn = self.law.filter_tau_s, self._dynprm
+        dyn[self.index.cable_act, 0] = tau
+        dyn[self._slow_act, 0] = tau
+        dyn[self._fast_act, 0] = tau / 2
 
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         raise RuntimeError("the native backend has no physics callback")

@@ -51,6 +51,10 @@ class Engine(Protocol):
     def set_model_field(self, name: str, values: np.ndarray) -> None:
         """Per-world values ``(nworld, ...)`` of the MjModel field ``name``."""
 
+    def model_field(self, name: str) -> np.ndarray:
+        """Live ``(nworld, ...)`` per-world values of the MjModel field ``name`` (writes take
+        effect at the next step). Optional: an engine without it has one model for all."""
+
     def step(self, ids: np.ndarray | None, nstep: int) -> None:
         """Advance worlds ``ids`` (all if None) by ``nstep`` calls to ``mj_step``.
 
@@ -89,6 +93,9 @@ class MujocoBatchEngine:
 
     def set_model_field(self, name: str, values: np.ndarray) -> None:
         self._batch.expand(name)[:] = values
+
+    def model_field(self, name: str) -> np.ndarray:
+        return self._batch.expand(name)
 
     def step(self, ids: np.ndarray | None, nstep: int) -> None:
         import mujoco.batch
