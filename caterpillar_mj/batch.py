@@ -357,6 +357,7 @@ class _Recorder:
         self.sim = sim
         self.samples: list[tuple[np.ndarray, dict[str, np.ndarray]]] = []
         self.per_world: list[list[tuple]] = [[] for _ in range(sim.nworld)]
+        self._stacked: dict[str, np.ndarray] | None = None
 
     def record(self, alive: np.ndarray) -> None:
         s, e, ix = self.sim, self.sim.engine, self.sim.index
@@ -382,8 +383,12 @@ class _Recorder:
 
     def trajectory(self, w: int) -> Trajectory:
         s = self.sim
-        picked = [block for alive, block in self.samples if w in alive]
-        raw = {k: np.asarray([b[k][w] for b in picked]) for k in picked[0]}
+        if self._stacked is None:   # every key once as (sample, world, ...)
+            self._stacked = {k: np.stack([b[k] for _, b in self.samples])
+                             for k in self.samples[0][1]}
+            self._alive = np.stack([np.isin(np.arange(s.nworld), a) for a, _ in self.samples])
+        rows = self._alive[:, w]
+        raw = {k: v[rows, w] for k, v in self._stacked.items()}
         command, cf_start, t_command, tau, step, stride = (np.asarray(v) for v in
                                                            zip(*self.per_world[w]))
         elapsed = raw["state"][:, 0] - t_command
