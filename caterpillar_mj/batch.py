@@ -103,7 +103,7 @@ class BatchSimulation:
             exactly as ``Simulation(config, terrain, seed)``.
         threads: engine threads (None: every CPU).
         engine: ``mujoco`` (``mujoco.batch``, C threads) or ``warp`` (MJWarp; optional
-            dependency ``mujoco-warp``).
+            dependency ``mujoco-warp``); None: ``config.sim.engine``.
         overrides: optional per-world config overrides, ``{dotted.key: value}`` per world,
             applied after the world's randomization (e.g. one world's ``strut.force_n``).
         initial_noise_m: as :class:`Simulation`'s (m).
@@ -115,7 +115,7 @@ class BatchSimulation:
 
     def __init__(self, config: Config | None = None, terrain: "str | Terrain" = "flat",
                  seeds: Sequence[int] = (0,), threads: int | None = None,
-                 engine: str = "mujoco",
+                 engine: str | None = None,
                  overrides: Sequence[Mapping[str, Any] | None] | None = None,
                  initial_noise_m: float = 0.0):
         base = config or default_config()
@@ -153,6 +153,7 @@ class BatchSimulation:
                     self.model.neq, self.model.nmocap, self.model.ntendon):
                 raise ValueError("overrides: every world must compile to the same structure "
                                  "(only parameter values may differ)")
+        engine = base.sim.engine if engine is None else engine
         self.engine = _make_engine(engine, self.model, self.nworld, threads)
         self.engine_name = engine
         self._expand_model_fields()

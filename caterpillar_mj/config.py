@@ -293,6 +293,8 @@ class SimParams(_Section):
     gravity_m_s2: float = _f(0.0, 100.0)
     record_period_s: float = _pos()           # trajectory sampling period
     randomize: Randomize = _f(kind=Randomize)  # random parameters per seed (off by default)
+    # the engine of a BatchSimulation: mujoco (mujoco.batch, C threads) or warp (MJWarp)
+    engine: str = _f(choices=("mujoco", "warp"), kind=str, default="mujoco")
 
 
 @dataclasses.dataclass(frozen=True)

@@ -106,5 +106,6 @@ sim:
     strut_force_frac: 0.1    # [P] strut.force_n x U(0.9, 1.1)
     cable_stiffness_frac: 0.1  # [P] both cable stiffnesses x U(0.9, 1.1)
     initial_noise_m: 1.0e-4  # [P] initial strut lengths + N(0, 0.1 mm)
+  engine: mujoco             # [P] BatchSimulation engine: mujoco (mujoco.batch) or warp (MJWarp)
 controller:
   backend: callback          # callback (Python impedance law, reference) or native

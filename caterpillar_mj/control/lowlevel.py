@@ -25,6 +25,9 @@ from .legbank import LegBank
 from .legs import Grip
 
 
+_LOCKED = int(Grip.LOCKED)
+
+
 class CommandError(ValueError):
     """A command has the wrong shape, is not finite or is outside [0, 1]."""
 
@@ -146,7 +149,7 @@ class LowLevelController:
 
     def any_locked(self) -> bool:
         """True while at least one foot is locked."""
-        return bool((self.bank.grip[self.world] == Grip.LOCKED).any())
+        return _LOCKED in self.bank.grip[self.world]
 
     # --- tempo (stride-frequency control) ----------------------------------------------------
     def _set_tempo_constants(self, tempo: float) -> None:
