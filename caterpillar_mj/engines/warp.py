@@ -130,6 +130,9 @@ class WarpEngine:
             self._m.opt.warn_overflow = 0      # overflows are checked per call, not printed
             self._d = mjw.put_data(model, data, nworld=self.nworld, nconmax=nconmax, njmax=njmax)
         self._graphs: dict[int, object] = {}
+        self._model_arrays: dict[str, object] = {}   # the shared arrays of put_model
+        #: Model fields set per world that MJWarp does not use (see :meth:`set_model_field`).
+        self.unused_model_fields: set[str] = set()
         self._use_graph = bool(graph) and self.device.is_cuda
         self._timestep = np.full(self.nworld, float(model.opt.timestep))
 
@@ -159,32 +162,61 @@ class WarpEngine:
             raise KeyError(f"field {name!r}: allowed {STATE_FIELDS + DERIVED_FIELDS}") from None
 
     def set_model_field(self, name: str, values: np.ndarray) -> None:
-        """Per-world values ``(nworld, ...)`` of the MjModel field ``name`` (``opt_*``: ``opt.*``).
+        """Per-world values ``(nworld, ...)`` of the MjModel field ``name``.
+
+        ``name`` as ``mujoco.batch`` spells it (``geom_friction``, ``opt.timestep``; also
+        ``opt_timestep``). A field that MJWarp's ``Model`` does not have is not used by its
+        physics (e.g. ``dof_M0``): it is accepted and listed in :attr:`unused_model_fields`.
 
         Raises:
-            NotImplementedError: MJWarp has no per-world (batched) array for ``name``.
+            NotImplementedError: MJWarp has the field but no per-world (batched) array for it,
+                or holds it in another layout than ``MjModel``.
             ValueError: ``values`` is not of shape ``(nworld,) + model.<name>.shape``.
         """
         wp = self._wp
-        owner, attr = (self._m.opt, name[4:]) if name.startswith("opt_") else (self._m, name)
-        if not self._batchable(owner, attr):
-            raise NotImplementedError(
-                f"model field {name!r} has no per-world array in mujoco_warp "
-                f"(batchable: fields whose Model spec leads with '*', e.g. geom_friction, "
-                f"body_mass, actuator_gainprm, actuator_biasprm, opt_timestep)")
-        host = getattr(self.model.opt, attr) if owner is self._m.opt else getattr(self.model, name)
+        is_opt = name.startswith(("opt.", "opt_"))
+        attr = name[4:] if is_opt else name
+        owner = self._m.opt if is_opt else self._m
+        host = getattr(self.model.opt if is_opt else self.model, attr, None)
+        if host is None:
+            raise ValueError(f"model field {name!r}: MjModel has no such field")
         shape = (self.nworld,) + np.shape(host)
-        values = np.asarray(values, dtype=np.float64)
+        values = np.asarray(values)
         if values.shape != shape:
             raise ValueError(f"model field {name!r}: values of shape {values.shape}, expected {shape}")
-        old = getattr(owner, attr)
-        new = wp.array(values.astype(np.float32).reshape(
-            (self.nworld,) + tuple(old.shape[1:]) + self._dtype_shape(old.dtype)),
-            dtype=old.dtype, device=self.device)
+        if not any(f.name == attr for f in dataclasses.fields(owner)):
+            self.unused_model_fields.add(name)
+            return
+        if not self._batchable(owner, attr):
+            raise NotImplementedError(
+                f"model field {name!r} has no per-world array in mujoco_warp (batchable: the "
+                f"Model fields whose array spec leads with '*', e.g. geom_friction, body_mass, "
+                f"actuator_gainprm, actuator_biasprm, opt.timestep)")
+        key = ("opt." if is_opt else "") + attr
+        original = self._model_arrays.setdefault(key, getattr(owner, attr))
+        dtype = original.numpy().dtype
+        same_layout = original.size * max(1, int(np.prod(self._dtype_shape(original.dtype)))) \
+            == np.size(host) * original.shape[0] and np.allclose(
+                original.numpy()[0].reshape(-1), np.asarray(host, dtype=dtype).reshape(-1),
+                rtol=1e-6, atol=0.0)
+        if not same_layout:
+            raise NotImplementedError(
+                f"model field {name!r}: mujoco_warp holds it in another layout than MjModel")
+        new = wp.array(values.astype(dtype).reshape(
+            (self.nworld,) + tuple(original.shape[1:]) + self._dtype_shape(original.dtype)),
+            dtype=original.dtype, device=self.device)
         setattr(owner, attr, new)
-        if name == "opt_timestep":
+        if key == "opt.timestep":
             self._timestep = values.astype(np.float64).copy()
         self._graphs.clear()
+
+    def reset(self) -> None:
+        """Every world to the model's reset state (``mj_resetData``), warm starts zeroed."""
+        data = mujoco.MjData(self.model)
+        mujoco.mj_resetData(self.model, data)
+        for name in STATE_FIELDS:
+            self._fields[name][:] = getattr(data, name)
+        self._warmstart[:] = 0.0
 
     def step(self, ids: np.ndarray | Sequence[int] | None, nstep: int) -> None:
         """Advance worlds ``ids`` (all if None) by ``nstep`` substeps (``mujoco_warp.step``).
@@ -231,7 +263,7 @@ class WarpEngine:
 
     @staticmethod
     def _batchable(owner, attr: str) -> bool:
-        for f in dataclasses.fields(type(owner)):
+        for f in dataclasses.fields(owner):
             if f.name == attr:
                 shape = getattr(f.type, "shape", ())
                 return bool(shape) and shape[0] == "*"
