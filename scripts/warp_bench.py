@@ -10,7 +10,8 @@ those of docs/performance.md, section "MJWarp engine". Usage::
   ``WarpEngine(...)`` to the end of its first ``step``.
 * **warm**: the same in a subprocess with the default cache already filled.
 * **ms/step**: from a crawling state (2 s of the native-backend crawl), ``step(None, steps)``
-  with the controls held, after one warm-up call; the median of 3 repeats.
+  with the controls held, after one warm-up call; the median of 3 repeats, each followed by
+  the same ``steps`` of the same worlds on ``mujoco.batch`` with one thread (the C reference).
 """
 
 from __future__ import annotations
@@ -22,6 +23,8 @@ import subprocess
 import sys
 import tempfile
 import time
+
+import numpy as np
 
 _FIRST_STEP = r"""
 import time, sys
@@ -47,25 +50,36 @@ def first_step_s(device: str, cache_dir: str | None) -> float:
     return float(out.strip().splitlines()[-1])
 
 
-def ms_per_step(device: str, nworlds: list[int], steps: int, repeats: int = 3) -> dict[int, float]:
-    """Median wall ms per ``mujoco_warp`` step of ``nworld`` worlds from a crawling state."""
+def ms_per_step(device: str, nworlds: list[int], steps: int,
+                repeats: int = 3) -> tuple[dict[int, float], dict[int, float]]:
+    """Median wall ms per step of ``nworld`` worlds from a crawling state: MJWarp, and
+    ``mujoco.batch`` on one thread (the C reference), interleaved repeat by repeat."""
     from caterpillar_mj.config import load_config
+    from caterpillar_mj.engines import MujocoBatchEngine
     from caterpillar_mj.engines.warp import WarpEngine
     from caterpillar_mj.simulation import Simulation
 
     sim = Simulation(load_config("caterpillar").replace(**{"controller.backend": "native"}))
     sim.run(2.0)
-    result = {}
+    warp_ms, c_ms = {}, {}
     for n in nworlds:
         engine = WarpEngine(sim.model, n, device=device, data=sim.data)
+        c_engine = MujocoBatchEngine(sim.model, n, nthread=1)
+        for name in ("time", "qpos", "qvel", "act", "ctrl", "mocap_pos", "eq_active"):
+            c_engine.field(name)[:] = engine.field(name)
         engine.step(None, 1)
-        times = []
+        c_engine.step(None, 1)
+        times, c_times = [], []
         for _ in range(repeats):
             t = time.perf_counter()
             engine.step(None, steps)
             times.append((time.perf_counter() - t) / steps * 1e3)
-        result[n] = sorted(times)[len(times) // 2]
-    return result
+            t = time.perf_counter()
+            c_engine.step(None, steps)
+            c_times.append((time.perf_counter() - t) / steps * 1e3)
+        warp_ms[n] = sorted(times)[len(times) // 2]
+        c_ms[n] = sorted(c_times)[len(c_times) // 2]
+    return warp_ms, c_ms
 
 
 def main(argv=None) -> int:
@@ -81,8 +95,11 @@ def main(argv=None) -> int:
         with tempfile.TemporaryDirectory() as cache:
             report["cold_first_step_s"] = first_step_s(args.device, cache)
     report["warm_first_step_s"] = first_step_s(args.device, None)
-    report["ms_per_step"] = ms_per_step(args.device, args.nworld, args.steps)
-    report["world_steps_per_s"] = {n: n * 1e3 / ms for n, ms in report["ms_per_step"].items()}
+    warp_ms, c_ms = ms_per_step(args.device, args.nworld, args.steps)
+    report["ms_per_step"] = warp_ms
+    report["world_steps_per_s"] = {n: n * 1e3 / ms for n, ms in warp_ms.items()}
+    report["c_1thread_ms_per_step"] = c_ms
+    report["warp_over_c_time"] = {n: warp_ms[n] / c_ms[n] for n in warp_ms}
     text = json.dumps(report, indent=2)
     print(text)
     if args.json:

@@ -22,21 +22,30 @@ How it maps the interface onto MJWarp:
   went through the device is a float32 value (a float32 -> float64 -> float32 round trip is
   exact, so pushing back unchanged values adds no error). ``time`` is kept in float64 on the
   host (``timestep`` added once per substep, as ``mj_step`` does), not read from the device's
-  float32 clock. From a crawling state 400 substeps stay within about 1e-6 m of MuJoCo C.
+  float32 clock; ``ctrl``, ``mocap_pos`` and ``eq_active`` are inputs and are not read back.
+  Measured from a 2 s crawling state over 1 s: sites and slide joints within 8e-7 m of
+  MuJoCo C, hinge angles within 1.5e-4 rad (a leg contact that flickers every substep makes
+  a short strut's two hinges chatter against each other in float32).
 * **eq_active** is float on the host (1.0 on, 0.0 off) and bool on the device.
 * **Failures**: after each call the advanced worlds are checked for a bad state (NaN, inf or
-  ``|x| > 1e10`` in ``qpos``/``qvel``/``act``, as ``mj_checkPos``/``mj_checkVel``/``mj_checkAcc``)
+  ``|x| > 1e10`` in ``qpos``/``qvel``/``act``, the bound of ``mj_checkPos``/``mj_checkVel``)
   and for a contact or constraint buffer overflow (contacts are a pool shared by all
   worlds, so an overflow marks every world that was advanced). Such worlds raise
   :class:`~caterpillar_mj.engines.EngineError` and keep the state they had before the call;
   the other worlds advance.
-* **Per-world model fields** (:meth:`~WarpEngine.set_model_field`): MJWarp's batchable model
-  arrays (leading ``*`` dimension: ``geom_friction``, ``body_mass``, ``actuator_gainprm``,
-  ``actuator_biasprm``, ``opt.timestep`` as ``opt_timestep`` ...) are replaced by
-  ``(nworld, ...)`` arrays. As with ``mujoco.batch``'s expanded fields, constants derived
-  from them at compile time (``body_subtreemass``, ``dof_invweight0`` ...) are not recomputed.
+* **Per-world model fields** (:meth:`~WarpEngine.set_model_field`, names as
+  ``mujoco.batch``: ``geom_friction``, ``opt.timestep``): MJWarp's batchable model arrays
+  (leading ``*`` dimension: ``geom_friction``, ``body_mass``, ``body_inertia``,
+  ``actuator_gainprm``, ``actuator_biasprm``, ``*_invweight0``, ``opt.timestep`` ...) are
+  replaced by ``(nworld, ...)`` arrays. A field MJWarp's ``Model`` lacks is unused by its
+  physics (``dof_M0``) and is accepted; one it has without a per-world array raises
+  ``NotImplementedError``. As with ``mujoco.batch``, nothing derived is recomputed: the
+  caller passes consistent values (``BatchSimulation`` passes every field in which the
+  worlds' compiled models differ).
+* **Threads**: on Warp's CPU device each kernel runs on one thread.
 
-On a CUDA device each distinct ``nstep`` is captured once as a CUDA graph (``graph=True``).
+On a CUDA device each distinct ``nstep`` is captured once as a CUDA graph (``graph=True``;
+not yet run on a GPU: ``graph=False`` launches the kernels one by one).
 """
 
 from __future__ import annotations
