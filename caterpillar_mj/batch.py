@@ -199,16 +199,8 @@ class BatchSimulation:
     # --- lifecycle -----------------------------------------------------------------------
     def reset(self) -> None:
         """Every world back to its initial pose (as :meth:`Simulation.reset`)."""
-        e, m = self.engine, self.model
-        reset = getattr(e, "reset", None)
-        if reset is not None:
-            reset()
-        else:
-            e.field("time")[:] = 0.0
-            for name, value in (("qpos", m.qpos0), ("qvel", 0.0), ("act", 0.0), ("ctrl", 0.0),
-                                ("eq_active", m.eq_active0),
-                                ("mocap_pos", m.body_pos[m.body_mocapid >= 0])):
-                e.field(name)[:] = value
+        e = self.engine
+        e.reset(None)
         for w, core in enumerate(self.cores):
             if self.initial_noise_m[w] > 0:
                 core.perturb_struts(np.random.default_rng(self.seeds[w]), self.initial_noise_m[w])

@@ -65,6 +65,9 @@ class Engine(Protocol):
     def forward(self, ids: np.ndarray | None = None) -> None:
         """``mj_forward`` of worlds ``ids`` (derived fields of the current state)."""
 
+    def reset(self, ids: np.ndarray | None = None) -> None:
+        """Worlds ``ids`` (all if None) to the model's defaults, as ``mj_resetData``."""
+
 
 class MujocoBatchEngine:
     """``nworld`` worlds on ``mujoco.batch.Batch`` (C threads; the caller's thread included).
@@ -107,6 +110,11 @@ class MujocoBatchEngine:
 
     def forward(self, ids: np.ndarray | None = None) -> None:
         self._batch.forward(ids)
+
+    def reset(self, ids: np.ndarray | None = None) -> None:
+        """Worlds ``ids`` (all if None) to the model's defaults, as ``mj_resetData`` (the
+        solver warm starts included); no forward pass."""
+        self._batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
 
     def get_data(self, world: int) -> mujoco.MjData:
         """A new ``MjData`` holding world ``world``'s state (for rendering)."""

@@ -219,13 +219,15 @@ class WarpEngine:
             self._timestep = values.astype(np.float64).copy()
         self._graphs.clear()
 
-    def reset(self) -> None:
-        """Every world to the model's reset state (``mj_resetData``), warm starts zeroed."""
+    def reset(self, ids: np.ndarray | Sequence[int] | None = None) -> None:
+        """Worlds ``ids`` (all if None) to the model's reset state (``mj_resetData``), warm
+        starts zeroed."""
+        ids = self._ids(ids)
         data = mujoco.MjData(self.model)
         mujoco.mj_resetData(self.model, data)
         for name in STATE_FIELDS:
-            self._fields[name][:] = getattr(data, name)
-        self._warmstart[:] = 0.0
+            self._fields[name][ids] = getattr(data, name)
+        self._warmstart[ids] = 0.0
 
     def step(self, ids: np.ndarray | Sequence[int] | None, nstep: int) -> None:
         """Advance worlds ``ids`` (all if None) by ``nstep`` substeps (``mujoco_warp.step``).
