@@ -27,6 +27,7 @@ loop over one ``MjData`` per world).
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any, Mapping, Sequence
 
@@ -170,7 +171,8 @@ class BatchSimulation:
         for w, (cfg, m, wd) in enumerate(zip(self.configs, self.models, self.worlds)):
             low = make_low_level(cfg, ix, self.terrain, m, wd, legs=(self.legs, w),
                                  dynprm=dynprm[w])
-            self.cores.append(Core(cfg, self.terrain, m, wd, ix, low))
+            forward = functools.partial(self.engine.forward, np.array([w]))
+            self.cores.append(Core(cfg, self.terrain, m, wd, ix, low, forward))
         from .control.hierarchy import HighLevelController
         self.highs = [HighLevelController(cfg) for cfg in self.configs]
         self._idle_until = np.full(self.nworld, -np.inf)   # the high levels' quiet times (s)
@@ -235,25 +237,18 @@ class BatchSimulation:
 
     def _tick(self, alive: np.ndarray) -> None:
         """The control tick of every live world: all legs and grips at once
-        (:meth:`LegBank.update`), the touchdowns locked, then the events and the high level
-        of each world that has an event or whose high level is due (:meth:`Core.after_legs`);
-        the others' high levels would return their last output unchanged."""
+        (:meth:`LegBank.update`), then :meth:`Core.tick` (the touchdowns locked, the events,
+        the high level) of each world that has an event or whose high level is due; the
+        others' high levels would return their last output unchanged."""
         e = self.engine
         time = e.field("time")
         worlds = None if alive.size == self.nworld else alive
-        tw, tj, ow, oj = self.legs.update(time, e.field("ctrl"), e.field("sensordata"),
-                                          e.field("eq_active"), worlds)
-        touch: dict[int, list[int]] = {}
-        off: dict[int, list[int]] = {}
-        for w, j in zip(tw.tolist(), tj.tolist()):
-            self.cores[w].low._lock(self.worlds[w], j)
-            touch.setdefault(w, []).append(j)
-        for w, j in zip(ow.tolist(), oj.tolist()):
-            off.setdefault(w, []).append(j)
-        due = time[alive] >= self._idle_until[alive]
-        for w in set(alive[due].tolist()) | touch.keys() | off.keys():
+        tw, _, ow, _ = self.legs.update(time, e.field("ctrl"), e.field("sensordata"),
+                                        e.field("eq_active"), worlds)
+        due = set(alive[time[alive] >= self._idle_until[alive]].tolist())
+        for w in due.union(tw.tolist(), ow.tolist()):
             high = self.highs[w]
-            self.cores[w].after_legs(high, touch.get(w, []), off.get(w, []))
+            self.cores[w].tick(high)
             self._idle_until[w] = high.idle_until_s()
 
     def _step_engine(self, alive: np.ndarray, k: int) -> None:

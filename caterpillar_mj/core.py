@@ -151,6 +151,8 @@ class Core:
         terrain: the surface the model was built on.
         model, data: the compiled model (:meth:`compile`) and its data; the core does not
             own them (a dm-control ``Physics`` may).
+        forward: what runs ``mj_forward`` on ``data`` at a reset (None: ``mj_forward``; a
+            batch world: its engine's forward of that world).
 
     Attributes:
         index: element ids of the model. low: the low-level controller. events: list of
@@ -160,8 +162,10 @@ class Core:
 
     def __init__(self, config: Config, terrain: Terrain, model: mujoco.MjModel,
                  data: mujoco.MjData, index: views.ModelIndex | None = None,
-                 low: LowLevelController | None = None):
+                 low: LowLevelController | None = None, forward=None):
         self.config, self.terrain, self.model, self.data = config, terrain, model, data
+        # mj_forward of this core's data (a batch world: its engine's forward of that world)
+        self._forward = forward
         self.index = index if index is not None else views.ModelIndex.from_model(model)
         self.native = config.controller.backend == "native"
         self.low = low if low is not None else make_low_level(config, self.index, terrain,
@@ -226,8 +230,11 @@ class Core:
         """Low level to rest at the current pose: stance commands, legs lowered, ``mj_forward``
         with no Python callback, and every foot locked where it stands."""
         self.begin_reset()
-        with mjcb.suspended():
-            mujoco.mj_forward(self.model, self.data)
+        if self._forward is not None:
+            self._forward()
+        else:
+            with mjcb.suspended():
+                mujoco.mj_forward(self.model, self.data)
         self.finish_reset()
 
     def begin_reset(self) -> None:

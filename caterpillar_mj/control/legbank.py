@@ -73,6 +73,9 @@ class LegBank:
         self._move_col, self._speed_col = self.move_time_s[:, None], self.search_speed_m_s[:, None]
         self._reach_col = self.reach_m[:, None]
         self._buf = {k: np.empty((W, L)) for k in ("elapsed", "u", "h", "q", "out")}
+        # per world: (touchdowns, lift-offs) of the last update() not yet taken by its
+        # controller (LowLevelController.update_legs of a shared bank)
+        self.pending: list[tuple[list[int], list[int]] | None] = [None] * W
 
     # --- per world -----------------------------------------------------------------------------
     def configure(self, w: int, press_m: float, stroke_m: float, reach_m: float,
@@ -214,6 +217,7 @@ class LegBank:
         if worlds is not None:
             changed &= _rows(worlds, self.nworld)
         if not changed.any():
+            self._set_pending(worlds, _NONE, _NONE, _NONE, _NONE)
             return _NONE, _NONE, _NONE, _NONE
         w, j = np.nonzero(changed)
         before, after = g[w, j], new[w, j]
@@ -223,7 +227,23 @@ class LegBank:
         g[w[keep], j[keep]] = after[keep]
         if off.any():
             eq_active[w[off], self.grip_eq[j[off]]] = 0
-        return w[touch], j[touch], w[off], j[off]
+        out = w[touch], j[touch], w[off], j[off]
+        self._set_pending(worlds, *out)
+        return out
+
+    def _set_pending(self, worlds, tw, tj, ow, oj) -> None:
+        """Each updated world's (touchdowns, lift-offs), for its controller to take."""
+        if self.nworld == 1:   # a bank of one: its controller reads update()'s result
+            return
+        ids = range(self.nworld) if worlds is None else np.asarray(worlds).tolist()
+        touch: dict[int, list[int]] = {w: [] for w in ids}
+        off: dict[int, list[int]] = {w: [] for w in ids}
+        for w, j in zip(tw.tolist(), tj.tolist()):
+            touch[w].append(j)
+        for w, j in zip(ow.tolist(), oj.tolist()):
+            off[w].append(j)
+        for w in ids:
+            self.pending[w] = (touch[w], off[w])
 
 
 def _transition_table() -> np.ndarray:

@@ -311,21 +311,31 @@ class LowLevelController:
         Returns:
             (touchdowns, lift-offs): leg indices that locked / released in this period.
 
+        The legs of a shared bank (a batch's world) were moved by the batch's one
+        :meth:`LegBank.update` of every world: this takes the world's results and locks its
+        touchdowns.
+
         Raises:
-            RuntimeError: the legs are a row of a shared bank (its batch updates them).
+            RuntimeError: a shared bank's world whose legs the batch has not updated.
         """
-        rows = self._rows
-        if rows is None or rows[0] is not data:
-            if self.bank.nworld != 1:
+        bank = self.bank
+        if bank.nworld != 1:
+            pending = bank.pending[self.world]
+            if pending is None:
                 raise RuntimeError("these legs are a row of a batch's leg bank: the batch "
-                                   "updates them (LegBank.update)")
-            rows = self._rows = (data, data.ctrl[None], data.sensordata[None],
-                                 data.eq_active[None])
-        _, touch, _, off = self.bank.update(np.array([data.time]), rows[1], rows[2], rows[3])
-        touchdowns = touch.tolist()
+                                   "updates them first (LegBank.update)")
+            bank.pending[self.world] = None
+            touchdowns, liftoffs = pending
+        else:
+            rows = self._rows
+            if rows is None or rows[0] is not data:
+                rows = self._rows = (data, data.ctrl[None], data.sensordata[None],
+                                     data.eq_active[None])
+            _, touch, _, off = bank.update(np.array([data.time]), rows[1], rows[2], rows[3])
+            touchdowns, liftoffs = touch.tolist(), off.tolist()
         for j in touchdowns:
             self._lock(data, j)
-        return touchdowns, off.tolist()
+        return touchdowns, liftoffs
 
     def _lock(self, data: mujoco.MjData, j: int) -> None:
         """Pin foot ``j`` to the terrain (its grip on) and start its return path."""
