@@ -372,6 +372,10 @@ def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: 
                         objtype=mujoco.mjtObj.mjOBJ_GEOM, objname=names.foot(j),
                         reftype=mujoco.mjtObj.mjOBJ_BODY, refname="world",
                         intprm=[1, 0, 1])
+    # The whole body's centre-of-mass velocity (the suite's reward and observation): the
+    # subtree of bar 0, computed by MuJoCo at the velocity stage of every step.
+    spec.add_sensor(name=names.COM_VELOCITY_SENSOR, type=S.mjSENS_SUBTREELINVEL,
+                    objtype=mujoco.mjtObj.mjOBJ_BODY, objname=names.bar(0))
     if config.cpg.gait == "wave":
         # Gravity / orientation sense of the wave gait: the proper acceleration of every bar
         # with a leg, in its own frame (at rest: g, pointing away from the ground).

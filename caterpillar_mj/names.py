@@ -79,6 +79,10 @@ def grip_anchor(j: int) -> str:
     return f"grip_{j}_anchor"
 
 
+#: Velocity of the whole body's centre of mass (subtree of bar 0), world frame (m/s).
+COM_VELOCITY_SENSOR = "body_com_velocity"
+
+
 def bar_axis_sensor(j: int) -> str:
     """Orientation (gravity) sensor of bar j: its z axis (bottom to top) in the world frame."""
     return f"bar_{j}_zaxis"

@@ -57,6 +57,7 @@ class ModelIndex:
     bar_mid_site: np.ndarray       # (N+1,)
     has_leg: np.ndarray = None     # (N+1,) bool: bar j carries leg j
     gravity_adr: np.ndarray = None  # (N+1, 3) sensordata addresses of the gravity sensors, -1 where none
+    com_velocity_adr: np.ndarray = None  # (3,) sensordata addresses of the body COM velocity
 
     @classmethod
     def from_model(cls, model: mujoco.MjModel) -> "ModelIndex":
@@ -103,6 +104,8 @@ class ModelIndex:
             has_leg=np.array(has, dtype=bool),
             gravity_adr=np.array([model.sensor_adr[k] + np.arange(3) if k >= 0 else [-1, -1, -1]
                                   for k in grav], dtype=np.int64).reshape(-1, 3),
+            com_velocity_adr=model.sensor_adr[_id(model, O.mjOBJ_SENSOR,
+                                                  names.COM_VELOCITY_SENSOR)] + np.arange(3),
         )
 
 

@@ -514,5 +514,6 @@
     <contact geom1="foot_6" body2="world" name="foot_6_touch"/>
     <contact geom1="foot_7" body2="world" name="foot_7_touch"/>
     <contact geom1="foot_8" body2="world" name="foot_8_touch"/>
+    <subtreelinvel body="bar_0" name="body_com_velocity"/>
   </sensor>
 </mujoco>
