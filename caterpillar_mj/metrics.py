@@ -22,9 +22,13 @@ Definitions:
     ``STANDING_S``; thesis Fig. 8.5 "resting force"). Gravity makes T_rest differ from
     F_s0/2 when the stance command's rest length is not the standing length;
   * centre-of-mass height (Fig. 8.3): distance of the centre of mass from the surface;
-    ``com_height_stage{1,2,3}_m`` are its means while the newest stride is in step 1
-    (stage 1), steps 2..N-2 (stage 2) and step N-1 (stage 3, until the next stride starts),
-    ``com_height_range_m`` its max - min after settling;
+    ``com_height_stage{1,2,3}_m`` are its means over the thesis's stages (8.2.1) of every
+    stride that starts after settling and completes: stage 1 = step 1, stage 2 = steps
+    2..N-2, stage 3 = steps N-1..N+1 (L(N) lifts, the three anterior segments extend one per
+    step, the stride ends at L(N)'s touchdown), each step k of a stride ending at the
+    touchdown of L(k-1) (7.3; :func:`stride_steps`). Strides overlap (the next starts at
+    L(N-2)'s touchdown), so stage 3 of one stride and stage 1 of the next share their
+    time; ``com_height_range_m`` is the max - min after settling;
   * max legs lifted: most legs commanded up at once (strides overlap, so up to 5; bars
     without a leg do not count);
   * max segments contracting: most segments at once whose mean cable command is >= 0.5
@@ -131,6 +135,42 @@ def swing_windows(traj: Trajectory, segment: int, settle_s: float) -> list[tuple
     return windows
 
 
+def stride_steps(traj: Trajectory, settle_s: float) -> np.ndarray:
+    """Step boundaries (s) of every stride that starts after ``settle_s`` and completes,
+    shape (strides, N + 2): column 0 is the start of step 1 (lift-off of L0), column k the
+    end of step k (the first touchdown of L(k-1) after the end of step k - 1; thesis 7.3)."""
+    n = traj.n_segments
+    downs = [_events(traj, "touchdown", j) for j in range(n + 1)]
+    starts = _events(traj, "liftoff", 0)
+    rows = []
+    for t0 in starts[starts >= settle_s]:
+        row = [float(t0)]
+        for j in range(n + 1):
+            later = downs[j][downs[j] > row[-1]]
+            if not later.size:
+                break
+            row.append(float(later[0]))
+        if len(row) == n + 2:
+            rows.append(row)
+    return np.array(rows).reshape(len(rows), n + 2)
+
+
+def stage_masks(traj: Trajectory, settle_s: float) -> dict[int, np.ndarray]:
+    """Samples in crawl stage 1, 2 and 3 (thesis 8.2.1) of any stride of :func:`stride_steps`:
+    stage 1 = step 1, stage 2 = steps 2..N-2, stage 3 = steps N-1..N+1 (bool per sample; a
+    sample can be in stage 3 of one stride and stage 1 of the next)."""
+    n, t = traj.n_segments, traj.time_s
+    bounds = stride_steps(traj, settle_s)
+    spans = {1: (0, 1), 2: (1, n - 2), 3: (n - 2, n + 1)}
+    out = {}
+    for stage, (a, b) in spans.items():
+        mask = np.zeros(len(t), dtype=bool)
+        for row in bounds:
+            mask |= (t >= row[a]) & (t < row[b])
+        out[stage] = mask
+    return out
+
+
 def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
                     settle_s: float | None = None) -> tuple[dict, list[dict]]:
     """All chapter-8 measures: ``(metrics, per_segment)`` with the keys of docs/interface.md."""
@@ -210,11 +250,11 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
     bar = float(traj.config["geometry"]["bar_length_m"])
     detached = bool((~locked_any).any() or (np.abs(height) > 3 * bar).any())
 
-    step = np.asarray(traj.cpg_step)
     com_h = np.abs(height)
+    stages = stage_masks(traj, settle_s)
 
-    def stage_mean(mask):
-        mask = mask & after
+    def stage_mean(stage):
+        mask = stages[stage]
         return float(com_h[mask].mean()) if mask.any() else float("nan")
 
     seg_mean = lambda key: _mean([row[key] for row in per_segment])
@@ -238,9 +278,9 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
         "max_legs_lifted": int(lifted.max()),
         "max_segments_contracting": int(contracting.max()),
         "detached": detached,
-        "com_height_stage1_m": stage_mean(step == 1),
-        "com_height_stage2_m": stage_mean((step >= 2) & (step <= n - 2)),
-        "com_height_stage3_m": stage_mean(step == n - 1),
+        "com_height_stage1_m": stage_mean(1),
+        "com_height_stage2_m": stage_mean(2),
+        "com_height_stage3_m": stage_mean(3),
         "com_height_range_m": float(np.ptp(com_h[after])) if after.any() else float("nan"),
     }
     metrics["stride_lengths_m"] = [float(x) for x in stride_lengths]

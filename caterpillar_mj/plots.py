@@ -57,19 +57,19 @@ def segment_lengths(result, path: pathlib.Path, window_s: float = 10.0) -> pathl
 
 
 def centre_of_mass(result, path: pathlib.Path) -> pathlib.Path:
-    """Fig. 8.3: centre-of-mass path coloured by crawl stage (of the newest stride: stage 1 =
-    step 1, stage 2 = steps 2..N-2, stage 3 = step N-1), a marker every 0.1 s."""
+    """Fig. 8.3: centre-of-mass path coloured by crawl stage (thesis 8.2.1, of each stride:
+    stage 1 = step 1, stage 2 = steps 2..N-2, stage 3 = steps N-1..N+1, drawn over the next
+    stride's stage 1 that it overlaps), a marker every 0.1 s."""
+    from .metrics import stage_masks
+
     traj = result.trajectory
-    n = traj.n_segments
     fig, ax = _figure(figsize=(8, 3))
     com = traj.com_xz_m * 1e3
-    step = np.asarray(traj.cpg_step)
-    stage = np.where(step == 1, 1, np.where((step >= 2) & (step <= n - 2), 2,
-                                            np.where(step == n - 1, 3, 0)))
+    masks = stage_masks(traj, 0.0)
     ax.plot(com[:, 0], com[:, 1], color="0.7", lw=0.6)
     colours = {1: "tab:blue", 2: "tab:green", 3: "tab:red"}
     for k, c in colours.items():
-        m = stage == k
+        m = masks[k]
         ax.plot(com[m, 0], com[m, 1], ".", color=c, ms=1.5, label=f"stage {k}")
         starts = np.flatnonzero(m & ~np.roll(m, 1))
         ax.plot(com[starts, 0], com[starts, 1], "o", mfc="none", color=c, ms=5)

@@ -104,13 +104,37 @@ def test_centre_of_mass_nearly_constant(flat40):
     assert m["com_height_range_m"] <= 0.15 * 5e-3
 
 
-@pytest.mark.xfail(strict=True, reason="not reproduced: the stage-3 front hangs from L5 and "
-                   "sags under gravity (stage 3 ~0.14 mm below stage 2); docs/model_notes.md")
+@pytest.mark.xfail(strict=True, reason="not reproduced: the lifted front (H6-H8) sags under "
+                   "gravity, a cantilever from L5 (stage 3 0.19 mm below stage 2); "
+                   "docs/model_notes.md")
 def test_centre_of_mass_raised_in_stage_3(flat40):
     """Fig. 8.3: "except during stage 3. In this stage the three anterior segments are lifted
-    and cause the C.M. to be raised": stage-3 mean height above the stage-2 mean."""
+    and cause the C.M. to be raised": stage-3 mean height (steps 7-9, 8.2.1) above the
+    stage-2 mean (steps 2-6). Measured 3.36 against 3.55 mm."""
     m = flat40["metrics"]
     assert m["com_height_stage3_m"] > m["com_height_stage2_m"]
+
+
+def test_stages_are_the_thesis_steps():
+    """8.2.1 / 7.3: the metrics' stages are steps 1 / 2-6 / 7-9 of each stride, step k ending
+    at the touchdown of L(k-1); "the next stride begins when leg L6 touches the ground", i.e.
+    at the end of step 7, inside the former stride's stage 3 (within one 10 ms control
+    period), so stage 3 overlaps the next stride's stage 1 by steps 8-9."""
+    from caterpillar_mj.metrics import stage_masks, stride_steps
+
+    traj = cm.crawl("flat", 14.0).trajectory
+    bounds = stride_steps(traj, 5.0)
+    assert len(bounds) >= 3 and np.all(np.diff(bounds, axis=1) > 0)
+    period = cm.load_config().sim.control_period_s
+    for row, nxt in zip(bounds[:-1], bounds[1:]):
+        assert abs(nxt[0] - row[7]) <= period + 1e-9, (row, nxt)   # next L0 lift at L6 touchdown
+    masks = stage_masks(traj, 5.0)
+    t = traj.time_s
+    row = bounds[0]
+    inside = (t >= row[6]) & (t < row[9])
+    assert np.array_equal(masks[3] & inside, inside)              # steps 7-9: stage 3
+    assert not (masks[2] & inside & (t >= row[7])).any()          # steps 8-9 are no stage 2
+    assert (masks[1] & masks[3]).any()                            # the stride overlap
 
 
 def test_shortest_crawl_measures_and_a_shorter_one_is_refused():
