@@ -28,7 +28,7 @@ def _checks(name, count):
 
 
 @pytest.mark.parametrize("name, index", _checks("constant-force", 4) + _checks("tetanic-table", 4)
-                         + _checks("grounded-chain", 2) + _checks("strut-threshold", 3)
+                         + _checks("grounded-chain", 5) + _checks("strut-threshold", 3)
                          + _checks("ablation", 3) + _checks("scaling", 5)
                          + _checks("schedule", 2))
 def test_study_check(name, index):

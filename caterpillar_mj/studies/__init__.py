@@ -10,7 +10,8 @@ study               what is measured                                            
 constant-force      constant-force cables (K -> 0) have no restoring stiffness;  6.1.1, 6.1.4
                     under a bending torque the segment folds below
                     K_crit = 2 M / b^2 (eq. 6.16 has no solution there)
-grounded-chain      a grounded chain, leg L8 lifted, H8 bent: low vs high K_M    6.3.3, Fig 6.17
+grounded-chain      a grounded chain, L8 lifted, H7 bent: K_M x1 / x20 / x100,   6.3.3, Fig 6.17
+                    rigid legs (vs a linear model) and the leg servo
 tetanic-table       Table 8.2 both rows: model cable (calibrated) and muscle     8.3, Table 8.2
 strut-threshold     crawl vs strut force F_s0 x0.1 .. x3: the threshold          8.5.2
 ablation            contact feedback on / off (timed CPG) on flat, vertical,     9.2
