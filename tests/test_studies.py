@@ -78,3 +78,30 @@ def test_cli_study_bad_input_exits_2(tmp_path, capsys):
         main(["study", "nonsense"])
     assert exc.value.code == 2
     assert main(["study", "tetanic-table", "--json", str(tmp_path / "no" / "s.json")]) == 2
+
+
+def test_grounded_chain_figure(tmp_path):
+    """The Fig. 6.17 figure of the grounded-chain study is a PNG (the cached study)."""
+    from caterpillar_mj.studies.plots import plot_study
+
+    out = plot_study(study("grounded-chain"), tmp_path / "chain.png")
+    assert out is not None and out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_linear_chain_one_dof_limit():
+    """6.3.3: with K_M -> infinity the linear chain is the one-DOF mechanism of Fig. 6.17b:
+    every grounded segment bends by the same angle, alternating in sign; with K_M = 0 the
+    bend stays in the bent segment (a grounded chain of independent pinned segments)."""
+    import numpy as np
+
+    from caterpillar_mj.studies.chain import linear_chain_rad
+
+    n = CFG.geometry.n_segments
+    before = np.full(2 * n, CFG.cpg.stance_command)
+    after = before.copy()
+    after[2 * n - 4], after[2 * n - 3] = before[0] + 0.25, before[0] - 0.25   # H(N-1)
+    stiff = linear_chain_rad(CFG, 1e3, before, after)
+    assert np.allclose(np.abs(stiff), abs(stiff[-1]), rtol=0.01)
+    assert np.all(np.sign(stiff[1:]) == -np.sign(stiff[:-1]))
+    free = linear_chain_rad(CFG, 0.0, before, after)
+    assert np.allclose(free[:-1], 0.0, atol=1e-12) and free[-1] < 0

@@ -138,7 +138,7 @@ def linear_chain_rad(config: Config, k_m_n_m_rad: float, filtered_before, filter
         bend[i, i], bend[i, i + 1] = -1.0, 1.0
         shear[i, i] = shear[i, i + 1] = -0.5
     a = bend.T @ np.diag(stiff) @ bend + k_m_n_m_rad * shear.T @ shear
-    phi = np.linalg.solve(a, bend.T @ load)
+    phi = np.linalg.lstsq(a, bend.T @ load, rcond=None)[0]   # K_M = 0: phi up to a common turn
     return bend @ phi
 
 

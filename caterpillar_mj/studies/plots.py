@@ -62,7 +62,39 @@ def _scaling(study: Study, path: pathlib.Path) -> pathlib.Path:
     return _save(fig, path)
 
 
-_PLOTS = {"strut-threshold": _strut_threshold, "scaling": _scaling}
+def _grounded_chain(study: Study, path: pathlib.Path) -> pathlib.Path:
+    """Fig. 6.17: bend change of every segment after bending H7, measured and predicted."""
+    rows = study.rows
+    seg = np.arange(1, len(rows) + 1)
+    fig, (a1, a2) = _figure(1, 2, figsize=(10, 3.6), sharey=True)
+    keys = sorted({k[len("d_theta_rigid_x"):-len("_deg")] for r in rows for k in r
+                   if k.startswith("d_theta_rigid_x")}, key=float)
+    for f, colour in zip(keys, ("tab:blue", "tab:orange", "tab:red")):
+        a1.plot(seg, [r[f"d_theta_rigid_x{f}_deg"] for r in rows], "o-", color=colour,
+                label=f"K_M x{f} measured")
+        a1.plot(seg[:-1], [r[f"predicted_x{f}_deg"] for r in rows[:-1]], "x:", color=colour,
+                label=f"K_M x{f} linear model")
+    a1.plot(seg[:-1], [r["predicted_one_dof_deg"] for r in rows[:-1]], "k--", lw=0.8,
+            label="K_M -> infinity (one DOF)")
+    a1.set_title("rigid legs (the thesis's supports)", fontsize=9)
+    servo = sorted({k[len("d_theta_servo_x"):-len("_deg")] for r in rows for k in r
+                    if k.startswith("d_theta_servo_x")}, key=float)
+    for f, colour in zip(servo, ("tab:blue", "tab:orange")):
+        a2.plot(seg, [r[f"d_theta_servo_x{f}_deg"] for r in rows], "o-", color=colour,
+                label=f"K_M x{f}")
+    a2.set_title("the model's leg servo", fontsize=9)
+    for ax in (a1, a2):
+        ax.axhline(0.0, color="0.6", lw=0.6)
+        ax.set_xticks(seg, [f"H{i}" for i in seg])
+        ax.set_yscale("symlog", linthresh=0.5)
+        ax.legend(fontsize=6)
+    a1.set_ylabel("bend change (deg)")
+    fig.suptitle("Grounded chain, L8 lifted, H7 bent (thesis 6.3.3, Figs. 6.16-6.18)")
+    return _save(fig, path)
+
+
+_PLOTS = {"strut-threshold": _strut_threshold, "scaling": _scaling,
+          "grounded-chain": _grounded_chain}
 
 
 def plot_study(study: Study, path) -> pathlib.Path | None:
