@@ -138,12 +138,16 @@ class Physics(mujoco.Physics):
         super()._reload_from_data(data)
         self.model_index = views.ModelIndex.from_model(self.model.ptr)
         self._state_buffer = np.empty(_mujoco.mj_stateSize(self.model.ptr, _STATE_SIG))
+        self._surface_reads = _SurfaceReads(self.model_index, self.data.ptr)
         self.failure = None
 
     def _attach(self, core: Core) -> None:
         self._detach()
         self.core = core
         self._projector = SurfaceProjector(core.terrain)
+        # Whether the terrain has enough pieces for Terrain.candidate_mask to prune (it
+        # returns None otherwise, whatever the points).
+        self._prune = core.terrain.candidate_mask(np.zeros((1, 2))) is not None
         # Unregister when this physics goes away, even without free(). The finalizer holds
         # the core (and so the MjData): its address cannot be reused before it unregisters.
         self._finalizer = weakref.finalize(self, core.close)
@@ -263,21 +267,55 @@ class Physics(mujoco.Physics):
         return d.subtree_linvel[self.model_index.bar_body[0]][[0, 2]].copy()
 
     def surface_state(self) -> SurfaceState:
-        """Position, velocity and orientation of the body along the terrain surface."""
-        ix, d = self.model_index, self.data.ptr
-        com = views.centre_of_mass_xz(ix, d)
-        points = np.vstack([com[None], views.bar_mid_xz(ix, d)])
-        s, height, angle, curvature = self._projector.project(points)
+        """Position, velocity and orientation of the body along the terrain surface.
+
+        Computed once per control step by the task, so it reads ``MjData`` through views
+        made once (:class:`_SurfaceReads`) and projects with floats; the arithmetic is that of
+        :meth:`caterpillar_mj.Terrain.project` and :mod:`caterpillar_mj.views`.
+        """
+        r = self._surface_reads
+        m, d = self.model.ptr, self.data.ptr
+        cx, cz = float(r.com[0]), float(r.com[2])
+        mids = r.site_xpos[r.mid_site]            # (N+1, 3): fresh
+        projector = self._projector
+        mask = (None if not self._prune else   # exact pruning on long terrains
+                self.core.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
+        if mask is None:
+            s, height, a0, curvature = projector.project_one(cx, cz)
+            angles = [projector.project_one(x, z)[2] for x, _, z in mids.tolist()]
+        else:
+            s, height, a0, curvature = projector.project_one(cx, cz, np.flatnonzero(mask[0]))
+            angles = [projector.project_one(x, z, np.flatnonzero(row))[2]
+                      for (x, _, z), row in zip(mids.tolist(), mask[1:])]
         # The bar's anterior axis is its body x axis; its angle in the x-z plane is -pitch.
-        rel = _wrap(-views.bar_pitch_rad(ix, d) - angle[1:])
+        pitch = np.arctan2(r.xmat[r.bar_xmat_02], r.xmat[r.bar_xmat_00])
+        rel = _wrap(-pitch - np.array(angles))
         # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning
         # toward the body) moves along the surface at v_t / (1 - k h).
-        scale = max(1.0 - float(curvature[0] * height[0]), 0.1)
-        vx, vz = self.centre_of_mass_velocity().tolist()
-        a0 = float(angle[0])
+        scale = max(1.0 - curvature * height, 0.1)
+        _mujoco.mj_subtreeVel(m, d)   # derived from cvel; writes only subtree_linvel/angmom
+        vx, vz = float(r.com_vel[0]), float(r.com_vel[2])
         velocity = (vx * math.cos(a0) + vz * math.sin(a0)) / scale
-        return SurfaceState(float(s[0]), float(height[0]), velocity,
-                            float(rel.sum()) / len(rel))
+        return SurfaceState(s, height, velocity, float(rel.sum()) / len(rel))
+
+
+class _SurfaceReads:
+    """Views into one ``MjData`` (its arrays never move) and the flat indices that
+    :meth:`Physics.surface_state` reads: centre of mass and its velocity (subtree of bar 0),
+    bar midpoints and the bars' rotation entries (row-major ``xmat``: 0 = xx, 2 = xz)."""
+
+    __slots__ = ("com", "com_vel", "site_xpos", "mid_site", "xmat", "bar_xmat_00",
+                 "bar_xmat_02")
+
+    def __init__(self, index: views.ModelIndex, data) -> None:
+        root = int(index.bar_body[0])
+        self.com = data.subtree_com[root]
+        self.com_vel = data.subtree_linvel[root]
+        self.site_xpos = data.site_xpos
+        self.mid_site = index.bar_mid_site
+        self.xmat = data.xmat.reshape(-1)
+        self.bar_xmat_00 = index.bar_body * 9
+        self.bar_xmat_02 = index.bar_body * 9 + 2
 
 
 def _wrap(angle: np.ndarray) -> np.ndarray:
