@@ -169,17 +169,16 @@ class Caterpillar(base.Task):
         """
         state, surface = self._measure(physics, refresh=True)
         time_s = float(physics.data.time)
-        locked = state["grip_state"] == int(Grip.LOCKED)
-        if locked.any():
+        grips = physics.low.grip
+        locked = grips.count(Grip.LOCKED)
+        if locked:
             self._unlocked_since = None
         elif self._unlocked_since is None:
             self._unlocked_since = time_s
+        effort = state["cable_command"]
         self.reward_terms = _RewardTerms(
-            float(rewards.tolerance(
-                surface.velocity_m_s, bounds=(self.target_velocity_m_s, float("inf")),
-                margin=self.target_velocity_m_s, value_at_margin=0.0, sigmoid="linear")),
-            surface.orientation_rad, float(np.count_nonzero(locked)) / locked.size,
-            float(state["cable_command"].sum()) / state["cable_command"].size)
+            _velocity_reward(surface.velocity_m_s, self.target_velocity_m_s),
+            surface.orientation_rad, locked / len(grips), float(effort.sum()) / effort.size)
         if not self.termination_reason:
             self.termination_reason = self._termination_reason(physics, time_s, surface)
 
@@ -197,10 +196,12 @@ class Caterpillar(base.Task):
 
     def _measure(self, physics: Physics, refresh: bool = False
                  ) -> tuple[dict[str, np.ndarray], SurfaceState]:
+        """(body observations, surface state) of ``physics`` now, measured once per state:
+        a cached measurement serves while the physics, its time and its ``qpos`` are the same."""
         d = physics.data.ptr
         cached = self._measured
         if (refresh or cached is None or cached[0] != id(physics) or cached[1] != d.time
-                or not np.array_equal(cached[2], d.qpos)):
+                or not (cached[2] == d.qpos).all()):
             cached = (id(physics), d.time, d.qpos.copy(), _body_observations(physics),
                       physics.surface_state())
             self._measured = cached
@@ -209,7 +210,10 @@ class Caterpillar(base.Task):
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
         """See the observation table of ``docs/suite.md``."""
         body, surface = self._measure(physics)
-        obs = collections.OrderedDict((key, value.copy()) for key, value in body.items())
+        # The measured arrays themselves go out (the caller may keep or edit them): the
+        # cache then forgets them, and a second call at the same state measures again.
+        self._measured = None
+        obs = collections.OrderedDict(body)
         obs["orientation"] = np.array([surface.orientation_rad])
         obs["velocity"] = np.array([surface.velocity_m_s])
         obs["height"] = np.array([surface.height_m])
@@ -230,6 +234,16 @@ class Caterpillar(base.Task):
         if not self.reward_terms:   # called before any step was measured
             self.after_step(physics)
         return 0.0 if self.termination_reason else None
+
+
+def _velocity_reward(velocity_m_s: float, target_m_s: float) -> float:
+    """``rewards.tolerance(velocity, bounds=(target, inf), margin=target, value_at_margin=0,
+    sigmoid="linear")`` on floats, with the same arithmetic: 1 from the target on, falling
+    linearly to 0 at standstill, 0 backwards (and for NaN)."""
+    if velocity_m_s >= target_m_s:
+        return 1.0
+    d = (target_m_s - velocity_m_s) / target_m_s
+    return 1.0 - d if abs(d) < 1.0 else 0.0
 
 
 class _RewardTerms(collections.abc.Mapping):
@@ -296,17 +310,24 @@ def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
         ActionError: wrong shape, a non-numeric entry or a non-finite entry (named by the
             spec's entry names); nothing has been changed.
     """
-    labels = spec.name.split("\t")
-    layout = ", ".join(labels) if len(labels) <= 4 else f"{labels[0]} .. {labels[-1]}"
     try:
         arr = np.asarray(action, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ActionError(f"action: expected {spec.shape[0]} numbers ({layout}), "
+        raise ActionError(f"action: expected {spec.shape[0]} numbers ({_layout(spec)}), "
                           f"got {action!r}") from None
     if arr.shape != spec.shape:
-        raise ActionError(f"action: expected shape {spec.shape} ({layout}), got shape {arr.shape}")
-    bad = np.flatnonzero(~np.isfinite(arr))
-    if bad.size:
-        which = ", ".join(f"{labels[i]}={arr[i]}" for i in bad)
+        raise ActionError(f"action: expected shape {spec.shape} ({_layout(spec)}), "
+                          f"got shape {arr.shape}")
+    finite = np.isfinite(arr)
+    if not finite.all():
+        labels = spec.name.split("\t")
+        which = ", ".join(f"{labels[i]}={arr[i]}" for i in np.flatnonzero(~finite))
         raise ActionError(f"action: entries must be finite, got {which}")
-    return np.clip(arr, spec.minimum, spec.maximum)
+    # np.clip's result for finite entries, without its Python-level dispatch.
+    return np.minimum(np.maximum(arr, spec.minimum), spec.maximum)
+
+
+def _layout(spec: specs.BoundedArray) -> str:
+    """The entry names of ``spec`` for an error message (first .. last when many)."""
+    labels = spec.name.split("\t")
+    return ", ".join(labels) if len(labels) <= 4 else f"{labels[0]} .. {labels[-1]}"
