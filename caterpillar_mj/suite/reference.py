@@ -6,6 +6,7 @@ import numpy as np
 from dm_control.rl import control
 
 from ..control.hierarchy import HighLevelController
+from ..core import TickState
 from .physics import Physics
 from .task import Caterpillar
 
@@ -31,11 +32,13 @@ def reference_policy(env: control.Environment):
     high = HighLevelController(physics.config)
 
     def policy(time_step) -> np.ndarray:
-        state = physics.snapshot()
         if time_step.first():
-            cables, legs = high.reset(state)
+            cables, legs = high.reset(physics.snapshot())
         else:
-            cables, legs = high.update(state, task.touchdowns, task.liftoffs)
+            # What Simulation's control tick passes: the fields the hierarchy reads, the full
+            # snapshot only if it reads another one.
+            cables, legs = high.update(TickState(physics._require_core()), task.touchdowns,
+                                       task.liftoffs)
         return np.concatenate([np.asarray(cables, dtype=np.float64),
                                np.asarray(legs, dtype=np.float64)])
 
