@@ -19,7 +19,9 @@ Measured, per repeat, in this order:
 4. ``reference``: dm-control suite ``swimmer6`` stepped with ``Physics.step`` (its own
    timestep), zero action: a yardstick for this machine;
    ``suite_hierarchy`` / ``suite_direct``: the dm-control ``crawl`` task stepped with
-   ``env.step`` (zero action / ``reference_policy``), each as a ratio to (1);
+   ``env.step`` (zero action / ``reference_policy``), each as a ratio to the crawl (1)
+   measured side by side with it (alternating :data:`SUITE_CHUNK_S` of each, same config;
+   the ratio of CPU times, :func:`_suite_vs_crawl`);
 5. sweep throughput: :data:`BENCH_SWEEP` (8 crawls of 30 s) with 1 and 2 workers from scratch
    (:func:`caterpillar_mj.sweep.benchmark_throughput`); the target is 2 workers <= 0.6 x;
 6. peak memory (max RSS) of one crawl process, measured in a child process;
@@ -150,24 +152,49 @@ def _reference_rtf(duration_s: float) -> tuple[float, float]:
     return n * dt / wall, n / wall
 
 
-def _suite_rtf(config: Config, action_mode: str, duration_s: float) -> float:
-    """RTF of the dm-control ``crawl`` task stepped with ``env.step`` (compilation and reset
-    excluded): hierarchy mode with the zero action, direct mode driven by
-    :func:`caterpillar_mj.suite.reference_policy` (both the thesis crawl)."""
+#: Span (s simulated) of the alternating chunks of :func:`_suite_vs_crawl`.
+SUITE_CHUNK_S = 0.5
+
+
+def _suite_vs_crawl(config: Config, action_mode: str, duration_s: float,
+                    chunk_s: float = SUITE_CHUNK_S) -> tuple[float, float]:
+    """(RTF of the suite, its speed as a ratio to the crawl's), measured side by side.
+
+    The dm-control ``crawl`` task stepped with ``env.step`` (hierarchy mode with the zero
+    action, direct mode driven by :func:`caterpillar_mj.suite.reference_policy`: both the
+    thesis crawl) and ``Simulation.run`` on the same config alternate ``chunk_s`` of
+    simulated time each, so that both see the same load of the shared machine (compilation
+    and reset excluded). The RTF is simulated / wall time; the ratio is that of simulated /
+    CPU time (``time.process_time``) of the two, which time slices lost to other processes
+    do not disturb.
+    """
     from . import suite
+    from .simulation import Simulation
 
     env = suite.load("crawl", task_kwargs={"random": 0, "action_mode": action_mode,
                                            "config": config, "time_limit": duration_s})
     ts = env.reset()
     policy = (suite.reference_policy(env) if action_mode == "direct"
               else (lambda _ts, zero=np.zeros(2): zero))
-    t0 = time.perf_counter()
-    while not ts.last():
-        ts = env.step(policy(ts))
-    wall = time.perf_counter() - t0
+    per_chunk = max(1, int(round(chunk_s / config.sim.control_period_s)))
+    chunk = per_chunk * config.sim.control_period_s
+    wall = cpu = crawl_cpu = crawl_s = 0.0
+    with Simulation(config, "flat") as sim:
+        while not ts.last():
+            w0, c0 = time.perf_counter(), time.process_time()
+            for _ in range(per_chunk):
+                ts = env.step(policy(ts))
+                if ts.last():
+                    break
+            w1, c1 = time.perf_counter(), time.process_time()
+            traj = sim.run(chunk)
+            crawl_cpu += time.process_time() - c1
+            wall, cpu, crawl_s = wall + (w1 - w0), cpu + (c1 - c0), crawl_s + chunk
+            if traj.failed:
+                raise RuntimeError(f"benchmark crawl failed: {traj.error}")
     simulated = float(env.physics.data.time)
     env.physics.free()
-    return simulated / wall
+    return simulated / wall, (simulated / cpu) / (crawl_s / crawl_cpu)
 
 
 _MEMORY_CHILD = """
@@ -232,8 +259,8 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
         n = _crawl_rtf(nat, crawl_s)
         bn = _bare_rtf(model_nat, states_nat, spc)
         ref, ref_sps = _reference_rtf(reference_s)
-        sh = _suite_rtf(cb, "hierarchy", crawl_s)
-        sd = _suite_rtf(cb, "direct", crawl_s)
+        sh, sh_ratio = _suite_vs_crawl(cb, "hierarchy", crawl_s)
+        sd, sd_ratio = _suite_vs_crawl(cb, "direct", crawl_s)
         for k, v in zip(keys, (c, b, n, bn, ref, sh, sd)):
             per[k].append(v)
         ref_steps.append(ref_sps)
@@ -241,8 +268,8 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
         ratios["native_vs_bare"].append(n / b)
         ratios["native_bare_vs_bare"].append(bn / b)
         ratios["crawl_native_vs_callback"].append(n / c)
-        ratios["suite_hierarchy_vs_crawl"].append(sh / c)
-        ratios["suite_direct_vs_crawl"].append(sd / c)
+        ratios["suite_hierarchy_vs_crawl"].append(sh_ratio)
+        ratios["suite_direct_vs_crawl"].append(sd_ratio)
         log(f"repeat {r + 1}/{repeats}: crawl {c:.1f}x, bare {b:.1f}x, native {n:.1f}x, "
             f"native bare {bn:.1f}x, swimmer6 {ref:.1f}x, suite hierarchy {sh:.1f}x, "
             f"suite direct {sd:.1f}x real time")
