@@ -148,6 +148,9 @@ class Physics(mujoco.Physics):
         # Whether the terrain has enough pieces for Terrain.candidate_mask to prune (it
         # returns None otherwise, whatever the points).
         self._prune = core.terrain.candidate_mask(np.zeros((1, 2))) is not None
+        pieces = core.terrain.pieces
+        self._line_angle = (float(pieces[0].start_angle_rad)
+                            if len(pieces) == 1 and pieces[0].curvature_1_m == 0.0 else None)
         # Unregister when this physics goes away, even without free(). The finalizer holds
         # the core (and so the MjData): its address cannot be reused before it unregisters.
         self._finalizer = weakref.finalize(self, core.close)
@@ -276,20 +279,26 @@ class Physics(mujoco.Physics):
         r = self._surface_reads
         m, d = self.model.ptr, self.data.ptr
         cx, cz = float(r.com[0]), float(r.com[2])
-        mids = r.site_xpos[r.mid_site]            # (N+1, 3): fresh
         projector = self._projector
-        mask = (None if not self._prune else   # exact pruning on long terrains
-                self.core.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
-        if mask is None:
+        if self._line_angle is not None:
+            # One straight line: the tangent at every point's nearest point is the line's.
             s, height, a0, curvature = projector.project_one(cx, cz)
-            angles = [projector.project_one(x, z)[2] for x, _, z in mids.tolist()]
+            angles = self._line_angle
         else:
-            s, height, a0, curvature = projector.project_one(cx, cz, np.flatnonzero(mask[0]))
-            angles = [projector.project_one(x, z, np.flatnonzero(row))[2]
-                      for (x, _, z), row in zip(mids.tolist(), mask[1:])]
+            mids = r.site_xpos[r.mid_site]            # (N+1, 3): fresh
+            mask = (None if not self._prune else   # exact pruning on long terrains
+                    self.core.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
+            if mask is None:
+                s, height, a0, curvature = projector.project_one(cx, cz)
+                angles = np.array([projector.project_one(x, z)[2] for x, _, z in mids.tolist()])
+            else:
+                s, height, a0, curvature = projector.project_one(cx, cz,
+                                                                 np.flatnonzero(mask[0]))
+                angles = np.array([projector.project_one(x, z, np.flatnonzero(row))[2]
+                                   for (x, _, z), row in zip(mids.tolist(), mask[1:])])
         # The bar's anterior axis is its body x axis; its angle in the x-z plane is -pitch.
         pitch = np.arctan2(r.xmat[r.bar_xmat_02], r.xmat[r.bar_xmat_00])
-        rel = _wrap(-pitch - np.array(angles))
+        rel = _wrap(-pitch - angles)
         # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning
         # toward the body) moves along the surface at v_t / (1 - k h).
         scale = max(1.0 - curvature * height, 0.1)
