@@ -138,7 +138,7 @@ class Physics(mujoco.Physics):
         super()._reload_from_data(data)
         self.model_index = views.ModelIndex.from_model(self.model.ptr)
         self._state_buffer = np.empty(_mujoco.mj_stateSize(self.model.ptr, _STATE_SIG))
-        self._surface_reads = _SurfaceReads(self.model_index, self.data.ptr)
+        self._reads = _Reads(self.model_index, self.data.ptr)
         self.failure = None
 
     def _attach(self, core: Core) -> None:
@@ -273,10 +273,10 @@ class Physics(mujoco.Physics):
         """Position, velocity and orientation of the body along the terrain surface.
 
         Computed once per control step by the task, so it reads ``MjData`` through views
-        made once (:class:`_SurfaceReads`) and projects with floats; the arithmetic is that of
+        made once (:class:`_Reads`) and projects with floats; the arithmetic is that of
         :meth:`caterpillar_mj.Terrain.project` and :mod:`caterpillar_mj.views`.
         """
-        r = self._surface_reads
+        r = self._reads
         m, d = self.model.ptr, self.data.ptr
         cx, cz = float(r.com[0]), float(r.com[2])
         projector = self._projector
@@ -308,15 +308,20 @@ class Physics(mujoco.Physics):
         return SurfaceState(s, height, velocity, float(rel.sum()) / len(rel))
 
 
-class _SurfaceReads:
-    """Views into one ``MjData`` (its arrays never move) and the flat indices that
-    :meth:`Physics.surface_state` reads: centre of mass and its velocity (subtree of bar 0),
-    bar midpoints and the bars' rotation entries (row-major ``xmat``: 0 = xx, 2 = xz)."""
+class _Reads:
+    """Views into one ``MjData`` (its arrays never move) and the indices that the per-step
+    measurements read (:meth:`Physics.surface_state`, the task's body observations): centre
+    of mass and its velocity (subtree of bar 0), bar midpoints, the bars' rotation entries
+    (row-major ``xmat``: 0 = xx, 2 = xz), tendon lengths and velocities, ``qpos`` and the
+    sensors, with the index arrays of :class:`caterpillar_mj.views.ModelIndex`."""
 
     __slots__ = ("com", "com_vel", "site_xpos", "mid_site", "xmat", "bar_xmat_00",
-                 "bar_xmat_02")
+                 "bar_xmat_02", "ten_length", "ten_velocity", "qpos", "sensordata", "index")
 
     def __init__(self, index: views.ModelIndex, data) -> None:
+        self.index = index
+        self.ten_length, self.ten_velocity = data.ten_length, data.ten_velocity
+        self.qpos, self.sensordata = data.qpos, data.sensordata
         root = int(index.bar_body[0])
         self.com = data.subtree_com[root]
         self.com_vel = data.subtree_linvel[root]

@@ -15,7 +15,7 @@ from dm_control.suite import base
 from dm_control.utils import rewards
 from dm_env import specs
 
-from .. import laws, names, views
+from .. import laws, names
 from ..control.hierarchy import HighLevelController
 from ..control.legs import Grip
 from ..metrics import THESIS
@@ -279,19 +279,22 @@ class _RewardTerms(collections.abc.Mapping):
 def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
     """The body's observations (float64 arrays, SI units) in the order of ``docs/suite.md``:
     the :class:`caterpillar_mj.State` fields an agent sees, read without the rest of the
-    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes."""
-    ix, d, low = physics.model_index, physics.data.ptr, physics.low
-    length = views.cable_lengths_m(ix, d)
-    velocity = views.cable_velocities_m_s(ix, d)
-    cf = low.filtered_commands(d.time)
+    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes; the same
+    expressions as :mod:`caterpillar_mj.views`, through the views of ``physics._reads``."""
+    r, low = physics._reads, physics.low
+    ix, ten_length = r.index, r.ten_length
+    length = ten_length[ix.cable_tendon]
+    velocity = r.ten_velocity[ix.cable_tendon]
+    cf = low.filtered_commands(physics.data.ptr.time)
+    qpos = r.qpos
     return {"cable_length": length, "cable_velocity": velocity,
             "cable_tension": laws.cable_tension_n(length, velocity, cf, low.law),
             "cable_command": cf,
-            "strut_length": views.strut_lengths_m(ix, d),
-            "bending": views.bending_angles_rad(ix, d),
-            "shear": views.shear_angles_rad(ix, d),
-            "foot_contact": views.foot_contacts(ix, d).astype(np.float64),
-            "grip_state": low.grip_states.astype(np.float64)}
+            "strut_length": ten_length[ix.strut_tendon],
+            "bending": qpos[ix.hinge_post_qpos] + qpos[ix.hinge_ant_qpos],
+            "shear": ten_length[ix.shear_tendon],
+            "foot_contact": (r.sensordata[ix.touch_adr] > 0).astype(np.float64),
+            "grip_state": np.array(low.grip, dtype=np.float64)}
 
 
 def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
