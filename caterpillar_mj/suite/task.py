@@ -48,6 +48,7 @@ DETACH_BAR_LENGTHS = 3.0
 _FREQUENCY_BASE = 2.0          # frequency_scale = 2 ** a: 0.5 .. 2
 _AMPLITUDE_GAIN = 0.5          # amplitude_scale = 1 + a / 2: 0.5 .. 1.5
 _UPRIGHT_BOUND_RAD = 0.35      # ~20 degrees: the bend of a crawling body stays well inside
+_LOCKED = float(Grip.LOCKED)   # a locked grip in the ``grip_state`` observation
 
 
 
@@ -169,8 +170,8 @@ class Caterpillar(base.Task):
         """
         state, surface = self._measure(physics, refresh=True)
         time_s = float(physics.data.time)
-        grips = physics.low.grip
-        locked = grips.count(Grip.LOCKED)
+        grips = state["grip_state"].tolist()
+        locked = grips.count(_LOCKED)
         if locked:
             self._unlocked_since = None
         elif self._unlocked_since is None:
@@ -294,7 +295,7 @@ def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
             "bending": qpos[ix.hinge_post_qpos] + qpos[ix.hinge_ant_qpos],
             "shear": ten_length[ix.shear_tendon],
             "foot_contact": (r.sensordata[ix.touch_adr] > 0).astype(np.float64),
-            "grip_state": np.array(low.grip, dtype=np.float64)}
+            "grip_state": low.grip_states.astype(np.float64)}
 
 
 def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
