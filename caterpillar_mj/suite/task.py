@@ -15,7 +15,7 @@ from dm_control.suite import base
 from dm_control.utils import rewards
 from dm_env import specs
 
-from .. import laws, names, views
+from .. import laws, names
 from ..control.hierarchy import HighLevelController
 from ..control.legs import Grip
 from ..metrics import THESIS
@@ -48,6 +48,7 @@ DETACH_BAR_LENGTHS = 3.0
 _FREQUENCY_BASE = 2.0          # frequency_scale = 2 ** a: 0.5 .. 2
 _AMPLITUDE_GAIN = 0.5          # amplitude_scale = 1 + a / 2: 0.5 .. 1.5
 _UPRIGHT_BOUND_RAD = 0.35      # ~20 degrees: the bend of a crawling body stays well inside
+_LOCKED = float(Grip.LOCKED)   # a locked grip in the ``grip_state`` observation
 
 
 
@@ -169,17 +170,16 @@ class Caterpillar(base.Task):
         """
         state, surface = self._measure(physics, refresh=True)
         time_s = float(physics.data.time)
-        locked = state["grip_state"] == int(Grip.LOCKED)
-        if locked.any():
+        grips = state["grip_state"].tolist()
+        locked = grips.count(_LOCKED)
+        if locked:
             self._unlocked_since = None
         elif self._unlocked_since is None:
             self._unlocked_since = time_s
+        effort = state["cable_command"]
         self.reward_terms = _RewardTerms(
-            float(rewards.tolerance(
-                surface.velocity_m_s, bounds=(self.target_velocity_m_s, float("inf")),
-                margin=self.target_velocity_m_s, value_at_margin=0.0, sigmoid="linear")),
-            surface.orientation_rad, float(np.count_nonzero(locked)) / locked.size,
-            float(state["cable_command"].sum()) / state["cable_command"].size)
+            _velocity_reward(surface.velocity_m_s, self.target_velocity_m_s),
+            surface.orientation_rad, locked / len(grips), float(effort.sum()) / effort.size)
         if not self.termination_reason:
             self.termination_reason = self._termination_reason(physics, time_s, surface)
 
@@ -197,10 +197,12 @@ class Caterpillar(base.Task):
 
     def _measure(self, physics: Physics, refresh: bool = False
                  ) -> tuple[dict[str, np.ndarray], SurfaceState]:
+        """(body observations, surface state) of ``physics`` now, measured once per state:
+        a cached measurement serves while the physics, its time and its ``qpos`` are the same."""
         d = physics.data.ptr
         cached = self._measured
         if (refresh or cached is None or cached[0] != id(physics) or cached[1] != d.time
-                or not np.array_equal(cached[2], d.qpos)):
+                or not (cached[2] == d.qpos).all()):
             cached = (id(physics), d.time, d.qpos.copy(), _body_observations(physics),
                       physics.surface_state())
             self._measured = cached
@@ -209,7 +211,10 @@ class Caterpillar(base.Task):
     def get_observation(self, physics: Physics) -> collections.OrderedDict:
         """See the observation table of ``docs/suite.md``."""
         body, surface = self._measure(physics)
-        obs = collections.OrderedDict((key, value.copy()) for key, value in body.items())
+        # The measured arrays themselves go out (the caller may keep or edit them): the
+        # cache then forgets them, and a second call at the same state measures again.
+        self._measured = None
+        obs = collections.OrderedDict(body)
         obs["orientation"] = np.array([surface.orientation_rad])
         obs["velocity"] = np.array([surface.velocity_m_s])
         obs["height"] = np.array([surface.height_m])
@@ -230,6 +235,16 @@ class Caterpillar(base.Task):
         if not self.reward_terms:   # called before any step was measured
             self.after_step(physics)
         return 0.0 if self.termination_reason else None
+
+
+def _velocity_reward(velocity_m_s: float, target_m_s: float) -> float:
+    """``rewards.tolerance(velocity, bounds=(target, inf), margin=target, value_at_margin=0,
+    sigmoid="linear")`` on floats, with the same arithmetic: 1 from the target on, falling
+    linearly to 0 at standstill, 0 backwards (and for NaN)."""
+    if velocity_m_s >= target_m_s:
+        return 1.0
+    d = (target_m_s - velocity_m_s) / target_m_s
+    return 1.0 - d if abs(d) < 1.0 else 0.0
 
 
 class _RewardTerms(collections.abc.Mapping):
@@ -265,18 +280,21 @@ class _RewardTerms(collections.abc.Mapping):
 def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
     """The body's observations (float64 arrays, SI units) in the order of ``docs/suite.md``:
     the :class:`caterpillar_mj.State` fields an agent sees, read without the rest of the
-    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes."""
-    ix, d, low = physics.model_index, physics.data.ptr, physics.low
-    length = views.cable_lengths_m(ix, d)
-    velocity = views.cable_velocities_m_s(ix, d)
-    cf = low.filtered_commands(d.time)
+    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes; the same
+    expressions as :mod:`caterpillar_mj.views`, through the views of ``physics._reads``."""
+    r, low = physics._reads, physics.low
+    ix, ten_length = r.index, r.ten_length
+    length = ten_length[ix.cable_tendon]
+    velocity = r.ten_velocity[ix.cable_tendon]
+    cf = low.filtered_commands(physics.data.ptr.time)
+    qpos = r.qpos
     return {"cable_length": length, "cable_velocity": velocity,
             "cable_tension": laws.cable_tension_n(length, velocity, cf, low.law),
             "cable_command": cf,
-            "strut_length": views.strut_lengths_m(ix, d),
-            "bending": views.bending_angles_rad(ix, d),
-            "shear": views.shear_angles_rad(ix, d),
-            "foot_contact": views.foot_contacts(ix, d).astype(np.float64),
+            "strut_length": ten_length[ix.strut_tendon],
+            "bending": qpos[ix.hinge_post_qpos] + qpos[ix.hinge_ant_qpos],
+            "shear": ten_length[ix.shear_tendon],
+            "foot_contact": (r.sensordata[ix.touch_adr] > 0).astype(np.float64),
             "grip_state": low.grip_states.astype(np.float64)}
 
 
@@ -296,17 +314,24 @@ def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
         ActionError: wrong shape, a non-numeric entry or a non-finite entry (named by the
             spec's entry names); nothing has been changed.
     """
-    labels = spec.name.split("\t")
-    layout = ", ".join(labels) if len(labels) <= 4 else f"{labels[0]} .. {labels[-1]}"
     try:
         arr = np.asarray(action, dtype=np.float64)
     except (TypeError, ValueError):
-        raise ActionError(f"action: expected {spec.shape[0]} numbers ({layout}), "
+        raise ActionError(f"action: expected {spec.shape[0]} numbers ({_layout(spec)}), "
                           f"got {action!r}") from None
     if arr.shape != spec.shape:
-        raise ActionError(f"action: expected shape {spec.shape} ({layout}), got shape {arr.shape}")
-    bad = np.flatnonzero(~np.isfinite(arr))
-    if bad.size:
-        which = ", ".join(f"{labels[i]}={arr[i]}" for i in bad)
+        raise ActionError(f"action: expected shape {spec.shape} ({_layout(spec)}), "
+                          f"got shape {arr.shape}")
+    finite = np.isfinite(arr)
+    if not finite.all():
+        labels = spec.name.split("\t")
+        which = ", ".join(f"{labels[i]}={arr[i]}" for i in np.flatnonzero(~finite))
         raise ActionError(f"action: entries must be finite, got {which}")
-    return np.clip(arr, spec.minimum, spec.maximum)
+    # np.clip's result for finite entries, without its Python-level dispatch.
+    return np.minimum(np.maximum(arr, spec.minimum), spec.maximum)
+
+
+def _layout(spec: specs.BoundedArray) -> str:
+    """The entry names of ``spec`` for an error message (first .. last when many)."""
+    labels = spec.name.split("\t")
+    return ", ".join(labels) if len(labels) <= 4 else f"{labels[0]} .. {labels[-1]}"
