@@ -144,13 +144,7 @@ class Physics(mujoco.Physics):
     def _attach(self, core: Core) -> None:
         self._detach()
         self.core = core
-        self._projector = SurfaceProjector(core.terrain)
-        # Whether the terrain has enough pieces for Terrain.candidate_mask to prune (it
-        # returns None otherwise, whatever the points).
-        self._prune = core.terrain.candidate_mask(np.zeros((1, 2))) is not None
-        pieces = core.terrain.pieces
-        self._line_angle = (float(pieces[0].start_angle_rad)
-                            if len(pieces) == 1 and pieces[0].curvature_1_m == 0.0 else None)
+        self._surface = SurfaceMeter(core.terrain)
         # Unregister when this physics goes away, even without free(). The finalizer holds
         # the core (and so the MjData): its address cannot be reused before it unregisters.
         self._finalizer = weakref.finalize(self, core.close)
@@ -270,14 +264,29 @@ class Physics(mujoco.Physics):
         return d.subtree_linvel[self.model_index.bar_body[0]][[0, 2]].copy()
 
     def surface_state(self) -> SurfaceState:
-        """Position, velocity and orientation of the body along the terrain surface.
+        """Position, velocity and orientation of the body along the terrain surface
+        (:meth:`SurfaceMeter.measure`)."""
+        return self._surface.measure(self._reads)
 
-        Computed once per control step by the task, so it reads ``MjData`` through views
-        made once (:class:`_Reads`) and projects with floats; the arithmetic is that of
-        :meth:`caterpillar_mj.Terrain.project` and :mod:`caterpillar_mj.views`.
-        """
-        r = self._reads
-        m, d = self.model.ptr, self.data.ptr
+
+class SurfaceMeter:
+    """Measures the body against one terrain's surface (:class:`SurfaceState`) from the views
+    of :class:`_Reads`: computed once per control step by the task, so it projects with
+    floats; the arithmetic is that of :meth:`caterpillar_mj.Terrain.project` and
+    :mod:`caterpillar_mj.views`. Also used per world by the batched environments."""
+
+    def __init__(self, terrain: Terrain):
+        self.terrain = terrain
+        self._projector = SurfaceProjector(terrain)
+        # Whether the terrain has enough pieces for Terrain.candidate_mask to prune (it
+        # returns None otherwise, whatever the points).
+        self._prune = terrain.candidate_mask(np.zeros((1, 2))) is not None
+        pieces = terrain.pieces
+        self._line_angle = (float(pieces[0].start_angle_rad)
+                            if len(pieces) == 1 and pieces[0].curvature_1_m == 0.0 else None)
+
+    def measure(self, r: "_Reads") -> SurfaceState:
+        """The :class:`SurfaceState` of the data that ``r`` views."""
         cx, cz = float(r.com[0]), float(r.com[2])
         projector = self._projector
         if self._line_angle is not None:
@@ -287,7 +296,7 @@ class Physics(mujoco.Physics):
         else:
             mids = r.site_xpos[r.mid_site]            # (N+1, 3): fresh
             mask = (None if not self._prune else   # exact pruning on long terrains
-                    self.core.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
+                    self.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
             if mask is None:
                 s, height, a0, curvature = projector.project_one(cx, cz)
                 angles = np.array([projector.project_one(x, z)[2] for x, _, z in mids.tolist()])
@@ -302,7 +311,8 @@ class Physics(mujoco.Physics):
         # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning
         # toward the body) moves along the surface at v_t / (1 - k h).
         scale = max(1.0 - curvature * height, 0.1)
-        _mujoco.mj_subtreeVel(m, d)   # derived from cvel; writes only subtree_linvel/angmom
+        # The centre-of-mass velocity: the model's subtreelinvel sensor on bar 0 (MuJoCo's
+        # mj_subtreeVel, computed with the other sensors at every step).
         vx, vz = float(r.com_vel[0]), float(r.com_vel[2])
         velocity = (vx * math.cos(a0) + vz * math.sin(a0)) / scale
         return SurfaceState(s, height, velocity, float(rel.sum()) / len(rel))
@@ -324,7 +334,8 @@ class _Reads:
         self.qpos, self.sensordata = data.qpos, data.sensordata
         root = int(index.bar_body[0])
         self.com = data.subtree_com[root]
-        self.com_vel = data.subtree_linvel[root]
+        adr = int(index.com_velocity_adr[0])
+        self.com_vel = data.sensordata[adr:adr + 3]   # a view: the body_com_velocity sensor
         self.site_xpos = data.site_xpos
         self.mid_site = index.bar_mid_site
         self.xmat = data.xmat.reshape(-1)

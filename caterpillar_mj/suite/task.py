@@ -148,14 +148,26 @@ class Caterpillar(base.Task):
     def before_step(self, action, physics: Physics) -> None:
         """One control period, the core's control tick (as in ``Simulation``): legs and grips,
         then the commands of the hierarchy (modulated by the action) or of the action."""
-        spec = self.action_spec(physics)
-        a = validate_action(action, spec)
-        core = physics._require_core()
+        self.control_tick(self.modulate(action, physics), physics)
+
+    def modulate(self, action, physics: Physics) -> np.ndarray:
+        """First half of :meth:`before_step`: the validated action; in hierarchy mode its
+        modulation of the CPG and the low level's tempo (before the legs move: a batch of
+        worlds moves every world's legs at once between the two halves)."""
+        a = validate_action(action, self.action_spec(physics))
         if self.action_mode == "hierarchy":
+            core = physics._require_core()
             # The low level's clocks (command filter, leg paths) follow the CPG's tempo.
             core.low.set_tempo(_FREQUENCY_BASE ** float(a[0]), float(physics.data.time))
             self.high.modulation.frequency_scale = core.low.tempo
             self.high.modulation.amplitude_scale = 1.0 + _AMPLITUDE_GAIN * float(a[1])
+        return a
+
+    def control_tick(self, a: np.ndarray, physics: Physics) -> None:
+        """Second half of :meth:`before_step`: the core's tick (legs, grips, events, the
+        hierarchy's commands) and, in direct mode, the action's commands."""
+        core = physics._require_core()
+        if self.action_mode == "hierarchy":
             self.touchdowns, self.liftoffs = core.tick(self.high)
         else:
             n = physics.n_segments
