@@ -93,6 +93,158 @@ def _model_differences(base: mujoco.MjModel, other: mujoco.MjModel) -> list[str]
     return out
 
 
+class BatchCore:
+    """Worlds of one model on an engine: each world a :class:`Core` on its rows
+    (:class:`WorldData`), every world's legs in one :class:`LegBank`; what
+    :class:`BatchSimulation` and the batched suite environments share (the counterpart of
+    :class:`Core` for many worlds).
+
+    Args:
+        configs: one config per world (``controller.backend: native``; only parameter
+            values may differ: the models must have one structure).
+        terrain: the surface of every world.
+        threads: engine threads (None: every CPU).
+        engine: ``mujoco`` or ``warp``; None: ``configs[0].sim.engine``.
+
+    Attributes:
+        cores, worlds: per world. models: each world's compiled model (one per distinct
+        config). model: the engine's. legs: the leg bank. expanded_fields: the model fields
+        given per-world values.
+    """
+
+    def __init__(self, configs: Sequence[Config], terrain: Terrain, threads: int | None = None,
+                 engine: str | None = None):
+        self.configs = list(configs)
+        if not self.configs:
+            raise ValueError("seeds: need at least one seed (one world each)")
+        for cfg in self.configs:
+            if cfg.controller.backend != "native":
+                raise ValueError("controller.backend: a batch steps the laws as MuJoCo "
+                                 f"actuators; use 'native', got {cfg.controller.backend!r}")
+        self.nworld, self.terrain = len(self.configs), terrain
+        # One model per distinct config; the first is the engine's, the others' differing
+        # (parameter) fields become the engine's per-world expanded fields.
+        compiled: dict[str, mujoco.MjModel] = {}
+        self.models = []
+        for cfg in self.configs:
+            key = repr(cfg.to_dict())
+            if key not in compiled:
+                compiled[key] = Core.compile(cfg, terrain)
+            self.models.append(compiled[key])
+        self.model = m0 = self.models[0]
+        sizes = lambda m: (m.nq, m.nv, m.nu, m.na, m.neq, m.nmocap, m.ntendon, m.nsensordata)
+        if any(sizes(m) != sizes(m0) for m in self.models[1:]):
+            raise ValueError("overrides: every world must compile to the same structure "
+                             "(only parameter values may differ)")
+        engine = self.configs[0].sim.engine if engine is None else engine
+        self.engine = _make_engine(engine, m0, self.nworld, threads)
+        self.engine_name = engine
+        self._expand_model_fields()
+        self.worlds = [WorldData(self.engine, w) for w in range(self.nworld)]
+        self.index = ix = views.ModelIndex.from_model(m0)
+        # One leg bank for every world's legs and grips: a tick moves them all at once.
+        self.legs = LegBank(self.nworld, LowLevelController._has_leg(ix), ix.leg_act,
+                            ix.grip_eq, ix.touch_adr)
+        # Per-world filter time constants (the tempo of stride-frequency control), where the
+        # engine has per-world model fields.
+        field = getattr(self.engine, "model_field", None)
+        dynprm = field("actuator_dynprm") if field is not None else [None] * self.nworld
+        self.cores = []
+        for w, (cfg, m, wd) in enumerate(zip(self.configs, self.models, self.worlds)):
+            low = make_low_level(cfg, ix, terrain, m, wd, legs=(self.legs, w), dynprm=dynprm[w])
+            forward = functools.partial(self.engine.forward, np.array([w]))
+            self.cores.append(Core(cfg, terrain, m, wd, ix, low, forward))
+        self.steps_per_control = self.cores[0].steps_per_control
+        self._screen_length_m = np.array([c._screen_length_m for c in self.cores])
+
+    def _expand_model_fields(self) -> None:
+        """Per-world values of the model fields in which the worlds' models differ."""
+        names = sorted({n for m in self.models[1:] if m is not self.model
+                        for n in _model_differences(self.model, m)})
+        for name in names:
+            if name.startswith("opt."):
+                values = np.stack([np.asarray(getattr(m.opt, name[4:])) for m in self.models])
+            else:
+                values = np.stack([np.asarray(getattr(m, name)) for m in self.models])
+            self.engine.set_model_field(name, values)
+        self.expanded_fields = names
+
+    def move_legs(self, worlds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Every leg and grip of ``worlds`` at once (:meth:`LegBank.update`; each world's
+        controller then takes its results in :meth:`Core.tick`). Returns the worlds of the
+        touchdowns and of the lift-offs (one entry per event)."""
+        e = self.engine
+        ids = None if worlds.size == self.nworld else worlds
+        tw, _, ow, _ = self.legs.update(e.field("time"), e.field("ctrl"), e.field("sensordata"),
+                                        e.field("eq_active"), ids)
+        return tw, ow
+
+    def step(self, worlds: np.ndarray, k: int) -> dict[int, SimulationError]:
+        """Advance ``worlds`` by ``k`` physics steps, then screen them (vectorised
+        :meth:`Core.screen`; a flagged world runs :meth:`Core.check`).
+
+        Returns:
+            The worlds that failed, with their errors (the caller decides what follows).
+        """
+        e = self.engine
+        time = e.field("time")
+        t_before = time[worlds].copy()
+        ids = None if worlds.size == self.nworld else worlds
+        failed: dict[int, SimulationError] = {}
+        try:
+            e.step(ids, k)
+        except EngineError as exc:
+            for w, msg in zip(exc.ids, exc.messages):
+                failed[w] = SimulationError(f"MuJoCo stopped: {msg}",
+                                            float(t_before[np.searchsorted(worlds, w)]),
+                                            cause="mujoco_error")
+        for w in worlds.tolist():
+            self.cores[w].step_count += k
+        ok = np.array([w not in failed for w in worlds.tolist()], dtype=bool)
+        failed.update(self._screen(worlds[ok], t_before[ok], k))
+        return failed
+
+    def _screen(self, worlds: np.ndarray, t_before: np.ndarray, k: int) -> dict[int, SimulationError]:
+        """Vectorised :meth:`Core.screen`. A world whose time went back was reset by MuJoCo
+        (NaN, Inf or huge accelerations): it failed."""
+        failed: dict[int, SimulationError] = {}
+        if worlds.size == 0:
+            return failed
+        e, ix = self.engine, self.index
+        qpos, qvel, ten = e.field("qpos")[worlds], e.field("qvel")[worlds], e.field("ten_length")[worlds]
+        dt = self.model.opt.timestep
+        reset = e.field("time")[worlds] < t_before + 0.5 * k * dt
+        bad = ~np.isfinite(qpos.sum(axis=1) + qvel.sum(axis=1))
+        long = ten[:, ix.cable_tendon].max(axis=1) > self._screen_length_m[worlds]
+        free = ~(e.field("eq_active")[worlds][:, ix.grip_eq[ix.has_leg]] > 0).any(axis=1)
+        flagged = reset | bad | long | free
+        due = np.array([self.cores[w].step_count >= self.cores[w]._next_terrain_check
+                        for w in worlds.tolist()])
+        if due.any():   # the periodic terrain check, every due world in one projection
+            at = worlds[due]
+            mids = e.field("site_xpos")[at][:, ix.bar_mid_site][:, :, ::2]
+            _, _, height = self.terrain.project(mids.reshape(-1, 2))
+            height = height.reshape(at.size, -1)
+            for i, (w, f) in enumerate(zip(at.tolist(), flagged[due].tolist())):
+                core = self.cores[w]
+                core._next_terrain_check = core.step_count + core._terrain_check_steps
+                error = core.terrain_error(height[i])
+                if error is not None and not f:
+                    failed[w] = error
+        for i in np.flatnonzero(flagged).tolist():
+            w = int(worlds[i])
+            if reset[i]:
+                failed[w] = SimulationError("the simulation diverged (MuJoCo reset the world: "
+                                            "NaN, Inf or huge position, velocity or "
+                                            "acceleration)", float(t_before[i]), cause="nan")
+                continue
+            try:
+                self.cores[w].check(float(t_before[i]))
+            except SimulationError as exc:
+                failed[w] = exc
+        return failed
+
+
 class BatchSimulation:
     """``len(seeds)`` caterpillars of one model, stepped together (see the module docstring).
 
@@ -109,6 +261,10 @@ class BatchSimulation:
             applied after the world's randomization (e.g. one world's ``strut.force_n``).
         initial_noise_m: as :class:`Simulation`'s (m).
 
+    Attributes:
+        batch: the :class:`BatchCore` (``cores``, ``worlds``, ``engine``, ``legs``, ...,
+            also attributes of this object). failed: (W,) bool; errors: per world.
+
     Raises:
         ValueError: no seeds, a callback backend, an unknown engine, or worlds whose configs
             compile to models of different structure (only parameter values may differ).
@@ -121,82 +277,34 @@ class BatchSimulation:
                  initial_noise_m: float = 0.0):
         base = config or default_config()
         seeds = [int(s) for s in seeds]
-        if not seeds:
-            raise ValueError("seeds: need at least one seed (one world each)")
-        if base.controller.backend != "native":
-            raise ValueError("controller.backend: a batch steps the laws as MuJoCo actuators; "
-                             f"use 'native', got {base.controller.backend!r}")
         if overrides is not None and len(overrides) != len(seeds):
             raise ValueError(f"overrides: expected one per seed ({len(seeds)}), got {len(overrides)}")
         self.seeds, self.nworld = seeds, len(seeds)
-        self.configs, noise = [], []
+        configs, noise = [], []
         for w, seed in enumerate(seeds):
             cfg, noise_m = randomize.draw(base, seed)
             if overrides is not None and overrides[w]:
                 cfg = cfg.replace(**dict(overrides[w]))
-            self.configs.append(cfg)
+            configs.append(cfg)
             noise.append(float(initial_noise_m) or noise_m)
         self.initial_noise_m = noise
-        self.terrain = parse_terrain(terrain, seed=seeds[0])
-        # One model per distinct config; the first is the engine's, the others' differing
-        # (parameter) fields become the engine's per-world expanded fields.
-        compiled: dict[str, mujoco.MjModel] = {}
-        self.models = []
-        for cfg in self.configs:
-            key = repr(cfg.to_dict())
-            if key not in compiled:
-                compiled[key] = Core.compile(cfg, self.terrain)
-            self.models.append(compiled[key])
-        self.model = self.models[0]
-        for m in self.models[1:]:
-            if (m.nq, m.nv, m.nu, m.na, m.neq, m.nmocap, m.ntendon) != (
-                    self.model.nq, self.model.nv, self.model.nu, self.model.na,
-                    self.model.neq, self.model.nmocap, self.model.ntendon):
-                raise ValueError("overrides: every world must compile to the same structure "
-                                 "(only parameter values may differ)")
-        engine = base.sim.engine if engine is None else engine
-        self.engine = _make_engine(engine, self.model, self.nworld, threads)
-        self.engine_name = engine
-        self._expand_model_fields()
-        self.worlds = [WorldData(self.engine, w) for w in range(self.nworld)]
-        self.index = ix = views.ModelIndex.from_model(self.model)
-        # One leg bank for every world's legs and grips: a tick moves them all at once.
-        self.legs = LegBank(self.nworld, LowLevelController._has_leg(ix), ix.leg_act,
-                            ix.grip_eq, ix.touch_adr)
-        # Per-world filter time constants (the tempo of stride-frequency control), where the
-        # engine has per-world model fields.
-        field = getattr(self.engine, "model_field", None)
-        dynprm = field("actuator_dynprm") if field is not None else [None] * self.nworld
-        self.cores = []
-        for w, (cfg, m, wd) in enumerate(zip(self.configs, self.models, self.worlds)):
-            low = make_low_level(cfg, ix, self.terrain, m, wd, legs=(self.legs, w),
-                                 dynprm=dynprm[w])
-            forward = functools.partial(self.engine.forward, np.array([w]))
-            self.cores.append(Core(cfg, self.terrain, m, wd, ix, low, forward))
+        if not seeds:
+            raise ValueError("seeds: need at least one seed (one world each)")
+        self.batch = BatchCore(configs, parse_terrain(terrain, seed=seeds[0]), threads, engine)
+        b = self.batch
+        self.configs, self.terrain, self.models, self.model = b.configs, b.terrain, b.models, b.model
+        self.engine, self.engine_name, self.expanded_fields = b.engine, b.engine_name, b.expanded_fields
+        self.worlds, self.index, self.legs, self.cores = b.worlds, b.index, b.legs, b.cores
+        self.steps_per_control = b.steps_per_control
         from .control.hierarchy import HighLevelController
         self.highs = [HighLevelController(cfg) for cfg in self.configs]
         self._idle_until = np.full(self.nworld, -np.inf)   # the high levels' quiet times (s)
-        core = self.cores[0]
-        self.steps_per_control = core.steps_per_control
-        self._screen_length_m = np.array([c._screen_length_m for c in self.cores])
         self.failed = np.zeros(self.nworld, dtype=bool)
         self.errors = [""] * self.nworld
         ix = self.index
         self._rec_tendons = np.concatenate([ix.cable_tendon, ix.strut_tendon, ix.shear_tendon])
         self._rec_sites = np.concatenate([ix.foot_site, ix.bar_top_site, ix.bar_bottom_site])
         self.reset()
-
-    def _expand_model_fields(self) -> None:
-        """Per-world values of the model fields in which the worlds' models differ."""
-        names = sorted({n for m in self.models[1:] if m is not self.model
-                        for n in _model_differences(self.model, m)})
-        for name in names:
-            if name.startswith("opt."):
-                values = np.stack([np.asarray(getattr(m.opt, name[4:])) for m in self.models])
-            else:
-                values = np.stack([np.asarray(getattr(m, name)) for m in self.models])
-            self.engine.set_model_field(name, values)
-        self.expanded_fields = names
 
     # --- lifecycle -----------------------------------------------------------------------
     def reset(self) -> None:
@@ -232,81 +340,23 @@ class BatchSimulation:
             if phase == 0:
                 self._tick(alive)
             k = min(remaining, per_control - phase)
-            self._step_engine(alive, k)
+            for w, exc in self.batch.step(alive, k).items():
+                self.failed[w] = True
+                self.errors[w] = str(exc)
             remaining -= k
 
     def _tick(self, alive: np.ndarray) -> None:
         """The control tick of every live world: all legs and grips at once
-        (:meth:`LegBank.update`), then :meth:`Core.tick` (the touchdowns locked, the events,
-        the high level) of each world that has an event or whose high level is due; the
-        others' high levels would return their last output unchanged."""
-        e = self.engine
-        time = e.field("time")
-        worlds = None if alive.size == self.nworld else alive
-        tw, _, ow, _ = self.legs.update(time, e.field("ctrl"), e.field("sensordata"),
-                                        e.field("eq_active"), worlds)
+        (:meth:`BatchCore.move_legs`), then :meth:`Core.tick` (the touchdowns locked, the
+        events, the high level) of each world that has an event or whose high level is due;
+        the others' high levels would return their last output unchanged."""
+        time = self.engine.field("time")
+        tw, ow = self.batch.move_legs(alive)
         due = set(alive[time[alive] >= self._idle_until[alive]].tolist())
         for w in due.union(tw.tolist(), ow.tolist()):
             high = self.highs[w]
             self.cores[w].tick(high)
             self._idle_until[w] = high.idle_until_s()
-
-    def _step_engine(self, alive: np.ndarray, k: int) -> None:
-        e = self.engine
-        time = e.field("time")
-        t_before = time[alive].copy()
-        ids = None if alive.size == self.nworld else alive
-        try:
-            e.step(ids, k)
-        except EngineError as exc:
-            for w, msg in zip(exc.ids, exc.messages):
-                self._fail(w, SimulationError(f"MuJoCo stopped: {msg}",
-                                              float(t_before[np.searchsorted(alive, w)]),
-                                              cause="mujoco_error"))
-            alive = self.alive
-            t_before = time[alive]
-        for w in alive.tolist():
-            self.cores[w].step_count += k
-        self._screen(alive, t_before, k)
-
-    def _screen(self, alive: np.ndarray, t_before: np.ndarray, k: int) -> None:
-        """Vectorised :meth:`Core.screen` over the live worlds; flagged ones run
-        :meth:`Core.check`. A world whose time went back was reset by MuJoCo (NaN, Inf or
-        huge accelerations): it failed."""
-        e, ix = self.engine, self.index
-        qpos, qvel, ten = e.field("qpos")[alive], e.field("qvel")[alive], e.field("ten_length")[alive]
-        dt = self.model.opt.timestep
-        reset = e.field("time")[alive] < t_before + 0.5 * k * dt
-        bad = ~np.isfinite(qpos.sum(axis=1) + qvel.sum(axis=1))
-        long = ten[:, ix.cable_tendon].max(axis=1) > self._screen_length_m[alive]
-        free = ~(e.field("eq_active")[alive][:, ix.grip_eq[ix.has_leg]] > 0).any(axis=1)
-        flagged = reset | bad | long | free
-        core0 = self.cores[alive[0]]
-        if core0.step_count >= core0._next_terrain_check:   # the periodic terrain check, at once
-            mids = e.field("site_xpos")[alive][:, ix.bar_mid_site][:, :, ::2]
-            _, _, height = self.terrain.project(mids.reshape(-1, 2))
-            height = height.reshape(alive.size, -1)
-            for i, w in enumerate(alive.tolist()):
-                core = self.cores[w]
-                core._next_terrain_check = core.step_count + core._terrain_check_steps
-                error = core.terrain_error(height[i])
-                if error is not None and not flagged[i]:
-                    self._fail(w, error)
-        for i in np.flatnonzero(flagged).tolist():
-            w = int(alive[i])
-            if reset[i]:
-                self._fail(w, SimulationError("the simulation diverged (MuJoCo reset the world: "
-                                              "NaN, Inf or huge position, velocity or "
-                                              "acceleration)", float(t_before[i]), cause="nan"))
-                continue
-            try:
-                self.cores[w].check(float(t_before[i]))
-            except SimulationError as exc:
-                self._fail(w, exc)
-
-    def _fail(self, w: int, exc: SimulationError) -> None:
-        self.failed[w] = True
-        self.errors[w] = str(exc)
 
     # --- running -----------------------------------------------------------------------------
     def run(self, duration_s: float, progress: bool = False) -> list[Trajectory]:
