@@ -42,7 +42,7 @@ from . import suite
 NAMESPACE = "caterpillar_mj"
 VERSION = 0
 
-__all__ = ["CaterpillarEnv", "NAMESPACE", "env_id", "register_all"]
+__all__ = ["CaterpillarEnv", "CaterpillarVectorEnv", "NAMESPACE", "env_id", "register_all"]
 
 
 def env_id(task: str) -> str:
@@ -164,6 +164,12 @@ class CaterpillarEnv(gymnasium.Env):
             self._env = None
 
 
+def _batchable() -> tuple[str, ...]:
+    from .suite.batched import BATCHABLE_TASKS
+
+    return BATCHABLE_TASKS
+
+
 def register_all() -> list[str]:
     """Register every task of ``suite.SUITE`` not yet registered; returns all their ids."""
     ids = []
@@ -171,9 +177,117 @@ def register_all() -> list[str]:
         gid = env_id(task)
         if gid not in gymnasium.registry:
             gymnasium.register(gid, entry_point=f"{__name__}:CaterpillarEnv",
+                               vector_entry_point=(f"{__name__}:CaterpillarVectorEnv"
+                                                   if task in _batchable() else None),
                                kwargs={"task": task})
         ids.append(gid)
     return ids
+
+
+
+class CaterpillarVectorEnv(gymnasium.vector.VectorEnv):
+    """``num_envs`` episodes of one task as the worlds of one batch
+    (:class:`caterpillar_mj.suite.batched.BatchedEnvironment`: ``mujoco.batch`` on C
+    threads, the legs of every world in one array): Gymnasium's vector API, step for step
+    the ``SyncVectorEnv`` of ``num_envs`` :class:`CaterpillarEnv` (same observations,
+    rewards, terminations, truncations, and ``next_step`` autoreset: after a world's last
+    step, its next ``step`` returns the new episode's first observation with reward 0).
+
+    Made by ``gymnasium.make_vec(id, num_envs, vectorization_mode="vector_entry_point")``
+    for the plain-terrain tasks. The laws must be MuJoCo actuators: the default config is
+    the package's with ``controller.backend: native``, and a given config must use it.
+
+    Args:
+        num_envs: worlds. task, action_mode, time_limit_s, target_velocity_m_s, config: as
+            :class:`CaterpillarEnv`. threads: engine threads (None: every CPU). engine:
+            ``mujoco`` or ``warp``.
+    """
+
+    metadata = {"render_modes": [], "autoreset_mode": gymnasium.vector.AutoresetMode.NEXT_STEP}
+
+    def __init__(self, num_envs: int = 16, task: str = "crawl", action_mode: str = "hierarchy",
+                 time_limit_s: float = 30.0,
+                 target_velocity_m_s: float = suite.task.TARGET_VELOCITY_M_S,
+                 config=None, threads: int | None = None, engine: str | None = None,
+                 render_mode: str | None = None):
+        from .suite.batched import BatchedEnvironment
+
+        if render_mode is not None:
+            raise ValueError(f"render_mode: the batched env does not render, got {render_mode!r}")
+        for name, value in (("time_limit_s", time_limit_s),
+                            ("target_velocity_m_s", target_velocity_m_s)):
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(f"{name}: must be a finite number > 0, got {value!r}")
+        self._env = BatchedEnvironment(task, num_envs, action_mode=action_mode, config=config,
+                                       time_limit=float(time_limit_s), threads=threads,
+                                       engine=engine, target_velocity_m_s=float(target_velocity_m_s))
+        for t in self._env.tasks:   # as CaterpillarEnv: fresh entropy until reset(seed=...)
+            t.random.seed(np.random.SeedSequence().generate_state(1)[0])
+        self.num_envs, self.task_name, self.action_mode = num_envs, task, action_mode
+        spec = self._env.action_spec()
+        self.action_names: tuple[str, ...] = tuple(spec.name.split("\t"))
+        self.single_action_space = spaces.Box(spec.minimum.astype(np.float32),
+                                              spec.maximum.astype(np.float32), dtype=np.float32)
+        layout, start = {}, 0
+        for key, obs_spec in self._env.observation_spec().items():
+            size = int(np.prod(obs_spec.shape))
+            layout[key] = slice(start, start + size)
+            start += size
+        self.observation_layout: dict[str, slice] = layout
+        self.single_observation_space = spaces.Box(-np.inf, np.inf, (start,), dtype=np.float64)
+        self.action_space = gymnasium.vector.utils.batch_space(self.single_action_space, num_envs)
+        self.observation_space = gymnasium.vector.utils.batch_space(
+            self.single_observation_space, num_envs)
+        self.render_mode = None
+        self._started = False
+
+    @property
+    def batched_env(self):
+        """The :class:`caterpillar_mj.suite.batched.BatchedEnvironment`."""
+        return self._env
+
+    def _flat(self, observation: dict) -> np.ndarray:
+        return np.concatenate([v.reshape(self.num_envs, -1) for v in observation.values()], axis=1)
+
+    def _infos(self, time_step) -> dict[str, Any]:
+        env = self._env
+        reasons = np.array([t.termination_reason for t in env.tasks], dtype=object)
+        velocity = time_step.observation["velocity"][:, 0]
+        times = np.array([p.data.time for p in env.physics])
+        mask = np.ones(self.num_envs, dtype=bool)
+        return {"time_s": times, "_time_s": mask, "velocity_m_s": velocity, "_velocity_m_s": mask,
+                "termination_reason": reasons, "_termination_reason": mask}
+
+    def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None):
+        """Start every world's episode; ``seed`` (an int s: world i gets s + i, as
+        ``SyncVectorEnv``; or one per world) reseeds the tasks."""
+        super().reset(seed=seed)
+        if seed is not None:
+            seeds = [seed + i for i in range(self.num_envs)] if isinstance(seed, int) else list(seed)
+            if len(seeds) != self.num_envs:
+                raise ValueError(f"seed: expected an int or {self.num_envs} seeds, got {len(seeds)}")
+            for t, s in zip(self._env.tasks, seeds):
+                t.random.seed(int(s) % 2 ** 32)
+        time_step = self._env.reset()
+        self._started = True
+        return self._flat(time_step.observation), self._infos(time_step)
+
+    def step(self, actions):
+        """One control period of every world (a world whose episode ended on the previous
+        step starts a new one instead: reward 0, neither terminated nor truncated)."""
+        if not self._started:
+            raise RuntimeError("call reset() before step()")
+        time_step = self._env.step(np.asarray(actions, dtype=np.float64))
+        last = time_step.last()
+        terminated = last & (time_step.discount == 0.0)
+        truncated = last & ~terminated
+        return (self._flat(time_step.observation), time_step.reward.copy(), terminated,
+                truncated, self._infos(time_step))
+
+    def close_extras(self, **kwargs):
+        if getattr(self, "_env", None) is not None:
+            self._env.close()
+            self._env = None
 
 
 ENV_IDS = register_all()

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
 
+import caterpillar_mj as cm
 import caterpillar_mj.gym as cgym
 from caterpillar_mj import suite
 from caterpillar_mj.suite import task as cat
@@ -169,3 +170,58 @@ def test_thesis_crawl_earns_well_below_full_reward():
     assert not term
     mean = float(np.mean(rewards))
     assert 0.48 < mean < 0.75, mean
+
+
+# --- the batched vector env ------------------------------------------------------------------
+
+def _native():
+    return cm.load_config(overrides={"controller.backend": "native"})
+
+
+@pytest.mark.parametrize("mode", ["hierarchy", "direct"])
+def test_batched_vector_env_matches_sync_vector_env(mode):
+    """16 worlds of one batch (mujoco.batch, one leg bank) against SyncVectorEnv of 16
+    single-world envs: observations within 1e-9 (measured 0), the same rewards,
+    terminations, truncations and next-step autoresets. Time limit 0.5 s (50 steps) so
+    every world truncates and restarts; in direct mode worlds 0-3 lift every leg from step
+    20 on and detach (terminated), then restart."""
+    n, kwargs = 16, dict(config=_native(), action_mode=mode, time_limit_s=0.5)
+    vec = gymnasium.make_vec("caterpillar_mj/Crawl-v0", num_envs=n,
+                             vectorization_mode="vector_entry_point", **kwargs)
+    sync = gymnasium.make_vec("caterpillar_mj/Crawl-v0", num_envs=n, vectorization_mode="sync",
+                              **kwargs)
+    assert type(vec.unwrapped).__name__ == "CaterpillarVectorEnv"
+    o_vec, _ = vec.reset(seed=7)
+    o_sync, _ = sync.reset(seed=7)
+    np.testing.assert_allclose(o_vec, o_sync, rtol=0, atol=1e-9)
+    rng = np.random.default_rng(0)
+    ends = {"terminated": 0, "truncated": 0}
+    for i in range(130):
+        a = rng.uniform(sync.action_space.low, sync.action_space.high).astype(np.float32)
+        if mode == "direct" and i >= 20:
+            a[:4, 2 * 8:] = 1.0   # every leg lifted: no foot locked, the body detaches
+        out_vec, out_sync = vec.step(a), sync.step(a)
+        np.testing.assert_allclose(out_vec[0], out_sync[0], rtol=0, atol=1e-9)
+        for k in (1, 2, 3):   # rewards, terminated, truncated
+            np.testing.assert_array_equal(out_vec[k], out_sync[k])
+        ends["terminated"] += int(out_vec[2].sum())
+        ends["truncated"] += int(out_vec[3].sum())
+    assert ends["truncated"] >= n   # every world reached the time limit and restarted
+    if mode == "direct":
+        assert ends["terminated"] >= 4
+    vec.close()
+    sync.close()
+
+
+def test_batched_vector_env_refuses_what_it_cannot_batch():
+    with pytest.raises(ValueError, match="^controller.backend"):
+        gymnasium.make_vec("caterpillar_mj/Crawl-v0", num_envs=2,
+                           vectorization_mode="vector_entry_point", config=cm.load_config())
+    with pytest.raises(gymnasium.error.Error):
+        gymnasium.make_vec("caterpillar_mj/CrawlRough-v0", num_envs=2,
+                           vectorization_mode="vector_entry_point", config=_native())
+    from caterpillar_mj.suite.batched import BatchedEnvironment
+    with pytest.raises(ValueError, match="^task"):
+        BatchedEnvironment("crawl_rough", 2)
+    with pytest.raises(ValueError, match="^num_worlds"):
+        BatchedEnvironment("crawl", 0)

@@ -36,7 +36,7 @@ from .caterpillar import (ACTION_MODES, ActionError, Caterpillar, Physics, SUITE
 DOMAIN_NAME = "caterpillar"
 
 __all__ = ["ACTION_MODES", "ActionError", "Caterpillar", "DOMAIN_NAME", "Physics", "SUITE",
-           "SurfaceState", "load", "make_environment", "reference_policy",
+           "SurfaceState", "load", "load_batched", "make_environment", "reference_policy",
            "register_with_dm_control", "validate_action"]
 
 
@@ -60,6 +60,16 @@ def load(task_name: str, task_kwargs: dict | None = None,
     if environment_kwargs is not None:
         kwargs["environment_kwargs"] = environment_kwargs
     return SUITE[task_name](**kwargs)
+
+
+def load_batched(task_name: str, num_worlds: int, **kwargs):
+    """``num_worlds`` episodes of a plain-terrain task stepped together (dm_env-style,
+    batched): :class:`caterpillar_mj.suite.batched.BatchedEnvironment` (its keyword
+    arguments: ``action_mode``, ``config`` (native backend), ``time_limit``, ``seeds``,
+    ``threads``, ``engine``, ``target_velocity_m_s``)."""
+    from .batched import BatchedEnvironment
+
+    return BatchedEnvironment(task_name, num_worlds, **kwargs)
 
 
 def register_with_dm_control() -> bool:
