@@ -30,7 +30,11 @@ Measured, per repeat, in this order:
    seconds per wall second as a ratio to the serial bare native ``mj_step`` rate (3) measured
    just before it in the same repeat (target >= 1.7); and the engine alone stepping the same
    worlds as long (no controller, no recording): the controller's share of the batch's wall
-   time = 1 - batch / engine-only (target <= 15 %).
+   time = 1 - batch / engine-only (target <= 15 %);
+8. the batched Gymnasium vector env (:data:`VECTOR_WORLDS` worlds of ``Crawl-v0``, zero
+   hierarchy actions, native backend, 2 threads) against ``make_vec(..., "async")`` with 2
+   processes: wall time per world-step of each, their ratio (target >= 5), and the engine
+   alone stepping the same worlds (the physics' share of the batched env's step).
 
 ``caterpillar-mj bench [--quick] [--json FILE]`` prints the table; ``scripts/benchmark.py``
 does the same.
@@ -130,6 +134,43 @@ def _batch_rtf(config: Config, nworld: int, threads: int, duration_s: float
         sim.engine.step(None, per)
     engine = nworld * (steps // per) * per * config.sim.timestep_s / (time.perf_counter() - t0)
     return batch, engine
+
+
+#: Worlds of the batched vector env in the vector-env benchmark (8).
+VECTOR_WORLDS = 16
+
+
+def _vector_env_times(config: Config, steps: int) -> dict[str, float]:
+    """Wall seconds per world-step of the batched vector env, of async with 2 processes,
+    and of the batched env's engine alone (the same worlds, the controls held)."""
+    import gymnasium
+
+    from . import gym as _gym  # noqa: F401  (registers the ids)
+
+    out = {}
+    for key, n, mode, kwargs in (("batched", VECTOR_WORLDS, "vector_entry_point", {"threads": 2}),
+                                 ("async_2", 2, "async", {})):
+        env = gymnasium.make_vec("caterpillar_mj/Crawl-v0", num_envs=n, vectorization_mode=mode,
+                                 config=config, time_limit_s=1e6, **kwargs)
+        try:
+            env.reset(seed=0)
+            action = np.zeros((n, 2), dtype=np.float32)
+            for _ in range(20):
+                env.step(action)
+            t0 = time.perf_counter()
+            for _ in range(steps):
+                env.step(action)
+            out[key] = (time.perf_counter() - t0) / (steps * n)
+            if key == "batched":
+                batch = env.unwrapped.batched_env.batch
+                ids, k = np.arange(n), batch.steps_per_control
+                t0 = time.perf_counter()
+                for _ in range(steps):
+                    batch.engine.step(ids, k)
+                out["engine"] = (time.perf_counter() - t0) / (steps * n)
+        finally:
+            env.close()
+    return out
 
 
 def _reference_rtf(duration_s: float) -> tuple[float, float]:
@@ -322,6 +363,18 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
                 f"threads {b:.1f}x aggregate, engine alone {e:.1f}x, serial bare {bn:.1f}x")
         result["batch"] = {"worlds": BATCH_WORLDS, "threads": BATCH_THREADS,
                            **{k: _median(v) for k, v in rows.items()}, "per_repeat": rows}
+        vec: dict[str, list[float]] = {"batched": [], "async_2": [], "engine": [],
+                                       "async_vs_batched": []}
+        for r in range(batch_repeats):
+            t = _vector_env_times(nat, max(50, int(round(crawl_s / nat.sim.control_period_s / 4))))
+            for k in ("batched", "async_2", "engine"):
+                vec[k].append(t[k])
+            vec["async_vs_batched"].append(t["async_2"] / t["batched"])
+            log(f"vector env {r + 1}/{batch_repeats}: batched {t['batched'] * 1e6:.0f} us, "
+                f"async (2 processes) {t['async_2'] * 1e6:.0f} us per world-step; engine alone "
+                f"{t['engine'] * 1e6:.0f} us")
+        result["vector_env"] = {"worlds": VECTOR_WORLDS, **{k: _median(v) for k, v in vec.items()},
+                                "per_repeat": vec}
     if memory_crawl_s > 0:
         result["peak_memory_mib"] = {
             "callback": peak_memory_mib(cb, memory_crawl_s),
@@ -361,6 +414,15 @@ def format_table(res: dict[str, Any]) -> str:
                      f"{bt['batch_vs_bare']:.2f} x serial bare native mj_step (target >= 1.7)"))
         rows.append(("its engine alone (mujoco.batch, controls held)", f"{bt['engine']:.1f}x",
                      f"controller share {100 * bt['controller_share']:.0f} % (target <= 15 %)"))
+    if "vector_env" in res:
+        ve = res["vector_env"]
+        rows.append((f"Gymnasium vector env, {ve['worlds']} batched worlds, 2 threads, per world-step",
+                     f"{ve['batched'] * 1e6:.0f} us",
+                     f"async (2 processes) {ve['async_2'] * 1e6:.0f} us: "
+                     f"{ve['async_vs_batched']:.2f} x faster (target >= 5)"))
+        rows.append(("  of which its engine alone (the physics, 2 threads)",
+                     f"{ve['engine'] * 1e6:.0f} us",
+                     f"bound on the ratio: {ve['async_2'] / ve['engine']:.2f} x"))
     if "peak_memory_mib" in res:
         pm = res["peak_memory_mib"]
         rows.append((f"peak memory of one {pm['crawl_s']:g} s crawl process (max RSS)",
