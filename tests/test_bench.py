@@ -18,4 +18,6 @@ def test_bench_runs_and_reports_ratios():
     assert res["peak_memory_mib"]["callback"] > 10
     table = format_table(res)
     assert "controller overhead" in table and "swimmer6" in table and "suite `crawl`" in table
+    assert res["batch"]["batch_vs_bare"] > 0 and 0 < res["vector_env"]["async_vs_batched"]
+    assert "BatchSimulation" in table and "vector env" in table
     json.dumps(res)   # the --json output is plain JSON
