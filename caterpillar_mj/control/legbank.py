@@ -63,6 +63,9 @@ class LegBank:
         self.leg_t0 = np.zeros((W, L))
         self.search = np.zeros((W, L), dtype=bool)
         self.moving = np.zeros((W, L), dtype=bool)
+        # legs whose lift command changed since the last update(): a command-driven
+        # transition (LOCKED/LOWERING -> LIFTING, LIFTING/LIFTED -> LOWERING) may be due
+        self.commanded = np.zeros((W, L), dtype=bool)
         self.grip_normal = np.tile([0.0, 1.0], (W, L, 1))
         self.lowered_m = np.zeros(W)
         self.lifted_m = np.zeros(W)
@@ -95,6 +98,7 @@ class LegBank:
         self.leg_t0[w] = time_s
         self.search[w] = False
         self.moving[w] = has
+        self.commanded[w] = False
         self.grip_normal[w] = (0.0, 1.0)
 
     def rescale_clocks(self, w: int, time_s: float, ratio: float) -> None:
@@ -130,6 +134,7 @@ class LegBank:
             self.leg_t0[w, changed] = time_s
             self.search[w, changed] = ~up
             self.moving[w, changed] = True
+            self.commanded[w, changed] = True
         self.lift[w] = lift
 
     def start_return(self, w: int, j: int, from_m: float, time_s: float) -> None:
@@ -148,15 +153,18 @@ class LegBank:
         """(w, j, target) of every leg on a path in worlds ``worlds`` (all if None) at
         ``time_s`` (W,); a leg whose path has ended (and that does not search) then leaves
         the moving set (its final target is the one returned now)."""
-        return self._path_targets(self._all_targets(time_s), worlds)
+        e = np.subtract(time_s[:, None], self.leg_t0, out=self._buf["elapsed"])
+        moving = self.moving if worlds is None else self.moving & _rows(worlds, self.nworld)
+        if not moving.any():
+            return _NONE, _NONE, _EMPTY
+        return self._path_targets(e, moving, e >= self._move_col)
 
-    def _all_targets(self, time_s: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(elapsed path time (s), target (m)) of every leg of every world, (W, N+1) each:
-        :meth:`targets` on whole arrays, into preallocated buffers (each numpy call costs
-        about a microsecond whatever its size, so one tick costs about the same for 1 world
-        as for 64)."""
+    def _all_targets(self, e: np.ndarray) -> np.ndarray:
+        """Target (m) of every leg of every world, (W, N+1), from the elapsed path times
+        ``e`` (s): :meth:`targets` on whole arrays, into preallocated buffers (each numpy
+        call costs about a microsecond whatever its size, so one tick costs about the same
+        for 1 world as for 64)."""
         b = self._buf
-        e = np.subtract(time_s[:, None], self.leg_t0, out=b["elapsed"])
         u = np.divide(e, self._move_col, out=b["u"])
         np.maximum(u, 0.0, out=u)
         np.minimum(u, 1.0, out=u)
@@ -167,21 +175,18 @@ class LegBank:
         out = np.subtract(self.leg_to, self.leg_from, out=b["out"])
         out *= q
         out += self.leg_from                       # h0 + (h1 - h0)(3u^2 - 2u^3)
-        past = self.search & (e > self._move_col)
-        if past.any():   # lowering past the path: extending at the search speed, to -reach
-            ext = self.leg_to - self._speed_col * (e - self._move_col)
-            np.maximum(ext, -self._reach_col, out=ext)
-            np.copyto(out, ext, where=past)
-        return e, out
+        if self.search.any():
+            past = self.search & (e > self._move_col)
+            if past.any():   # lowering past the path: extending at the search speed, to -reach
+                ext = self.leg_to - self._speed_col * (e - self._move_col)
+                np.maximum(ext, -self._reach_col, out=ext)
+                np.copyto(out, ext, where=past)
+        return out
 
-    def _path_targets(self, elapsed_targets, worlds):
-        e, out = elapsed_targets
-        moving = self.moving if worlds is None else self.moving & _rows(worlds, self.nworld)
-        if not moving.any():
-            return _NONE, _NONE, _EMPTY
+    def _path_targets(self, e: np.ndarray, moving: np.ndarray, done: np.ndarray):
         w, j = np.nonzero(moving)
-        values = out[w, j]
-        ended = moving & ~self.search & (e >= self._move_col)
+        values = self._all_targets(e)[w, j]
+        ended = done & (moving > self.search)      # on a path, not searching, path over
         if ended.any():
             self.moving &= ~ended
         return w, j, values
@@ -204,23 +209,33 @@ class LegBank:
             caller locks them: :meth:`start_return` and the pin) and that lifted off, in
             world-then-leg order.
         """
-        elapsed_targets = self._all_targets(time_s)
-        w, j, values = self._path_targets(elapsed_targets, worlds)
-        if w.size:
+        e = np.subtract(time_s[:, None], self.leg_t0, out=self._buf["elapsed"])
+        done = e >= self._move_col
+        rows = None if worlds is None else _rows(worlds, self.nworld)
+        moving = self.moving if rows is None else self.moving & rows
+        if moving.any():
+            w, j, values = self._path_targets(e, moving, done)
             ctrl[w, self.leg_act[j]] = values
-        # One transition of every grip, looked up in the table of legs.next_state.
-        g, up = self.grip, self.lift
-        contact = sensordata[:, self.touch_adr] > 0
-        done = elapsed_targets[0] >= self._move_col
-        new = _NEXT[g, up.view(np.uint8), contact.view(np.uint8), done.view(np.uint8)]
-        changed = (new != g) & self.has_leg
-        if worlds is not None:
-            changed &= _rows(worlds, self.nworld)
-        if not changed.any():
+        # Which grips may change: a lowering foot in contact, a lifting leg whose path is
+        # over, or a leg whose command changed (legs.next_state has no other transition).
+        g = self.grip
+        contact = sensordata.take(self.touch_adr, axis=1) > 0
+        candidate = ((g == _LOWERING) & contact) | ((g == _LIFTING) & done) | self.commanded
+        if rows is not None:
+            candidate &= rows
+            self.commanded &= ~rows
+        else:
+            self.commanded[:] = False
+        if not candidate.any():
             self._set_pending(worlds, _NONE, _NONE, _NONE, _NONE)
             return _NONE, _NONE, _NONE, _NONE
-        w, j = np.nonzero(changed)
-        before, after = g[w, j], new[w, j]
+        # One transition of each candidate, looked up in the table of legs.next_state.
+        w, j = np.nonzero(candidate)
+        before = g[w, j]
+        after = _NEXT[before, self.lift[w, j].view(np.uint8), contact[w, j].view(np.uint8),
+                      done[w, j].view(np.uint8)]
+        legged = self.has_leg[j] & (after != before)
+        w, j, before, after = w[legged], j[legged], before[legged], after[legged]
         touch = after == _LOCKED                # entering LOCKED is a touchdown (the caller locks)
         off = before == _LOCKED                 # leaving LOCKED is a lift-off
         keep = ~touch
