@@ -242,6 +242,12 @@ class Cpg(_Section):
     gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # wave: gravity reflex, command
                                                               # difference per gravity moment of
                                                               # a hanging 6-segment end (wave.py)
+    gravity_sag_factor: float = _f(0.0, 10.0, default=1.0)    # wave: x gravity_bend_command for
+                                                              # a span sagging off a ceiling
+    gravity_buckle_factor: float = _f(0.0, 10.0, default=1.0)  # wave: the same for a span that
+                                                              # gravity along it buckles (a wall)
+    hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # wave: hanging strides lower
+                                                              # their legs this much earlier
     lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
                                                               # step, N+1
     contact_feedback: bool = _f(kind=bool, default=True)      # False: steps end on timers, not

@@ -43,3 +43,10 @@ cpg:
   lower_delay_step7_s: 0.275
   lower_delay_last_s: 0.2
   gravity_bend_command: 0.3  # [T] gravity reflex gain: 0.2 loses the ceiling, 0.4 slows it
+  gravity_sag_factor: 0.0    # [T] no span reflex on the ceiling: 2.69 mm/s (0.1: 2.65, 0.25: 2.58,
+                             #     0.5: 2.47) once hanging legs are lowered early
+  gravity_buckle_factor: 1.75  # [T] wall spans straightened 1.75 x: no stall (1.25 stalls at 25 s,
+                               #     1.5: 2.04 mm/s, 1.75: 1.98, 2: 1.80)
+  hanging_lower_advance_s: 0.13  # [T] hanging legs are lowered 0.07 s into the step, not 0.2:
+                                 #     they touch the ceiling 0.13-0.19 s after lowering (flat:
+                                 #     0.01-0.06); 0.1: 2.54 mm/s, 0.13: 2.69, 0.15: 2.70

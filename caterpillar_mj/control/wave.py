@@ -41,12 +41,14 @@ from ..config import Config
 from .cpg import Action, Kind, Modulation, StrideBook
 
 
-def wave_table(n_segments: int, width: int, cpg) -> tuple[tuple[Action, ...], ...]:
+def wave_table(n_segments: int, width: int, cpg, lower_advance_s: float = 0.0,
+               has_leg: Sequence[bool] | None = None) -> tuple[tuple[Action, ...], ...]:
     """The stride as data: ``table[k - 1]`` lists the actions of step k (k = 1 .. N+1).
 
     Actions name bars (LIFT / LOWER) and segments (SHRINK / HOLD / RELAX) whatever the
     legs: the lift state of a legless bar is kept (it says the bar is in the moving
-    window) and drives nothing.
+    window) and drives nothing. ``lower_advance_s`` (s) lowers the legged bars (``has_leg``,
+    (N+1,) bool) of steps 2 .. N+1 that much earlier (never before the step starts).
     """
     n, w, d = n_segments, width, cpg.lift_delay_s
     a = Action
@@ -63,6 +65,8 @@ def wave_table(n_segments: int, width: int, cpg) -> tuple[tuple[Action, ...], ..
         if k + w - 1 <= n:
             rows += [a(0.0, Kind.SHRINK, k + w - 1), a(cpg.shrink_time_s, Kind.HOLD, k + w - 1)]
         lower = cpg.lower_delay_last_s if k == n + 1 else cpg.lower_delay_s   # as cpg.step_table
+        if lower_advance_s and has_leg is not None and has_leg[k - 1]:
+            lower = max(lower - lower_advance_s, 0.0)
         rows += [a(0.0, Kind.RELAX, k - 1), a(lower, Kind.LOWER, k - 1)]
         table.append(tuple(sorted(rows, key=lambda x: x.time_s)))
     return tuple(table)
@@ -74,6 +78,7 @@ class _Stride:
     step: int
     start_s: float
     width: int                      # segments contracted at once in this stride
+    hanging: bool = False           # started with gravity pulling the body off the surface
     done: set[int] = dataclasses.field(default_factory=set)
 
 
@@ -97,8 +102,11 @@ class WaveGenerator(StrideBook):
         self.hanging_width = p.wave_segments_hanging or p.wave_segments
         self.has_leg = np.zeros(n + 1, dtype=bool)
         self.has_leg[list(config.legs.bars_with_legs(n))] = True
-        self.tables = {w: wave_table(n, w, p) for w in {self.width, self.hanging_width}}
-        self.table = self.tables[self.width]
+        # Tables by (width, hanging): a hanging stride lowers its legs earlier.
+        self.tables = {(w, False): wave_table(n, w, p) for w in {self.width, self.hanging_width}}
+        self.tables[(self.hanging_width, True)] = wave_table(
+            n, self.hanging_width, p, p.hanging_lower_advance_s, self.has_leg)
+        self.table = self.tables[(self.width, False)]
         self.start_s = start_s
         self.modulation = Modulation()
         self.reset()
@@ -118,13 +126,17 @@ class WaveGenerator(StrideBook):
         g = np.asarray(gravity, dtype=float)
         self._gravity_unit = g / np.maximum(np.linalg.norm(g, axis=1), 1e-9)[:, None]
 
-    def _next_width(self) -> int:
-        """Segments the next stride contracts: ``wave_segments_hanging`` where most legs that
-        are down sense gravity pulling the body off the surface (past 60 degrees beyond a
-        wall, pull-off share > 0.5), else ``wave_segments``."""
+    def _hanging(self) -> bool:
+        """Most legs that are down sense gravity pulling the body off the surface (past 60
+        degrees beyond a wall: pull-off share > 0.5)."""
         held = np.flatnonzero(self.has_leg & ~self.leg_lift)
         pulls = [self._pull_and_tip(int(j))[0] for j in held]
-        return self.hanging_width if pulls and float(np.median(pulls)) > 0.5 else self.width
+        return bool(pulls) and float(np.median(pulls)) > 0.5
+
+    def _next_width(self) -> int:
+        """Segments the next stride contracts: ``wave_segments_hanging`` where hanging
+        (:meth:`_hanging`), else ``wave_segments``."""
+        return self.hanging_width if self._hanging() else self.width
 
     def _pull_and_tip(self, bar: int) -> tuple[float, float]:
         """What gravity does at held bar ``bar`` (from its sensor, which reads g away from
@@ -191,10 +203,11 @@ class WaveGenerator(StrideBook):
         pull_r, tip_r = self._pull_and_tip(int(bars[0]))
         pull_f, tip_f = self._pull_and_tip(int(bars[-1]))
         span_pull = np.zeros(self.n)
+        sag, buckle = self.params.gravity_sag_factor, self.params.gravity_buckle_factor
         for a, b in zip(bars[:-1], bars[1:]):
             # A span sags when pulled off, and buckles away from the surface when gravity
             # along it compresses it (a wall): straighten it toward the surface in both.
-            span_pull[a:b] = 0.5 * sum(pull + abs(tip) for pull, tip in
+            span_pull[a:b] = 0.5 * sum(sag * pull + buckle * abs(tip) * (1.0 - pull) for pull, tip in
                                        (self._pull_and_tip(int(a)), self._pull_and_tip(int(b))))
         sign = ((pull_r + max(-tip_r, 0.0)) * rear + (pull_f + max(tip_f, 0.0)) * front
                 - span_pull * span) / _MOMENT_UNIT
@@ -250,13 +263,15 @@ class WaveGenerator(StrideBook):
             return -math.inf
         until = math.inf
         for stride in self.strides:
-            until = min(until, self._timed_until_s(stride, self.tables[stride.width][stride.step - 1]))
+            until = min(until, self._timed_until_s(stride, self._table(stride)[stride.step - 1]))
         return until
 
     # --- internals -------------------------------------------------------------------------
     def _new_stride(self, time_s: float) -> None:
         number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1
-        self.strides.append(_Stride(number, 1, time_s, self._next_width()))
+        hanging = self._hanging()
+        self.strides.append(_Stride(number, 1, time_s,
+                                    self.hanging_width if hanging else self.width, hanging))
         self.step_starts.append((time_s, number, 1))
 
     def _advance(self, stride: _Stride, time_s: float) -> None:
@@ -273,9 +288,12 @@ class WaveGenerator(StrideBook):
         if stride.step == self.n + 2 - self.params.wave_overlap_steps:
             self._new_stride(time_s)
 
+    def _table(self, stride: _Stride) -> tuple[tuple[Action, ...], ...]:
+        return self.tables[(stride.width, stride.hanging and stride.width == self.hanging_width)]
+
     def _execute(self, stride: _Stride, time_s: float) -> None:
         elapsed = (time_s - stride.start_s) * self.modulation.frequency_scale
-        for k, act in enumerate(self.tables[stride.width][stride.step - 1]):
+        for k, act in enumerate(self._table(stride)[stride.step - 1]):
             if k in stride.done or act.time_s > elapsed + 1e-9:
                 continue
             if act.kind is Kind.SHRINK and self._lengths is not None:
