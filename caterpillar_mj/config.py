@@ -248,6 +248,9 @@ class Cpg(_Section):
                                                               # gravity along it buckles (a wall)
     hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # wave: hanging strides lower
                                                               # their legs this much earlier
+    wall_legless_stance: bool = _f(kind=bool, default=False)  # wave: on a wall a legless bar's
+                                                              # arrival resets its segments to
+                                                              # stance_command, not a length fit
     lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
                                                               # step, N+1
     contact_feedback: bool = _f(kind=bool, default=True)      # False: steps end on timers, not

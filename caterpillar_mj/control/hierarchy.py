@@ -87,7 +87,10 @@ class HighLevelController:
             if self.fitting is None or self.fitting.refit(
                     self.ganglia.stance, state, lambda i: self.cpg.segment_command[i] is not None,
                     self.no_ground.unsupported) is None:
-                if leg in touchdowns:
+                if leg in touchdowns and self._wave and self.cpg.keeps_stance(leg):
+                    # a legless bar on a wall: its segments back to the stance command
+                    self.ganglia.stance[max(leg - 1, 1):leg + 1] = self.config.cpg.stance_command
+                elif leg in touchdowns:
                     self.ganglia.on_touchdown(leg, state.cable_length_m)
         self.cpg.update(state.time_s, list(touchdowns) + missing)
         cables = self.ganglia.commands(self.cpg.segment_command)

@@ -133,6 +133,22 @@ class WaveGenerator(StrideBook):
         pulls = [self._pull_and_tip(int(j))[0] for j in held]
         return bool(pulls) and float(np.median(pulls)) > 0.5
 
+    def on_wall(self) -> bool:
+        """Most legs that are down sense gravity along the body tipping an end over (a wall:
+        tip share > 0.5, see :meth:`_pull_and_tip`)."""
+        held = np.flatnonzero(self.has_leg & ~self.leg_lift)
+        tips = [abs(self._pull_and_tip(int(j))[1]) for j in held]
+        return bool(tips) and float(np.median(tips)) > 0.5
+
+    def keeps_stance(self, bar: int) -> bool:
+        """The arrival of ``bar`` sets the stance commands of the two segments behind it
+        (those the ganglia would fit) to ``stance_command`` instead of fitting them to their
+        lengths: with ``wall_legless_stance``, for a legless bar on a wall, where the weight of
+        the body above has compressed them (a fit would keep them short, stride after
+        stride)."""
+        return (self.params.wall_legless_stance and 1 <= bar <= self.n
+                and not self.has_leg[bar] and self.on_wall())
+
     def _next_width(self) -> int:
         """Segments the next stride contracts: ``wave_segments_hanging`` where hanging
         (:meth:`_hanging`), else ``wave_segments``."""
