@@ -43,12 +43,11 @@ cpg:
   lower_delay_step7_s: 0.275
   lower_delay_last_s: 0.2
   gravity_bend_command: 0.3  # [T] gravity reflex gain: 0.2 loses the ceiling, 0.4 slows it
-  gravity_sag_factor: 0.0    # [T] no span reflex on the ceiling: 2.69 mm/s (0.1: 2.65, 0.25: 2.58,
-                             #     0.5: 2.47) once hanging legs are lowered early
-  gravity_buckle_factor: 1.75  # [T] wall spans straightened 1.75 x: no stall (1.25 stalls at 25 s,
-                               #     1.5: 2.04 mm/s, 1.75: 1.98, 2: 1.80)
+  gravity_sag_factor: 0.0    # [T] no span reflex on the ceiling once hanging legs are lowered early:
+                             #     2.69 mm/s (0.25: 2.60, 0.5: 2.50, 1 (the reflex as on walls): 2.30)
   wall_legless_stance: true  # [T] on the wall A1-A2 and A7 stayed at 3.9-4.1 mm (stance 5.5 mm): the
-                             #     stance fit kept what the weight above compressed; 1.98 -> 2.09 mm/s
-  hanging_lower_advance_s: 0.13  # [T] hanging legs are lowered 0.07 s into the step, not 0.2:
-                                 #     they touch the ceiling 0.13-0.19 s after lowering (flat:
-                                 #     0.01-0.06); 0.1: 2.54 mm/s, 0.13: 2.69, 0.15: 2.70
+                             #     stance fit kept what the weight above compressed; without it the
+                             #     wall stalled at 35 s (1.32 mm/s), with it 2.18 mm/s
+  hanging_lower_advance_s: 0.13  # [T] hanging legs are lowered 0.07 s into the step, not 0.2: they
+                                 #     touched the ceiling 0.13-0.19 s after lowering (flat: 0.01-0.06);
+                                 #     0: 0.31 mm/s (stalls), 0.05: 2.47, 0.1: 2.61, 0.13: 2.69, 0.15: 2.73

@@ -219,11 +219,12 @@ class WaveGenerator(StrideBook):
         pull_r, tip_r = self._pull_and_tip(int(bars[0]))
         pull_f, tip_f = self._pull_and_tip(int(bars[-1]))
         span_pull = np.zeros(self.n)
-        sag, buckle = self.params.gravity_sag_factor, self.params.gravity_buckle_factor
+        sag = self.params.gravity_sag_factor
         for a, b in zip(bars[:-1], bars[1:]):
-            # A span sags when pulled off, and buckles away from the surface when gravity
-            # along it compresses it (a wall): straighten it toward the surface in both.
-            span_pull[a:b] = 0.5 * sum(sag * pull + buckle * abs(tip) * (1.0 - pull) for pull, tip in
+            # A span sags when pulled off (a ceiling: x gravity_sag_factor), and buckles away
+            # from the surface when gravity along it compresses it (a wall; the along share
+            # counts where the body is not pulled off): straighten it toward the surface.
+            span_pull[a:b] = 0.5 * sum(sag * pull + abs(tip) * (1.0 - pull) for pull, tip in
                                        (self._pull_and_tip(int(a)), self._pull_and_tip(int(b))))
         sign = ((pull_r + max(-tip_r, 0.0)) * rear + (pull_f + max(tip_f, 0.0)) * front
                 - span_pull * span) / _MOMENT_UNIT
