@@ -29,7 +29,7 @@ RUN_UP = "run_up_m=0.075"
 TERRAINS = (f"incline:angle_deg=30,{RUN_UP}", f"incline:angle_deg=60,{RUN_UP}",
             f"vertical:{RUN_UP}", f"curved:{RUN_UP}", "upside_down")
 # Where the target velocity (>= 80 % of flat) is not reached: docs/manduca.md.
-SHORT_OF_80 = {f"vertical:{RUN_UP}", "upside_down"}
+SHORT_OF_80 = {f"vertical:{RUN_UP}"}
 
 
 @pytest.fixture(scope="module")
@@ -216,20 +216,69 @@ def test_terrain_stays_attached(terrain_runs, terrain):
 
 @pytest.mark.parametrize("terrain", [t for t in TERRAINS if t not in SHORT_OF_80])
 def test_terrain_velocity_within_80_percent_of_flat(terrain_runs, flat, terrain):
-    assert terrain_runs[terrain]["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
+    """At least 80 % of the flat velocity, and not above it (+5 %, the flat tolerance): no
+    terrain helps a crawl that gravity only loads."""
+    ratio = terrain_runs[terrain]["velocity_m_s"] / flat["metrics"]["velocity_m_s"]
+    assert 0.80 <= ratio <= 1.05
+    assert terrain_runs[terrain]["strides"] >= 15
 
 
-@pytest.mark.xfail(strict=True, reason="vertical: an interior span buckles off the wall and a "
-                   "lowering leg stalls; upside down: 4 segments at once (docs/manduca.md)")
+@pytest.mark.xfail(strict=True, reason="vertical: 71 % of flat; the wall stride is 7.3 mm and a "
+                   "step 0.3 s (frontier in docs/manduca.md)")
 @pytest.mark.parametrize("terrain", sorted(SHORT_OF_80))
 def test_terrain_velocity_within_80_percent_of_flat_short(terrain_runs, flat, terrain):
     assert terrain_runs[terrain]["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
 
 
+def test_wall_crawls_without_stalling(terrain_runs, flat):
+    """Before the legless stance reset the wall stalled at 35 s (1.3 mm/s, 43 % of flat):
+    now it keeps striding to the end, above 60 % of flat."""
+    m = terrain_runs[f"vertical:{RUN_UP}"]
+    assert m["strides"] >= 15
+    assert m["velocity_m_s"] >= 0.6 * flat["metrics"]["velocity_m_s"]
+
+
 def test_gravity_sense_keeps_it_on_the_ceiling(config):
-    """Without the gravity reflex and the narrower wave, the body hangs and stalls at once."""
+    """Without the gravity reflex and the narrower wave the body hangs and stalls at once;
+    without lowering the hanging legs early it stalls within a few strides."""
     on = crawl("upside_down", 20.0, config=config).metrics
     off = crawl("upside_down", 20.0, config=config.replace(
         **{"cpg.gravity_bend_command": 0.0, "cpg.wave_segments_hanging": 0})).metrics
-    assert on["distance_m"] > 0.02 and on["strides"] >= 3
+    late = crawl("upside_down", 20.0, config=config.replace(
+        **{"cpg.hanging_lower_advance_s": 0.0})).metrics
+    assert on["distance_m"] > 0.04 and on["strides"] >= 5
     assert abs(off["distance_m"]) < 0.005
+    assert late["strides"] <= 2          # stalled (60 s: 2 strides, 0.3 mm/s)
+
+
+def test_hanging_table_lowers_only_legged_bars_earlier(config):
+    p = config.cpg
+    has_leg = np.zeros(12, dtype=bool)
+    has_leg[list(LEGS)] = True
+    plain, early = wave_table(11, 4, p), wave_table(11, 4, p, 0.13, has_leg)
+    for k, (a, b) in enumerate(zip(plain, early), start=1):
+        lower_a = [x for x in a if x.kind.value == "lower"]
+        lower_b = [x for x in b if x.kind.value == "lower"]
+        assert [x.index for x in lower_a] == [x.index for x in lower_b]
+        for x, y in zip(lower_a, lower_b):
+            if k == 1 or not has_leg[x.index]:
+                assert y.time_s == x.time_s                       # step 1 and legless bars
+            else:
+                assert y.time_s == pytest.approx(max(x.time_s - 0.13, 0.0))
+        assert sorted((x for x in a if x.kind.value != "lower"), key=repr) == sorted(
+            (x for x in b if x.kind.value != "lower"), key=repr)
+
+
+@pytest.mark.parametrize("up, legless_reset", [
+    ((0.0, 0.0, 1.0), False),    # flat ground: g away from the ground
+    ((1.0, 0.0, 0.0), True),     # a wall, head up: g along the body
+    ((0.0, 0.0, -1.0), False),   # a ceiling: g pulls off, not along
+])
+def test_legless_stance_reset_only_on_a_wall(config, up, legless_reset):
+    gen = WaveGenerator(config)
+    g = np.tile(np.array(up) * 9.81, (12, 1))
+    gen.sense(np.full(22, 5.5e-3), g)
+    assert gen.on_wall() is legless_reset
+    assert gen.keeps_stance(6) is legless_reset and gen.keeps_stance(7) is legless_reset
+    assert gen.keeps_stance(5) is False                            # a legged bar: fitted
+    assert WaveGenerator(config.replace(**{"cpg.wall_legless_stance": False})).keeps_stance(6) is False
