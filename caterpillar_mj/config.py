@@ -246,6 +246,8 @@ class Cpg(_Section):
                                                               # a span sagging off a ceiling
     hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # wave: hanging strides lower
                                                               # their legs this much earlier
+    wall_arrival_fraction: float = _f(0.0, 1.0, default=0.0)  # wave: arrival_fraction on a wall
+                                                              # (0: arrival_fraction)
     wall_legless_stance: bool = _f(kind=bool, default=False)  # wave: on a wall a legless bar's
                                                               # arrival resets its segments to
                                                               # stance_command, not a length fit

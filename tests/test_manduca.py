@@ -109,6 +109,14 @@ def test_thesis_gait_needs_a_leg_on_every_bar(config):
         config.replace(**{"cpg.gait": "thesis"})
 
 
+@pytest.mark.parametrize("key, value", [("cpg.wall_arrival_fraction", 1.5),
+                                        ("cpg.hanging_lower_advance_s", -0.1),
+                                        ("cpg.gravity_sag_factor", -1.0)])
+def test_gravity_keys_out_of_range_name_the_field(config, key, value):
+    with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
+        config.replace(**{key: value})
+
+
 def test_wave_wider_than_the_body_is_refused(config):
     with pytest.raises(ConfigError, match="cpg.wave_segments"):
         config.replace(**{"cpg.wave_segments": 11})
@@ -223,8 +231,8 @@ def test_terrain_velocity_within_80_percent_of_flat(terrain_runs, flat, terrain)
     assert terrain_runs[terrain]["strides"] >= 15
 
 
-@pytest.mark.xfail(strict=True, reason="vertical: 71 % of flat; the wall stride is 7.3 mm and a "
-                   "step 0.3 s (frontier in docs/manduca.md)")
+@pytest.mark.xfail(strict=True, reason="vertical: 75 % of flat; on the wall the stride is 7.1 mm "
+                   "and a new stride starts every 3.2 s (frontier in docs/manduca.md)")
 @pytest.mark.parametrize("terrain", sorted(SHORT_OF_80))
 def test_terrain_velocity_within_80_percent_of_flat_short(terrain_runs, flat, terrain):
     assert terrain_runs[terrain]["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
@@ -232,7 +240,7 @@ def test_terrain_velocity_within_80_percent_of_flat_short(terrain_runs, flat, te
 
 def test_wall_crawls_without_stalling(terrain_runs, flat):
     """Before the legless stance reset the wall stalled at 35 s (1.3 mm/s, 43 % of flat):
-    now it keeps striding to the end, above 60 % of flat."""
+    now it keeps striding to the end, above 60 % of flat (75 %)."""
     m = terrain_runs[f"vertical:{RUN_UP}"]
     assert m["strides"] >= 15
     assert m["velocity_m_s"] >= 0.6 * flat["metrics"]["velocity_m_s"]

@@ -237,8 +237,9 @@ class WaveGenerator(StrideBook):
 
     def arrivals(self, time_s: float) -> list[int]:
         """Legless bars that arrive now: in the step that lowers them, once lowered, the
-        segment behind is back to ``arrival_fraction`` of its length before its swing or
-        has stopped lengthening (shorter than one control period before)."""
+        segment behind is back to ``arrival_fraction`` (on a wall, :meth:`on_wall`:
+        ``wall_arrival_fraction`` where set) of its length before its swing or has stopped
+        lengthening (shorter than one control period before)."""
         out = []
         if self._lengths is None:
             return out
@@ -248,7 +249,10 @@ class WaveGenerator(StrideBook):
                 continue   # a legged bar, or not lowered yet
             ref, now = self._ref_length[bar], self._lengths[bar - 1]
             stopped = self._previous is not None and now <= self._previous[bar - 1]
-            if not math.isfinite(ref) or now >= self.params.arrival_fraction * ref or stopped:
+            frac = self.params.arrival_fraction
+            if self.params.wall_arrival_fraction and self.on_wall():
+                frac = self.params.wall_arrival_fraction   # the weight above slows the last part
+            if not math.isfinite(ref) or now >= frac * ref or stopped:
                 out.append(bar)
         return out
 
