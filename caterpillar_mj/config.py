@@ -242,6 +242,15 @@ class Cpg(_Section):
     gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # wave: gravity reflex, command
                                                               # difference per gravity moment of
                                                               # a hanging 6-segment end (wave.py)
+    gravity_sag_factor: float = _f(0.0, 10.0, default=1.0)    # wave: x gravity_bend_command for
+                                                              # a span sagging off a ceiling
+    hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # wave: hanging strides lower
+                                                              # their legs this much earlier
+    wall_arrival_fraction: float = _f(0.0, 1.0, default=0.0)  # wave: arrival_fraction on a wall
+                                                              # (0: arrival_fraction)
+    wall_legless_stance: bool = _f(kind=bool, default=False)  # wave: on a wall a legless bar's
+                                                              # arrival resets its segments to
+                                                              # stance_command, not a length fit
     lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
                                                               # step, N+1
     contact_feedback: bool = _f(kind=bool, default=True)      # False: steps end on timers, not
