@@ -51,6 +51,26 @@ def env_id(task: str) -> str:
     return f"{NAMESPACE}/{camel}-v{VERSION}"
 
 
+def _spaces(action_spec, observation_spec):
+    """(action names, action Box (float32, the spec's bounds), observation layout (key ->
+    slice of the flat observation), flat float64 observation Box) of a dm-control task."""
+    names = tuple(action_spec.name.split("\t"))
+    action_space = spaces.Box(action_spec.minimum.astype(np.float32),
+                              action_spec.maximum.astype(np.float32), dtype=np.float32)
+    layout, start = {}, 0
+    for key, obs_spec in observation_spec.items():
+        size = int(np.prod(obs_spec.shape))
+        layout[key] = slice(start, start + size)
+        start += size
+    return names, action_space, layout, spaces.Box(-np.inf, np.inf, (start,), dtype=np.float64)
+
+
+def _check_positive(**values) -> None:
+    for name, value in values.items():
+        if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+            raise ValueError(f"{name}: must be a finite number > 0, got {value!r}")
+
+
 class CaterpillarEnv(gymnasium.Env):
     """One task of :mod:`caterpillar_mj.suite` behind the Gymnasium API.
 
@@ -83,10 +103,7 @@ class CaterpillarEnv(gymnasium.Env):
                              f"{', '.join(suite.ACTION_MODES)}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode: {render_mode!r} is not one of None, 'rgb_array'")
-        for name, value in (("time_limit_s", time_limit_s),
-                            ("target_velocity_m_s", target_velocity_m_s)):
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"{name}: must be a finite number > 0, got {value!r}")
+        _check_positive(time_limit_s=time_limit_s, target_velocity_m_s=target_velocity_m_s)
         for name, value in (("width", width), ("height", height)):
             if not (isinstance(value, int) and 1 <= value <= 4096):
                 raise ValueError(f"{name}: must be an integer in [1, 4096] pixels, got {value!r}")
@@ -98,17 +115,8 @@ class CaterpillarEnv(gymnasium.Env):
         self._env = suite.load(task, task_kwargs=kwargs)
         self._env.task.target_velocity_m_s = float(target_velocity_m_s)
         self._env.task.random.seed(np.random.SeedSequence().generate_state(1)[0])
-        spec = self._env.action_spec()
-        self.action_names: tuple[str, ...] = tuple(spec.name.split("\t"))
-        self.action_space = spaces.Box(spec.minimum.astype(np.float32),
-                                       spec.maximum.astype(np.float32), dtype=np.float32)
-        layout, start = {}, 0
-        for key, obs_spec in self._env.observation_spec().items():
-            size = int(np.prod(obs_spec.shape))
-            layout[key] = slice(start, start + size)
-            start += size
-        self.observation_layout: dict[str, slice] = layout
-        self.observation_space = spaces.Box(-np.inf, np.inf, (start,), dtype=np.float64)
+        (self.action_names, self.action_space, self.observation_layout,
+         self.observation_space) = _spaces(self._env.action_spec(), self._env.observation_spec())
         self._last_time_step = None
 
     @property
@@ -214,27 +222,16 @@ class CaterpillarVectorEnv(gymnasium.vector.VectorEnv):
 
         if render_mode is not None:
             raise ValueError(f"render_mode: the batched env does not render, got {render_mode!r}")
-        for name, value in (("time_limit_s", time_limit_s),
-                            ("target_velocity_m_s", target_velocity_m_s)):
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"{name}: must be a finite number > 0, got {value!r}")
+        _check_positive(time_limit_s=time_limit_s, target_velocity_m_s=target_velocity_m_s)
         self._env = BatchedEnvironment(task, num_envs, action_mode=action_mode, config=config,
                                        time_limit=float(time_limit_s), threads=threads,
                                        engine=engine, target_velocity_m_s=float(target_velocity_m_s))
         for t in self._env.tasks:   # as CaterpillarEnv: fresh entropy until reset(seed=...)
             t.random.seed(np.random.SeedSequence().generate_state(1)[0])
         self.num_envs, self.task_name, self.action_mode = num_envs, task, action_mode
-        spec = self._env.action_spec()
-        self.action_names: tuple[str, ...] = tuple(spec.name.split("\t"))
-        self.single_action_space = spaces.Box(spec.minimum.astype(np.float32),
-                                              spec.maximum.astype(np.float32), dtype=np.float32)
-        layout, start = {}, 0
-        for key, obs_spec in self._env.observation_spec().items():
-            size = int(np.prod(obs_spec.shape))
-            layout[key] = slice(start, start + size)
-            start += size
-        self.observation_layout: dict[str, slice] = layout
-        self.single_observation_space = spaces.Box(-np.inf, np.inf, (start,), dtype=np.float64)
+        (self.action_names, self.single_action_space, self.observation_layout,
+         self.single_observation_space) = _spaces(self._env.action_spec(),
+                                                  self._env.observation_spec())
         self.action_space = gymnasium.vector.utils.batch_space(self.single_action_space, num_envs)
         self.observation_space = gymnasium.vector.utils.batch_space(
             self.single_observation_space, num_envs)
