@@ -6,6 +6,7 @@ code on the world's rows (the legs of all worlds in one LegBank), so the bound b
 (1 nm after 20 s; measured 0) leaves room for rounding only.
 """
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -70,3 +71,19 @@ def test_bad_arguments_name_the_field():
         BatchSimulation(_native(), "flat", [0], engine="cuda")
     with pytest.raises(ValueError, match="^duration_s"):
         BatchSimulation(_native(), "flat", [0]).run(-1.0)
+
+
+def test_warp_quaternion_to_xmat_matches_mujoco():
+    """mujoco-warp >= 4.2 has no ``xmat``: the engine derives it from ``xquat``; the
+    conversion equals ``mju_quat2Mat`` (it needs no mujoco-warp, so it runs everywhere)."""
+    from caterpillar_mj.engines.warp import _quat_to_mat
+
+    rng = np.random.default_rng(3)
+    quats = rng.normal(size=(2, 5, 4))
+    quats /= np.linalg.norm(quats, axis=-1, keepdims=True)
+    mats = _quat_to_mat(quats)
+    assert mats.shape == (2, 5, 9)
+    for q, m in zip(quats.reshape(-1, 4), mats.reshape(-1, 9)):
+        ref = np.zeros(9)
+        mujoco.mju_quat2Mat(ref, q)
+        np.testing.assert_allclose(m, ref, atol=1e-15)

@@ -1,7 +1,7 @@
 """Foundation: generator, scenes, names, masses, planarity, any number of segments."""
 
-import filecmp
 import pathlib
+import re
 
 import mujoco
 import numpy as np
@@ -23,8 +23,31 @@ def test_checked_in_models_match_generator(tmp_path):
     for path in written:
         checked_in = MODELS_DIR / path.name
         assert checked_in.exists(), f"{path.name} missing from models/"
-        assert filecmp.cmp(path, checked_in, shallow=False), (
+        assert _same_text_and_numbers(path.read_text(), checked_in.read_text()), (
             f"models/{path.name} differs from the generator: run `caterpillar-mj generate`")
+
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
+
+
+def _same_text_and_numbers(a: str, b: str, rel: float = 1e-9) -> bool:
+    """The same text, numbers equal to ``rel`` (relative, and 1e-15 absolute): the last of
+    a generated number's 12 digits can flip with the numpy build (a 1-ulp difference in a
+    terrain geometry computed with trigonometry)."""
+    if _NUMBER.sub("#", a) != _NUMBER.sub("#", b):
+        return False
+    xs, ys = _NUMBER.findall(a), _NUMBER.findall(b)
+    return len(xs) == len(ys) and all(
+        x == y or abs(float(x) - float(y)) <= rel * max(abs(float(x)), abs(float(y))) + 1e-15
+        for x, y in zip(xs, ys))
+
+
+def test_model_comparison_tolerates_only_the_last_digit():
+    a = '<geom size="0.000142114211686 0.01" name="terrain_3"/>'
+    assert _same_text_and_numbers(a, a.replace("211686", "211685"))       # 1 ulp-level digit
+    assert not _same_text_and_numbers(a, a.replace("0.01", "0.02"))       # a real change
+    assert not _same_text_and_numbers(a, a.replace("terrain_3", "terrain_4"))
+    assert not _same_text_and_numbers(a, a.replace('name=', 'class='))
 
 
 def test_generator_is_deterministic():

@@ -363,5 +363,19 @@ class WarpEngine:
             return
         for name in DERIVED_FIELDS:
             host = self._fields[name]
-            src = self._device_field(name).numpy()[ids]
+            if name == "xmat" and not hasattr(self._d, "xmat"):
+                # mujoco-warp >= 4.2 keeps body orientations as quaternions only
+                src = _quat_to_mat(self._d.xquat.numpy()[ids])
+            else:
+                src = self._device_field(name).numpy()[ids]
             host[ids] = src.reshape((ids.size,) + host.shape[1:])
+
+
+def _quat_to_mat(q: np.ndarray) -> np.ndarray:
+    """Rotation matrices (..., 9), row-major as MuJoCo's ``xmat``, of unit quaternions
+    (..., 4) in MuJoCo's (w, x, y, z) order."""
+    q = np.asarray(q, dtype=float)
+    w, x, y, z = np.moveaxis(q, -1, 0)
+    return np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+                     2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+                     2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], axis=-1)
