@@ -86,6 +86,10 @@ class NativeLowLevelController(LowLevelController):
         if self.command is not before:   # changed: restart the cf^2 filters
             self._write(self._data)
 
+    def _update_law_coefficients(self) -> None:
+        """Nothing: the callback law's coefficients (``LowLevelController``) are not used
+        here, MuJoCo's actuators apply the law."""
+
     def _write(self, data: mujoco.MjData) -> None:
         c = self.command
         slow, fast = quadratic_states(c, self._cf_start)
