@@ -243,8 +243,14 @@ import json, resource, sys
 import caterpillar_mj as cm
 cfg = cm.load_config(overrides=json.loads(sys.argv[2]))
 r = cm.crawl("flat", float(sys.argv[1]), cfg)
-print(json.dumps({"max_rss_kib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss,
-                  "failed": r.trajectory.failed}))
+# VmHWM is this process's own peak; ru_maxrss also keeps the peak of the parent it was
+# spawned from (Linux records the pre-exec address space's high-water mark there)
+try:
+    with open("/proc/self/status") as f:
+        peak = next(int(line.split()[1]) for line in f if line.startswith("VmHWM:"))
+except (OSError, StopIteration):
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(json.dumps({"max_rss_kib": peak, "failed": r.trajectory.failed}))
 """
 
 
