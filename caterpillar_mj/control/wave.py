@@ -39,6 +39,7 @@ import numpy as np
 
 from ..config import Config
 from .cpg import Action, Kind, Modulation, StrideBook
+from .cpg import _Stride as _ThesisStride
 
 
 def wave_table(n_segments: int, width: int, cpg, lower_advance_s: float = 0.0,
@@ -73,13 +74,10 @@ def wave_table(n_segments: int, width: int, cpg, lower_advance_s: float = 0.0,
 
 
 @dataclasses.dataclass
-class _Stride:
-    number: int
-    step: int
-    start_s: float
-    width: int                      # segments contracted at once in this stride
+class _Stride(_ThesisStride):
+    """A stride of the thesis CPG's bookkeeping, and how this one was generated."""
+    width: int = 0                  # segments contracted at once in this stride
     hanging: bool = False           # started with gravity pulling the body off the surface
-    done: set[int] = dataclasses.field(default_factory=set)
 
 
 #: Unit of the gravity reflex: the moment at the root of a hanging end of 6 segments (m^2/2).
@@ -291,8 +289,8 @@ class WaveGenerator(StrideBook):
     def _new_stride(self, time_s: float) -> None:
         number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1
         hanging = self._hanging()
-        self.strides.append(_Stride(number, 1, time_s,
-                                    self.hanging_width if hanging else self.width, hanging))
+        self.strides.append(_Stride(number, 1, time_s, width=self.hanging_width if hanging
+                                    else self.width, hanging=hanging))
         self.step_starts.append((time_s, number, 1))
 
     def _advance(self, stride: _Stride, time_s: float) -> None:
