@@ -439,8 +439,9 @@ class Core:
 class TickState:
     """What a high level reads at the control tick, computed only when it is read.
 
-    ``time_s`` and ``cable_length_m`` (all the thesis hierarchy uses) are cheap; any other
-    :class:`State` field computes the full snapshot once.
+    ``time_s``, ``cable_length_m`` and what the stance fitting and the gravity reflex read
+    (``grip_state``, ``grip_normal_xz``, ``bar_axis_xz``, ``gravity_m_s2``) are cheap; any
+    other :class:`State` field computes the full snapshot once.
     """
     __slots__ = ("_core", "_full", "time_s")
 
@@ -455,6 +456,19 @@ class TickState:
     def gravity_m_s2(self) -> np.ndarray:
         """The wave gait's gravity sensors (cheap: no full snapshot)."""
         return views.gravity_in_bars(self._core.index, self._core.data)
+
+    # what the stance fitting reads at a touchdown (cheap: no full snapshot)
+    @property
+    def grip_state(self) -> np.ndarray:
+        return self._core.low.grip_states
+
+    @property
+    def grip_normal_xz(self) -> np.ndarray:
+        return self._core.low.grip_normal.copy()
+
+    @property
+    def bar_axis_xz(self) -> np.ndarray:
+        return views.bar_axis_xz(self._core.index, self._core.data)
 
     def __getattr__(self, name: str):
         if name.startswith("_"):
