@@ -248,6 +248,8 @@ class Cpg(_Section):
                                                               # their legs this much earlier
     wall_arrival_fraction: float = _f(0.0, 1.0, default=0.0)  # wave: arrival_fraction on a wall
                                                               # (0: arrival_fraction)
+    wall_overlap_steps: int = _f(-1, 8, kind=int, default=-1)  # wave: wave_overlap_steps of a
+                                                              # stride on a wall (-1: the same)
     wall_legless_stance: bool = _f(kind=bool, default=False)  # wave: on a wall a legless bar's
                                                               # arrival resets its segments to
                                                               # stance_command, not a length fit

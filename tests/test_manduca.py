@@ -110,6 +110,8 @@ def test_thesis_gait_needs_a_leg_on_every_bar(config):
 
 
 @pytest.mark.parametrize("key, value", [("cpg.wall_arrival_fraction", 1.5),
+                                        ("cpg.wall_overlap_steps", -2),
+                                        ("cpg.wall_overlap_steps", 9),
                                         ("cpg.hanging_lower_advance_s", -0.1),
                                         ("cpg.gravity_sag_factor", -1.0)])
 def test_gravity_keys_out_of_range_name_the_field(config, key, value):
@@ -231,8 +233,8 @@ def test_terrain_velocity_within_80_percent_of_flat(terrain_runs, flat, terrain)
     assert terrain_runs[terrain]["strides"] >= 15
 
 
-@pytest.mark.xfail(strict=True, reason="vertical: 75 % of flat; on the wall the stride is 7.1 mm "
-                   "and a new stride starts every 3.2 s (frontier in docs/manduca.md)")
+@pytest.mark.xfail(strict=True, reason="vertical: 79 % of flat; on the wall the stride is 7.2 mm "
+                   "and a new stride starts every 2.9 s (frontier in docs/manduca.md)")
 @pytest.mark.parametrize("terrain", sorted(SHORT_OF_80))
 def test_terrain_velocity_within_80_percent_of_flat_short(terrain_runs, flat, terrain):
     assert terrain_runs[terrain]["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
@@ -240,7 +242,7 @@ def test_terrain_velocity_within_80_percent_of_flat_short(terrain_runs, flat, te
 
 def test_wall_crawls_without_stalling(terrain_runs, flat):
     """Before the legless stance reset the wall stalled at 35 s (1.3 mm/s, 43 % of flat):
-    now it keeps striding to the end, above 60 % of flat (75 %)."""
+    now it keeps striding to the end, above 60 % of flat (79 %)."""
     m = terrain_runs[f"vertical:{RUN_UP}"]
     assert m["strides"] >= 15
     assert m["velocity_m_s"] >= 0.6 * flat["metrics"]["velocity_m_s"]
@@ -290,3 +292,16 @@ def test_legless_stance_reset_only_on_a_wall(config, up, legless_reset):
     assert gen.keeps_stance(6) is legless_reset and gen.keeps_stance(7) is legless_reset
     assert gen.keeps_stance(5) is False                            # a legged bar: fitted
     assert WaveGenerator(config.replace(**{"cpg.wall_legless_stance": False})).keeps_stance(6) is False
+
+
+@pytest.mark.parametrize("up, overlap", [((0.0, 0.0, 1.0), 1), ((1.0, 0.0, 0.0), 2),
+                                         ((0.0, 0.0, -1.0), 1)])
+def test_wall_overlap_only_on_a_wall(config, up, overlap):
+    """The next stride starts ``wall_overlap_steps`` (2) steps before the end on a wall only;
+    flat ground and the ceiling keep ``wave_overlap_steps`` (1); -1 means the same."""
+    gen = WaveGenerator(config)
+    gen.sense(np.full(22, 5.5e-3), np.tile(np.array(up) * 9.81, (12, 1)))
+    assert gen._overlap_steps() == overlap
+    same = WaveGenerator(config.replace(**{"cpg.wall_overlap_steps": -1}))
+    same.sense(np.full(22, 5.5e-3), np.tile(np.array(up) * 9.81, (12, 1)))
+    assert same._overlap_steps() == 1

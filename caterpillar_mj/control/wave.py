@@ -204,7 +204,7 @@ class WaveGenerator(StrideBook):
             nxt = stride.step + stride.width - 1
             if nxt <= self.n:
                 held[nxt] = False
-            if stride.step == self.n + 1 - self.params.wave_overlap_steps:
+            if stride.step == self.n + 1 - self._overlap_steps():
                 held[:self._next_width()] = False
         if gain <= 0.0 or not held.any() or self._gravity_unit is None:
             return commands
@@ -297,15 +297,24 @@ class WaveGenerator(StrideBook):
         if stride.step == self.n + 1:
             self.strides.remove(stride)
             self.completed_strides = max(self.completed_strides, stride.number)
-            if self.params.wave_overlap_steps == 0:
+            if self._overlap_steps() == 0:
                 self._new_stride(time_s)
             return
         stride.step += 1
         stride.start_s = time_s
         stride.done = set()
         self.step_starts.append((time_s, stride.number, stride.step))
-        if stride.step == self.n + 2 - self.params.wave_overlap_steps:
+        if stride.step == self.n + 2 - self._overlap_steps():
             self._new_stride(time_s)
+
+    def _overlap_steps(self) -> int:
+        """Steps of a stride that run with the next stride's first steps: ``wave_overlap_steps``,
+        or on a wall (:meth:`on_wall`) ``wall_overlap_steps`` where that is set (>= 0)."""
+        p = self.params
+        if p.wall_overlap_steps >= 0 and p.wall_overlap_steps != p.wave_overlap_steps \
+                and self.on_wall():
+            return p.wall_overlap_steps
+        return p.wave_overlap_steps
 
     def _table(self, stride: _Stride) -> tuple[tuple[Action, ...], ...]:
         return self.tables[(stride.width, stride.hanging and stride.width == self.hanging_width)]
