@@ -127,6 +127,20 @@ class StrideBook:
         """Segment ``segment`` entered stance (its anterior leg touched down)."""
         self.segment_command[segment] = None
 
+    def _begin(self, time_s: float) -> bool:
+        """Start the first stride once ``start_s`` is reached; False before that."""
+        if not self.started:
+            if time_s + 1e-12 < self.start_s:
+                return False
+            self.started = True
+            self._new_stride(time_s)
+        return True
+
+    def _watch(self, stride, time_s: float) -> None:
+        """The watchdog: report ``stride``'s step once it lasts longer than ``watchdog_s``."""
+        if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
+            self.stalled.append((time_s, stride.number, stride.step))
+
     def _reported(self, stride) -> bool:
         """The watchdog already reported this stride's current step."""
         return bool(self.stalled) and self.stalled[-1][1:] == (stride.number, stride.step)
@@ -180,11 +194,8 @@ class CentralPatternGenerator(StrideBook):
 
     def update(self, time_s: float, touchdowns: Sequence[int]) -> None:
         """Advance steps on touchdown, then execute the due actions of every active stride."""
-        if not self.started:
-            if time_s + 1e-12 < self.start_s:
-                return
-            self.started = True
-            self._new_stride(time_s)
+        if not self._begin(time_s):
+            return
         if self.params.contact_feedback:
             for leg in touchdowns:
                 for stride in list(self.strides):
@@ -196,8 +207,7 @@ class CentralPatternGenerator(StrideBook):
                     self._advance(stride, self._timer_end_s(stride))
         for stride in self.strides:
             self._execute(stride, time_s)
-            if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
-                self.stalled.append((time_s, stride.number, stride.step))
+            self._watch(stride, time_s)
 
     def quiet_until_s(self) -> float:
         """A time (s) before which :meth:`update` without touchdowns changes nothing: no timed

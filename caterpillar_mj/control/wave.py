@@ -260,19 +260,15 @@ class WaveGenerator(StrideBook):
 
     def update(self, time_s: float, touchdowns: Sequence[int]) -> None:
         """Advance steps on arrivals (touchdowns and legless arrivals), then run due actions."""
-        if not self.started:
-            if time_s + 1e-12 < self.start_s:
-                return
-            self.started = True
-            self._new_stride(time_s)
+        if not self._begin(time_s):
+            return
         for bar in touchdowns:
             for stride in list(self.strides):
                 if max(stride.step - 1, 0) == bar:
                     self._advance(stride, time_s)
         for stride in list(self.strides):
             self._execute(stride, time_s)
-            if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
-                self.stalled.append((time_s, stride.number, stride.step))
+            self._watch(stride, time_s)
 
     def quiet_until_s(self) -> float:
         """A time (s) before which :meth:`update` without arrivals changes nothing."""
