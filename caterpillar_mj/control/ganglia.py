@@ -69,19 +69,33 @@ class Ganglia:
         self.stance = np.full((self.n + 1, 2), self.initial_command)   # rows 1..N used
         self._cache: tuple | None = None   # (level-1 commands, stance bytes, output)
 
+    def _fitted_segments(self, leg: int) -> list[int]:
+        """The segments a touchdown of leg ``leg`` refits: the one or two behind it."""
+        if not self.enabled or leg < 1 or leg > self.n:
+            return []
+        return [1] if leg == 1 else [leg - 1, leg]
+
+    def reset_stance(self, leg: int) -> list[int]:
+        """The segments :meth:`on_touchdown` would refit for leg ``leg``, back to the initial
+        stance command instead (no fit); returns them."""
+        segs = self._fitted_segments(leg)
+        for i in segs:
+            self.stance[i] = self.initial_command
+        return segs
+
     def on_touchdown(self, leg: int, cable_lengths_m: np.ndarray) -> list[int]:
         """Mode I for the touchdown of leg ``leg``; returns the segments refitted.
 
         Args:
             cable_lengths_m: (2N,) current cable lengths, top/bottom per segment.
         """
-        if not self.enabled or leg < 1 or leg > self.n:
+        segs = self._fitted_segments(leg)
+        if not segs:
             return []
         L = np.asarray(cable_lengths_m).reshape(self.n, 2)
         if leg == 1:
             self.stance[1] = stance_commands(L[0, 0], L[0, 1], self.target_rad, self.b, self.h, self.law)
             return [1]
-        segs = [leg - 1, leg]
         alphas = [geometry.segment_angle_rad(L[i - 1, 0], L[i - 1, 1], self.b) for i in segs]
         target = float(np.mean(alphas))
         for i in segs:

@@ -89,7 +89,7 @@ class HighLevelController:
                     self.no_ground.unsupported) is None:
                 if leg in touchdowns and self._wave and self.cpg.keeps_stance(leg):
                     # a legless bar on a wall: its segments back to the stance command
-                    self.ganglia.stance[max(leg - 1, 1):leg + 1] = self.config.cpg.stance_command
+                    self.ganglia.reset_stance(leg)
                 elif leg in touchdowns:
                     self.ganglia.on_touchdown(leg, state.cable_length_m)
         self.cpg.update(state.time_s, list(touchdowns) + missing)

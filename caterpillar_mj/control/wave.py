@@ -241,15 +241,15 @@ class WaveGenerator(StrideBook):
         out = []
         if self._lengths is None:
             return out
+        frac = self.params.arrival_fraction
+        if self.params.wall_arrival_fraction and self.strides and self.on_wall():
+            frac = self.params.wall_arrival_fraction   # the weight above slows the last part
         for stride in self.strides:
             bar = stride.step - 1
             if bar < 1 or self.has_leg[bar] or self.leg_lift[bar]:
                 continue   # a legged bar, or not lowered yet
             ref, now = self._ref_length[bar], self._lengths[bar - 1]
             stopped = self._previous is not None and now <= self._previous[bar - 1]
-            frac = self.params.arrival_fraction
-            if self.params.wall_arrival_fraction and self.on_wall():
-                frac = self.params.wall_arrival_fraction   # the weight above slows the last part
             if not math.isfinite(ref) or now >= frac * ref or stopped:
                 out.append(bar)
         return out
