@@ -37,7 +37,7 @@ import numpy as np
 from . import laws, randomize, views
 from .config import Config, default_config
 from .control.legbank import LegBank
-from .control.lowlevel import LowLevelController
+from .control.lowlevel import LowLevelController, lock_feet
 from .core import Core, SimulationError, make_low_level
 from .engines import DERIVED_FIELDS, STATE_FIELDS, EngineError, MujocoBatchEngine
 from .simulation import Trajectory, _progress, assemble
@@ -156,6 +156,8 @@ class BatchCore:
             self.cores.append(Core(cfg, terrain, m, wd, ix, low, forward))
         self.steps_per_control = self.cores[0].steps_per_control
         self._screen_length_m = np.array([c._screen_length_m for c in self.cores])
+        self._foot_radius_m = np.array([c.geometry.foot_radius_m for c in self.configs])
+        self._edge_span_m = np.array([c.legs.edge_span_m for c in self.configs])
 
     def _expand_model_fields(self) -> None:
         """Per-world values of the model fields in which the worlds' models differ."""
@@ -170,13 +172,19 @@ class BatchCore:
         self.expanded_fields = names
 
     def move_legs(self, worlds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Every leg and grip of ``worlds`` at once (:meth:`LegBank.update`; each world's
-        controller then takes its results in :meth:`Core.tick`). Returns the worlds of the
-        touchdowns and of the lift-offs (one entry per event)."""
+        """Every leg and grip of ``worlds`` at once (:meth:`LegBank.update`), then every
+        touchdown's grip pinned in one :func:`~caterpillar_mj.control.lowlevel.lock_feet`;
+        each world's controller then takes its events in :meth:`Core.tick`. Returns the
+        worlds of the touchdowns and of the lift-offs (one entry per event)."""
         e = self.engine
         ids = None if worlds.size == self.nworld else worlds
-        tw, _, ow, _ = self.legs.update(e.field("time"), e.field("ctrl"), e.field("sensordata"),
-                                        e.field("eq_active"), ids)
+        tw, tj, ow, _ = self.legs.update(e.field("time"), e.field("ctrl"), e.field("sensordata"),
+                                         e.field("eq_active"), ids)
+        if tw.size:
+            fields = tuple(e.field(n) for n in ("time", "site_xpos", "qpos", "mocap_pos",
+                                                "eq_active"))
+            lock_feet(self.terrain, self.index, self.legs, tw, tj, tw, fields,
+                      self._foot_radius_m[tw], self._edge_span_m[tw])
         return tw, ow
 
     def step(self, worlds: np.ndarray, k: int) -> dict[int, SimulationError]:

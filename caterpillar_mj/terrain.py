@@ -202,16 +202,39 @@ class Terrain:
 
     def frame_at(self, s_m: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Point (m), unit tangent and unit normal of the surface at arc length ``s_m``."""
-        s_m = float(np.clip(s_m, 0.0, self.length_m))
-        start = 0.0
+        points, tangents, normals = self.frames_at(np.array([float(s_m)]))
+        return points[0], tangents[0], normals[0]
+
+    def frames_at(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """:meth:`frame_at` of every arc length in ``s_m`` (n,) (m), clipped to the modelled
+        surface: points (n, 2) (m), unit tangents (n, 2) and unit normals (n, 2). At a joint
+        between two pieces the earlier piece's frame is taken."""
+        s = np.clip(np.asarray(s_m, dtype=float).reshape(-1), 0.0, self.length_m)
+        starts, ends = self.piece_extents
+        piece = np.minimum(np.searchsorted(ends, s, side="left"), len(self.pieces) - 1)
+        points, angles = np.zeros((s.size, 2)), np.zeros(s.size)
+        for k in np.unique(piece).tolist():
+            at = piece == k
+            points[at], angles[at] = self.pieces[k].point(s[at] - starts[k])
+        # math.cos / math.sin per value: the same numbers as one frame at a time
+        tangents = np.array([(math.cos(a), math.sin(a)) for a in angles.tolist()]).reshape(-1, 2)
+        normals = np.stack([-tangents[:, 1], tangents[:, 0]], axis=-1)
+        return points, tangents, normals
+
+    @functools.cached_property
+    def piece_extents(self) -> tuple[np.ndarray, np.ndarray]:
+        """Arc length (m) at which each piece starts and ends, (m,) each, summed piece by piece."""
+        starts, ends, start = [], [], 0.0
         for piece in self.pieces:
-            if s_m <= start + piece.length_m or piece is self.pieces[-1]:
-                p, a = piece.point(np.array([s_m - start]))
-                a = float(a[0])
-                t = np.array([math.cos(a), math.sin(a)])
-                return p[0], t, np.array([-t[1], t[0]])
+            starts.append(start)
+            ends.append(start + piece.length_m)
             start += piece.length_m
-        raise AssertionError("unreachable")
+        return np.array(starts), np.array(ends)
+
+    @functools.cached_property
+    def convex_pieces(self) -> np.ndarray:
+        """(m,) bool: the pieces of negative curvature (a convex edge, a crest)."""
+        return np.array([p.curvature_1_m < 0.0 for p in self.pieces], dtype=bool)
 
     @functools.cached_property
     def _piece_bounds(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -57,22 +57,59 @@ def edge_grip_normal(terrain: Terrain, s_m: float, edge_span_m: float) -> np.nda
     Elsewhere (flat ground, inclines, concave corners, walls, a gap's flat sides) it is the
     normal at the grip, as before. ``edge_span_m`` 0: always the normal at the grip.
     """
-    _, _, normal = terrain.frame_at(s_m)
-    if edge_span_m <= 0.0:
-        return normal
-    lo, hi = s_m - 0.5 * edge_span_m, s_m + 0.5 * edge_span_m
-    start = 0.0
-    for piece in terrain.pieces:
-        if start > hi:
-            return normal                       # no convex piece within the span
-        end = start + piece.length_m
-        if piece.curvature_1_m < 0.0 and end > lo:
-            break
-        start = end
-    else:
-        return normal
-    chord = terrain.frame_at(hi)[0] - terrain.frame_at(lo)[0]
-    return np.array([-chord[1], chord[0]]) / math.hypot(chord[0], chord[1])
+    return edge_grip_normals(terrain, np.array([float(s_m)]), np.array([float(edge_span_m)]))[0]
+
+
+def edge_grip_normals(terrain: Terrain, s_m: np.ndarray, edge_span_m: np.ndarray,
+                      normals: np.ndarray | None = None) -> np.ndarray:
+    """:func:`edge_grip_normal` of every grip at once: arc lengths ``s_m`` (k,) (m), spans
+    ``edge_span_m`` (k,) (m), and optionally the surface normals there (k, 2) if already
+    known (``terrain.frames_at(s_m)[2]``). Returns (k, 2) unit vectors (world x, z)."""
+    s = np.asarray(s_m, dtype=float).reshape(-1)
+    span = np.broadcast_to(np.asarray(edge_span_m, dtype=float), s.shape)
+    out = (terrain.frames_at(s)[2] if normals is None else np.asarray(normals)).copy()
+    lo, hi = s - 0.5 * span, s + 0.5 * span
+    starts, ends = terrain.piece_extents
+    # a convex piece within [lo, hi] of the grip (the pieces run in arc-length order)
+    edge = (span > 0.0) & ((starts[None, :] <= hi[:, None]) & (ends[None, :] > lo[:, None])
+                           & terrain.convex_pieces[None, :]).any(axis=1)
+    if edge.any():
+        chord = terrain.frames_at(hi[edge])[0] - terrain.frames_at(lo[edge])[0]
+        length = np.array([math.hypot(x, z) for x, z in chord.tolist()])
+        out[edge] = np.stack([-chord[:, 1], chord[:, 0]], axis=-1) / length[:, None]
+    return out
+
+
+def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: np.ndarray,
+              legs: np.ndarray, rows: np.ndarray, fields: tuple, foot_radius_m: np.ndarray,
+              edge_span_m: np.ndarray) -> None:
+    """Pin feet to the terrain (their grips on) and start their return paths, all at once.
+
+    Foot ``legs[i]`` of the bank's world ``worlds[i]`` is pinned; that world's MuJoCo state
+    is row ``rows[i]`` of ``fields`` = (time (R,), site_xpos (R, nsite, 3), qpos (R, nq),
+    mocap_pos (R, nmocap, 3), eq_active (R, neq)), arrays with a leading world axis (one
+    ``MjData``'s fields as ``field[None]``, or a batch engine's). ``foot_radius_m`` and
+    ``edge_span_m`` (k,) (m) are the feet's worlds' ``geometry.foot_radius_m`` and
+    ``legs.edge_span_m``.
+
+    The foot centre is pinned one foot radius off the surface point nearest to it, not where
+    the (slightly penetrated) foot is, so grip and contact do not fight
+    (docs/mujoco_notes.md). Near a convex edge the pin lies along the mean normal
+    (:func:`edge_grip_normal`): the foot hooks over a step's edge; the normal it reports to
+    the fitting (``bank.grip_normal``) stays the local one. The leg then returns from its
+    touchdown length to nominal (pressed) along the cubic path: a leg that searched pulls
+    its pinned bar back to standing height (on a ceiling, up against gravity), one that
+    touched down half-lifted pushes it up.
+    """
+    time_s, site_xpos, qpos, mocap_pos, eq_active = fields
+    foot = site_xpos[rows, index.foot_site[legs]]                     # (k, 3)
+    s, surface, _ = terrain.project(foot[:, ::2], solid_only=True)
+    _, _, normal = terrain.frames_at(s)
+    pin = surface + edge_grip_normals(terrain, s, edge_span_m, normal) * foot_radius_m[:, None]
+    bank.grip_normal[worlds, legs] = normal
+    mocap_pos[rows, index.grip_mocap[legs]] = np.stack([pin[:, 0], foot[:, 1], pin[:, 1]], axis=-1)
+    eq_active[rows, index.grip_eq[legs]] = 1
+    bank.start_return(worlds, legs, qpos[rows, index.leg_qpos[legs]], time_s[rows])
 
 
 class LowLevelController:
@@ -297,8 +334,7 @@ class LowLevelController:
     # --- legs and grips (control period) -----------------------------------------------------
     def initial_grips(self, data: mujoco.MjData) -> None:
         """Lock every foot where it stands (call after ``mj_forward``)."""
-        for j in self._legged:
-            self._lock(data, j)
+        self._lock(data, self._legged)
         bank = self.bank
         _, j, values = bank.path_targets(np.full(bank.nworld, float(data.time)),
                                          np.array([self.world]))
@@ -311,9 +347,9 @@ class LowLevelController:
         Returns:
             (touchdowns, lift-offs): leg indices that locked / released in this period.
 
-        The legs of a shared bank (a batch's world) were moved by the batch's one
-        :meth:`LegBank.update` of every world: this takes the world's results and locks its
-        touchdowns.
+        The legs of a shared bank (a batch's world) were moved, and its touchdowns locked, by
+        the batch's one :meth:`LegBank.update` and :func:`lock_feet` of every world: this
+        takes the world's results.
 
         Raises:
             RuntimeError: a shared bank's world whose legs the batch has not updated.
@@ -325,7 +361,7 @@ class LowLevelController:
                 raise RuntimeError("these legs are a row of a batch's leg bank: the batch "
                                    "updates them first (LegBank.update)")
             bank.pending[self.world] = None
-            touchdowns, liftoffs = pending
+            return pending
         else:
             rows = self._rows
             if rows is None or rows[0] is not data:
@@ -333,29 +369,21 @@ class LowLevelController:
                                      data.eq_active[None])
             _, touch, _, off = bank.update(np.array([data.time]), rows[1], rows[2], rows[3])
             touchdowns, liftoffs = touch.tolist(), off.tolist()
-        for j in touchdowns:
-            self._lock(data, j)
+        self._lock(data, touchdowns)
         return touchdowns, liftoffs
 
-    def _lock(self, data: mujoco.MjData, j: int) -> None:
-        """Pin foot ``j`` to the terrain (its grip on) and start its return path."""
-        ix = self.index
-        foot = data.site_xpos[ix.foot_site[j]]
-        # Pin the foot centre one foot radius off the terrain surface, not where the (slightly
-        # penetrated) foot is, so grip and contact do not fight (docs/mujoco_notes.md).
-        s, surface, _ = self.terrain.project(np.array([[foot[0], foot[2]]]), solid_only=True)
-        _, _, normal = self.terrain.frame_at(float(s[0]))
-        # Near a convex edge the pin lies along the mean normal (edge_grip_normal): the foot
-        # hooks over a step's edge; the normal it reports to the fitting stays the local one.
-        offset = edge_grip_normal(self.terrain, float(s[0]), self.config.legs.edge_span_m)
-        pin = surface[0] + offset * self.config.geometry.foot_radius_m
-        self.bank.grip_normal[self.world, j] = normal
-        data.mocap_pos[ix.grip_mocap[j]] = [pin[0], foot[1], pin[1]]
-        data.eq_active[ix.grip_eq[j]] = 1
-        # Stop searching; the leg returns from its touchdown length to nominal (pressed) along
-        # the cubic path: a leg that searched pulls its pinned bar back to standing height (on
-        # a ceiling, up against gravity), one that touched down half-lifted pushes it up.
-        self.bank.start_return(self.world, j, float(data.qpos[ix.leg_qpos[j]]), float(data.time))
+    def _lock(self, data: mujoco.MjData, legs: list[int]) -> None:
+        """Pin feet ``legs`` of this world where they stand (:func:`lock_feet`)."""
+        if not legs:
+            return
+        j = np.asarray(legs, dtype=np.int64)
+        k = j.size
+        fields = (np.array([data.time]), data.site_xpos[None], data.qpos[None],
+                  data.mocap_pos[None], data.eq_active[None])
+        lock_feet(self.terrain, self.index, self.bank, np.full(k, self.world), j,
+                  np.zeros(k, dtype=np.int64), fields,
+                  np.full(k, self.config.geometry.foot_radius_m),
+                  np.full(k, self.config.legs.edge_span_m))
 
     @property
     def grip_states(self) -> np.ndarray:
