@@ -187,6 +187,13 @@ class BatchCore:
                       self._foot_radius_m[tw], self._edge_span_m[tw])
         return tw, ow
 
+    def set_lifts(self, lifts: list[tuple[int, np.ndarray, float]]) -> None:
+        """Changed leg commands of several worlds, (world, (N+1,) bool, time s) each, in one
+        :meth:`LegBank.set_lifts` (collected by :meth:`Core.tick`)."""
+        if lifts:
+            w, lift, t = zip(*lifts)
+            self.legs.set_lifts(np.array(w), np.stack(lift), np.array(t, dtype=float))
+
     def step(self, worlds: np.ndarray, k: int) -> dict[int, SimulationError]:
         """Advance ``worlds`` by ``k`` physics steps, then screen them (vectorised
         :meth:`Core.screen`; a flagged world runs :meth:`Core.check`).
@@ -355,16 +362,19 @@ class BatchSimulation:
 
     def _tick(self, alive: np.ndarray) -> None:
         """The control tick of every live world: all legs and grips at once
-        (:meth:`BatchCore.move_legs`), then :meth:`Core.tick` (the touchdowns locked, the
-        events, the high level) of each world that has an event or whose high level is due;
-        the others' high levels would return their last output unchanged."""
+        (:meth:`BatchCore.move_legs`, the touchdowns locked), then :meth:`Core.tick` (the
+        events, the high level, its cable commands) of each world that has an event or whose
+        high level is due (the others' high levels would return their last output unchanged),
+        then their changed leg commands at once (:meth:`BatchCore.set_lifts`)."""
         time = self.engine.field("time")
         tw, ow = self.batch.move_legs(alive)
         due = set(alive[time[alive] >= self._idle_until[alive]].tolist())
+        lifts: list = []
         for w in due.union(tw.tolist(), ow.tolist()):
             high = self.highs[w]
-            self.cores[w].tick(high)
+            self.cores[w].tick(high, lifts)
             self._idle_until[w] = high.idle_until_s()
+        self.batch.set_lifts(lifts)
 
     # --- running -----------------------------------------------------------------------------
     def run(self, duration_s: float, progress: bool = False) -> list[Trajectory]:

@@ -260,24 +260,37 @@ class Core:
         return read_state(self.index, self.data, self.low)
 
     # --- control -----------------------------------------------------------------------------
-    def apply(self, cables, legs) -> None:
-        """Cable commands (2N,) in [0, 1] and leg lift commands (N+1,) from now on."""
+    def apply(self, cables, legs, lifts: list | None = None) -> None:
+        """Cable commands (2N,) in [0, 1] and leg lift commands (N+1,) from now on.
+
+        Args:
+            lifts: a batch's list that collects the changed leg commands as (bank world,
+                commands, time) for one :meth:`LegBank.set_lifts` of every world; None: set
+                them now.
+        """
         t = self.data.time
         self.low.set_cable_commands(cables, t)
-        self.low.set_leg_commands(legs, t)
+        if lifts is None:
+            self.low.set_leg_commands(legs, t)
+        else:
+            lift = self.low.changed_lift(legs)
+            if lift is not None:
+                lifts.append((self.low.world, lift, t))
 
-    def tick(self, high: HighLevel | None = None) -> tuple[list[int], list[int]]:
-        """One control tick: legs and grips, events, then ``high``'s commands (if given).
+    def tick(self, high: HighLevel | None = None, lifts: list | None = None
+             ) -> tuple[list[int], list[int]]:
+        """One control tick: legs and grips, events, then ``high``'s commands (if given;
+        ``lifts`` as in :meth:`apply`).
 
         Returns:
             (touchdowns, lift-offs) of this tick (leg indices).
         """
         touchdowns, liftoffs = self.low.update_legs(self.data)
-        self.after_legs(high, touchdowns, liftoffs)
+        self.after_legs(high, touchdowns, liftoffs, lifts)
         return touchdowns, liftoffs
 
     def after_legs(self, high: HighLevel | None, touchdowns: list[int],
-                   liftoffs: list[int]) -> None:
+                   liftoffs: list[int], lifts: list | None = None) -> None:
         """The rest of :meth:`tick` once the legs have moved: the events, then ``high``'s
         commands (a batch moves every world's legs at once, then calls this per world)."""
         if touchdowns or liftoffs:
@@ -288,7 +301,7 @@ class Core:
             out = high.update(TickState(self), touchdowns, liftoffs)
             if out is not self._last_out:   # the same tuple object: unchanged
                 self._last_out = out
-                self.apply(*out)
+                self.apply(*out, lifts=lifts)
 
     # --- stepping ----------------------------------------------------------------------------
     @contextlib.contextmanager

@@ -164,12 +164,12 @@ class StrideBook:
             self.leg_lift[act.index] = True
         elif act.kind is Kind.LOWER:
             self.leg_lift[act.index] = False
+        elif act.kind is Kind.RELAX:
+            self.segment_command[act.index] = p.relax_command
         else:
-            value = {Kind.SHRINK: p.shrink_command, Kind.HOLD: p.hold_command,
-                     Kind.RELAX: p.relax_command}[act.kind]
-            if act.kind is not Kind.RELAX:
-                value = float(np.clip(value * self.modulation.amplitude_scale, 0.0, 1.0))
-            self.segment_command[act.index] = value
+            value = p.shrink_command if act.kind is Kind.SHRINK else p.hold_command
+            self.segment_command[act.index] = min(max(value * self.modulation.amplitude_scale,
+                                                      0.0), 1.0)
 
 
 class CentralPatternGenerator(StrideBook):

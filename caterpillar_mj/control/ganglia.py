@@ -96,10 +96,10 @@ class Ganglia:
         if leg == 1:
             self.stance[1] = stance_commands(L[0, 0], L[0, 1], self.target_rad, self.b, self.h, self.law)
             return [1]
-        alphas = [geometry.segment_angle_rad(L[i - 1, 0], L[i - 1, 1], self.b) for i in segs]
-        target = float(np.mean(alphas))
-        for i in segs:
-            self.stance[i] = stance_commands(L[i - 1, 0], L[i - 1, 1], target, self.b, self.h, self.law)
+        rows = L[[i - 1 for i in segs]]          # both segments at once
+        target = float(np.mean(geometry.segment_angle_rad(rows[:, 0], rows[:, 1], self.b)))
+        lengths = geometry.single_segment_lengths(rows[:, 0], rows[:, 1], target, self.b, self.h)
+        self.stance[segs] = laws.command_for_rest_length(np.stack(lengths, axis=-1), self.law)
         return segs
 
     def commands(self, level1: Sequence[float | None]) -> np.ndarray:

@@ -123,18 +123,23 @@ class LegBank:
         return out
 
     def set_lift(self, w: int, lift: np.ndarray, time_s: float) -> None:
-        """World ``w``'s lift commands (N+1,) bool from ``time_s``: each legged bar whose
-        command changed starts a path from its current target to lifted or lowered."""
-        changed = np.flatnonzero((lift != self.lift[w]) & self.has_leg)
-        if changed.size:
-            ws = np.full(changed.size, w)
-            self.leg_from[w, changed] = self.targets(ws, changed, np.full(changed.size, time_s))
-            up = lift[changed]
-            self.leg_to[w, changed] = np.where(up, self.lifted_m[w], self.lowered_m[w])
-            self.leg_t0[w, changed] = time_s
-            self.search[w, changed] = ~up
-            self.moving[w, changed] = True
-            self.commanded[w, changed] = True
+        """World ``w``'s lift commands (N+1,) bool from ``time_s`` (:meth:`set_lifts` of one)."""
+        self.set_lifts(np.array([w]), np.asarray(lift, dtype=bool)[None], np.array([float(time_s)]))
+
+    def set_lifts(self, w: np.ndarray, lift: np.ndarray, time_s: np.ndarray) -> None:
+        """Lift commands (k, N+1) bool of the distinct worlds ``w`` (k,) from ``time_s`` (k,)
+        (s): each legged bar whose command changed starts a path from its current target to
+        lifted or lowered."""
+        i, j = np.nonzero((lift != self.lift[w]) & self.has_leg)
+        if j.size:
+            ws = w[i]
+            self.leg_from[ws, j] = self.targets(ws, j, time_s[i])
+            up = lift[i, j]
+            self.leg_to[ws, j] = np.where(up, self.lifted_m[ws], self.lowered_m[ws])
+            self.leg_t0[ws, j] = time_s[i]
+            self.search[ws, j] = ~up
+            self.moving[ws, j] = True
+            self.commanded[ws, j] = True
         self.lift[w] = lift
 
     def start_return(self, w: int, j: int, from_m: float, time_s: float) -> None:

@@ -37,6 +37,8 @@ def validate_commands(values, size: int, field: str) -> np.ndarray:
     arr = np.asarray(values, dtype=float)
     if arr.shape != (size,):
         raise CommandError(f"{field}: expected shape ({size},), got {arr.shape}")
+    if size and 0.0 <= arr.min() and arr.max() <= 1.0:   # (False for NaN)
+        return arr
     if not np.all(np.isfinite(arr)):
         raise CommandError(f"{field}: commands must be finite, got {arr.tolist()}")
     if np.any(arr < 0.0) or np.any(arr > 1.0):
@@ -259,13 +261,24 @@ class LowLevelController:
 
     def set_leg_commands(self, lift, time_s: float) -> None:
         """Lift (True) or lower (False) each leg, (N+1,) booleans, from ``time_s``."""
+        lift = self.changed_lift(lift)
+        if lift is not None:
+            self.bank.set_lift(self.world, lift, float(time_s))
+
+    def changed_lift(self, lift) -> np.ndarray | None:
+        """Leg commands (N+1,) as a bool array, or None when they equal the current ones (a
+        batch sets its worlds' changed commands together: :meth:`LegBank.set_lifts`).
+
+        Raises:
+            CommandError: not of shape (N+1,).
+        """
         if (isinstance(lift, np.ndarray) and lift.dtype == bool and lift.shape == self.leg_lift.shape
                 and (lift == self.leg_lift).all()):
-            return   # unchanged: the common case at the control period
+            return None   # unchanged: the common case at the control period
         lift = np.asarray(lift)
         if lift.shape != self.leg_lift.shape:
             raise CommandError(f"leg commands: expected shape {self.leg_lift.shape}, got {lift.shape}")
-        self.bank.set_lift(self.world, lift.astype(bool), float(time_s))
+        return lift.astype(bool)
 
     def _leg_target(self, j: int, time_s: float) -> float:
         """Servo target of leg ``j`` at ``time_s`` (m) (:meth:`LegBank.targets`)."""
