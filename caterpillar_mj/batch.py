@@ -313,6 +313,7 @@ class BatchSimulation:
         self.steps_per_control = b.steps_per_control
         from .control.hierarchy import HighLevelController
         self.highs = [HighLevelController(cfg) for cfg in self.configs]
+        self._ticked: set[int] = set()   # worlds ticked since the recorder's last sample
         self._idle_until = np.full(self.nworld, -np.inf)   # the high levels' quiet times (s)
         self.failed = np.zeros(self.nworld, dtype=bool)
         self.errors = [""] * self.nworld
@@ -374,6 +375,7 @@ class BatchSimulation:
             high = self.highs[w]
             self.cores[w].tick(high, lifts)
             self._idle_until[w] = high.idle_until_s()
+            self._ticked.add(w)
         self.batch.set_lifts(lifts)
 
     # --- running -----------------------------------------------------------------------------
@@ -406,13 +408,15 @@ class BatchSimulation:
 
 class _Recorder:
     """Samples of every live world: the engine's rows and the leg bank copied once for all
-    worlds per sample; each world's command filter state and CPG phase per world (the
-    filtered commands are evaluated at the end, all samples at once)."""
+    worlds per sample. Each world's command filter state and CPG phase change only when its
+    controller ticks: they are logged per world when they change (with the sample from which
+    they hold) and expanded to every sample at the end, like the filtered commands."""
 
     def __init__(self, sim: BatchSimulation):
         self.sim = sim
         self.samples: list[tuple[np.ndarray, dict[str, np.ndarray]]] = []
-        self.per_world: list[list[tuple]] = [[] for _ in range(sim.nworld)]
+        # per world: [(first sample, (command, cf_start, t_command, tau, step, stride)), ...]
+        self.changes: list[list[tuple[int, tuple]]] = [[] for _ in range(sim.nworld)]
         self._stacked: dict[str, np.ndarray] | None = None
 
     def record(self, alive: np.ndarray) -> None:
@@ -430,23 +434,34 @@ class _Recorder:
             "grip_state": s.legs.grip.copy(),
             "leg_lift_command": s.legs.lift.copy(),
         }
-        self.samples.append((alive.copy(), block))
-        cores, highs, rows = s.cores, s.highs, self.per_world
-        for w in alive.tolist():
+        sample = len(self.samples)
+        live = np.zeros(W, dtype=bool)
+        live[alive] = True
+        self.samples.append((live, block))
+        # the worlds whose controller ticked since the last sample (every world at the first)
+        worlds = alive.tolist() if sample == 0 else sorted(s._ticked.intersection(alive.tolist()))
+        s._ticked.clear()
+        cores, highs, changes = s.cores, s.highs, self.changes
+        for w in worlds:
             low = cores[w].low
-            rows[w].append((low.command.copy(), low._cf_start, low._t_command,
-                            low.law.filter_tau_s) + highs[w].phase())
+            row = (low.command, low._cf_start, low._t_command, low.law.filter_tau_s) + highs[w].phase()
+            log = changes[w]
+            if not log or not _same_row(log[-1][1], row):
+                log.append((sample, (row[0].copy(), row[1].copy()) + row[2:]))
 
     def trajectory(self, w: int) -> Trajectory:
         s = self.sim
         if self._stacked is None:   # every key once as (sample, world, ...)
             self._stacked = {k: np.stack([b[k] for _, b in self.samples])
                              for k in self.samples[0][1]}
-            self._alive = np.stack([np.isin(np.arange(s.nworld), a) for a, _ in self.samples])
-        rows = self._alive[:, w]
-        raw = {k: v[rows, w] for k, v in self._stacked.items()}
-        command, cf_start, t_command, tau, step, stride = (np.asarray(v) for v in
-                                                           zip(*self.per_world[w]))
+            self._alive = np.stack([live for live, _ in self.samples])
+        n = int(self._alive[:, w].sum())   # a world is live in a first run of samples
+        raw = {k: v[:n, w] for k, v in self._stacked.items()}
+        log = self.changes[w]
+        held = np.searchsorted([first for first, _ in log], np.arange(n),
+                               side="right") - 1   # the change in force at each sample
+        command, cf_start, t_command, tau, step, stride = (np.asarray(v)[held] for v in
+                                                           zip(*(row for _, row in log)))
         elapsed = raw["state"][:, 0] - t_command
         raw.update(cable_command=command, cpg_step=step, stride=stride,
                    cable_filtered_command=laws.filtered_command(
@@ -456,3 +471,8 @@ class _Recorder:
         return Trajectory(**arrays, events=list(core.events), terrain=s.terrain.label,
                           config=s.configs[w].to_dict(), seed=s.seeds[w],
                           failed=bool(s.failed[w]), error=s.errors[w])
+
+
+def _same_row(a: tuple, b: tuple) -> bool:
+    """Two recorder rows (command, cf_start, t_command, tau, step, stride) are equal."""
+    return (a[2:] == b[2:] and np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]))
