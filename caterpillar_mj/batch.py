@@ -371,7 +371,11 @@ class BatchSimulation:
         tw, ow = self.batch.move_legs(alive)
         due = set(alive[time[alive] >= self._idle_until[alive]].tolist())
         lifts: list = []
-        for w in due.union(tw.tolist(), ow.tolist()):
+        touched = set(tw.tolist())
+        for w in due.union(touched, ow.tolist()):
+            if w not in due and w not in touched:   # a lift-off only: the events, the high
+                self.cores[w].tick(None)            # level is quiet (it ignores lift-offs)
+                continue
             high = self.highs[w]
             self.cores[w].tick(high, lifts)
             self._idle_until[w] = high.idle_until_s()
@@ -387,7 +391,7 @@ class BatchSimulation:
         dt = self.config_of(0).sim.timestep_s
         per_sample = max(1, int(round(self.config_of(0).sim.record_period_s / dt)))
         n_samples = int(round(duration_s / dt)) // per_sample
-        rows = _Recorder(self)
+        rows = _Recorder(self, n_samples + 1)
         bar = _progress(n_samples, progress, f"batch of {self.nworld} {self.terrain.label}")
         try:
             rows.record(self.alive)
@@ -407,37 +411,58 @@ class BatchSimulation:
 
 
 class _Recorder:
-    """Samples of every live world: the engine's rows and the leg bank copied once for all
-    worlds per sample. Each world's command filter state and CPG phase change only when its
-    controller ticks: they are logged per world when they change (with the sample from which
-    they hold) and expanded to every sample at the end, like the filtered commands."""
+    """Samples of every live world, into arrays allocated for the whole run: per sample the
+    engine's rows and the leg bank are copied once for all worlds. Each world's command
+    filter state and CPG phase change only when its controller ticks: they are logged per
+    world when they change (with the sample from which they hold) and expanded to every
+    sample at the end, like the filtered commands.
 
-    def __init__(self, sim: BatchSimulation):
-        self.sim = sim
-        self.samples: list[tuple[np.ndarray, dict[str, np.ndarray]]] = []
+    Args:
+        sim: the batch. capacity: the most samples :meth:`record` will be called for.
+    """
+
+    def __init__(self, sim: BatchSimulation, capacity: int):
+        self.sim, self.count = sim, 0
+        self.buffers: dict[str, np.ndarray] | None = None   # key -> (capacity, W, ...)
+        self.capacity = int(capacity)
+        self.live = np.zeros((self.capacity, sim.nworld), dtype=bool)
         # per world: [(first sample, (command, cf_start, t_command, tau, step, stride)), ...]
         self.changes: list[list[tuple[int, tuple]]] = [[] for _ in range(sim.nworld)]
-        self._stacked: dict[str, np.ndarray] | None = None
 
-    def record(self, alive: np.ndarray) -> None:
+    def _rows(self) -> dict[str, np.ndarray]:
+        """The sampled engine rows of every world now (key -> (W, ...)); the keys of
+        :func:`~caterpillar_mj.simulation.assemble` (``state`` rows as ``_RECORDED_STATE``)."""
         s, e, ix = self.sim, self.sim.engine, self.sim.index
         W = s.nworld
-        state = np.concatenate([e.field("time")[:, None], e.field("qpos"), e.field("qvel"),
-                                e.field("eq_active"), e.field("mocap_pos").reshape(W, -1)], axis=1)
-        block = {
-            "state": state,
+        return {
+            "state": (e.field("time")[:, None], e.field("qpos"), e.field("qvel"),
+                      e.field("eq_active"), e.field("mocap_pos").reshape(W, -1)),
             "ten_length": e.field("ten_length")[:, s._rec_tendons],
             "cable_velocity_m_s": e.field("ten_velocity")[:, ix.cable_tendon],
             "site_xz": e.field("site_xpos")[:, s._rec_sites][:, :, ::2],
             "sensordata": e.field("sensordata")[:, ix.touch_adr],
-            "com_xz_m": e.field("subtree_com")[:, ix.bar_body[0], ::2].copy(),
-            "grip_state": s.legs.grip.copy(),
-            "leg_lift_command": s.legs.lift.copy(),
+            "com_xz_m": e.field("subtree_com")[:, ix.bar_body[0], ::2],
+            "grip_state": s.legs.grip,
+            "leg_lift_command": s.legs.lift,
         }
-        sample = len(self.samples)
-        live = np.zeros(W, dtype=bool)
-        live[alive] = True
-        self.samples.append((live, block))
+
+    def record(self, alive: np.ndarray) -> None:
+        s, sample = self.sim, self.count
+        if sample >= self.capacity:
+            raise RuntimeError(f"the recorder holds {self.capacity} samples")
+        rows = self._rows()
+        if self.buffers is None:
+            shape = lambda v: (sum(x.shape[1] for x in v),) if isinstance(v, tuple) else v.shape[1:]
+            dtype = lambda v: np.float64 if isinstance(v, tuple) else v.dtype
+            self.buffers = {k: np.empty((self.capacity, s.nworld) + shape(v), dtype=dtype(v))
+                            for k, v in rows.items()}
+        for k, v in rows.items():
+            if isinstance(v, tuple):
+                np.concatenate(v, axis=1, out=self.buffers[k][sample])
+            else:
+                self.buffers[k][sample] = v
+        self.live[sample, alive] = True
+        self.count += 1
         # the worlds whose controller ticked since the last sample (every world at the first)
         worlds = alive.tolist() if sample == 0 else sorted(s._ticked.intersection(alive.tolist()))
         s._ticked.clear()
@@ -451,12 +476,8 @@ class _Recorder:
 
     def trajectory(self, w: int) -> Trajectory:
         s = self.sim
-        if self._stacked is None:   # every key once as (sample, world, ...)
-            self._stacked = {k: np.stack([b[k] for _, b in self.samples])
-                             for k in self.samples[0][1]}
-            self._alive = np.stack([live for live, _ in self.samples])
-        n = int(self._alive[:, w].sum())   # a world is live in a first run of samples
-        raw = {k: v[:n, w] for k, v in self._stacked.items()}
+        n = int(self.live[:self.count, w].sum())   # a world is live in a first run of samples
+        raw = {k: v[:n, w] for k, v in self.buffers.items()}
         log = self.changes[w]
         held = np.searchsorted([first for first, _ in log], np.arange(n),
                                side="right") - 1   # the change in force at each sample

@@ -156,6 +156,8 @@ class NoGroundWatch:
 
     def due(self, time_s: float) -> list[int]:
         """Legs whose lowering ran out at ``time_s`` (each reported once per lowering)."""
+        if self._since.min() + self.no_ground_s > time_s + 1e-12:
+            return []   # (the same test on the earliest lowering: rounding is monotonic)
         legs = np.flatnonzero(self._since + self.no_ground_s <= time_s + 1e-12).tolist()
         for j in legs:
             self._since[j] = math.inf
@@ -165,6 +167,8 @@ class NoGroundWatch:
 
     def track(self, time_s: float, leg_lift: np.ndarray, touchdowns) -> None:
         """Note the lowerings begun (lift command falling) and the touchdowns."""
+        if not touchdowns and np.array_equal(leg_lift, self._lifted):
+            return   # nothing begun or ended since the last call (lifted legs are already cleared)
         lowered = self._lifted & ~leg_lift
         self._since[lowered] = time_s
         self._since[leg_lift] = math.inf
