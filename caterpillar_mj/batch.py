@@ -156,6 +156,7 @@ class BatchCore:
             self.cores.append(Core(cfg, terrain, m, wd, ix, low, forward))
         self.steps_per_control = self.cores[0].steps_per_control
         self._screen_length_m = np.array([c._screen_length_m for c in self.cores])
+        self._legged_grip_eq = ix.grip_eq[ix.has_leg]
         self._foot_radius_m = np.array([c.geometry.foot_radius_m for c in self.configs])
         self._edge_span_m = np.array([c.legs.edge_span_m for c in self.configs])
 
@@ -213,10 +214,13 @@ class BatchCore:
                 failed[w] = SimulationError(f"MuJoCo stopped: {msg}",
                                             float(t_before[np.searchsorted(worlds, w)]),
                                             cause="mujoco_error")
+        cores = self.cores
         for w in worlds.tolist():
-            self.cores[w].step_count += k
-        ok = np.array([w not in failed for w in worlds.tolist()], dtype=bool)
-        failed.update(self._screen(worlds[ok], t_before[ok], k))
+            cores[w].step_count += k
+        if failed:
+            ok = np.array([w not in failed for w in worlds.tolist()], dtype=bool)
+            worlds, t_before = worlds[ok], t_before[ok]
+        failed.update(self._screen(worlds, t_before, k))
         return failed
 
     def _screen(self, worlds: np.ndarray, t_before: np.ndarray, k: int) -> dict[int, SimulationError]:
@@ -225,15 +229,16 @@ class BatchCore:
         failed: dict[int, SimulationError] = {}
         if worlds.size == 0:
             return failed
-        e, ix = self.engine, self.index
-        qpos, qvel, ten = e.field("qpos")[worlds], e.field("qvel")[worlds], e.field("ten_length")[worlds]
+        e, ix, cores = self.engine, self.index, self.cores
+        rows = (lambda a: a) if worlds.size == self.nworld else (lambda a: a[worlds])
         dt = self.model.opt.timestep
-        reset = e.field("time")[worlds] < t_before + 0.5 * k * dt
-        bad = ~np.isfinite(qpos.sum(axis=1) + qvel.sum(axis=1))
-        long = ten[:, ix.cable_tendon].max(axis=1) > self._screen_length_m[worlds]
-        free = ~(e.field("eq_active")[worlds][:, ix.grip_eq[ix.has_leg]] > 0).any(axis=1)
+        reset = rows(e.field("time")) < t_before + 0.5 * k * dt
+        bad = ~np.isfinite(rows(e.field("qpos")).sum(axis=1) + rows(e.field("qvel")).sum(axis=1))
+        long = (rows(e.field("ten_length"))[:, ix.cable_tendon].max(axis=1)
+                > rows(self._screen_length_m))
+        free = ~(rows(e.field("eq_active"))[:, self._legged_grip_eq] > 0).any(axis=1)
         flagged = reset | bad | long | free
-        due = np.array([self.cores[w].step_count >= self.cores[w]._next_terrain_check
+        due = np.array([cores[w].step_count >= cores[w]._next_terrain_check
                         for w in worlds.tolist()])
         if due.any():   # the periodic terrain check, every due world in one projection
             at = worlds[due]
