@@ -213,6 +213,26 @@ def test_batched_vector_env_matches_sync_vector_env(mode):
     sync.close()
 
 
+@pytest.mark.parametrize("env_id", ["caterpillar_mj/CrawlCurved-v0",
+                                    "caterpillar_mj/CrawlUpsideDown-v0"])
+def test_batched_measurement_is_the_single_worlds_on_other_surfaces(env_id):
+    """The batch measures every world at once (body observations as (W, ...) arrays, the
+    surface projection per world, the bar angles as one array): on arcs (curved) and on a
+    ceiling, 4 worlds give the single-world envs' observations and rewards bit for bit."""
+    n, kwargs = 4, dict(config=_native(), time_limit_s=0.4)
+    vec = gymnasium.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", **kwargs)
+    sync = gymnasium.make_vec(env_id, num_envs=n, vectorization_mode="sync", **kwargs)
+    np.testing.assert_array_equal(vec.reset(seed=3)[0], sync.reset(seed=3)[0])
+    rng = np.random.default_rng(1)
+    for _ in range(50):
+        a = rng.uniform(sync.action_space.low, sync.action_space.high).astype(np.float32)
+        out_vec, out_sync = vec.step(a), sync.step(a)
+        for k in range(4):   # observations, rewards, terminated, truncated
+            np.testing.assert_array_equal(out_vec[k], out_sync[k])
+    vec.close()
+    sync.close()
+
+
 def test_batched_vector_env_refuses_what_it_cannot_batch():
     with pytest.raises(ValueError, match="^controller.backend"):
         gymnasium.make_vec("caterpillar_mj/Crawl-v0", num_envs=2,

@@ -39,7 +39,7 @@ from ..batch import BatchCore
 from ..config import Config, default_config
 from ..engines import STATE_FIELDS
 from .physics import SurfaceMeter, _Reads
-from .task import TARGET_VELOCITY_M_S, Caterpillar
+from .task import TARGET_VELOCITY_M_S, Caterpillar, body_observation_rows
 
 #: The tasks a batch can run (one model for every episode).
 BATCHABLE_TASKS = ("crawl", "climb_incline", "climb_vertical", "crawl_curved", "crawl_upside_down")
@@ -158,8 +158,9 @@ class BatchedEnvironment:
             template.physics.free()
         self.task_name, self.action_mode, self.num_worlds = task, action_mode, num_worlds
         self.batch = BatchCore([config] * num_worlds, terrain, threads, engine)
-        meter = SurfaceMeter(terrain)
+        self._meter = meter = SurfaceMeter(terrain)
         self.physics = [WorldPhysics(core, meter) for core in self.batch.cores]
+        self._obs: collections.OrderedDict | None = None   # the latest observation, (W, ...)
         seeds = range(num_worlds) if seeds is None else list(seeds)
         if len(seeds) != num_worlds:
             raise ValueError(f"seeds: expected {num_worlds}, got {len(seeds)}")
@@ -212,11 +213,13 @@ class BatchedEnvironment:
             for w, a in zip(run.tolist(), acts):
                 tasks[w].control_tick(a, physics[w])
             self._physics_step(run)
-            for w in run.tolist():
+            body, surfaces = self._measure(run)
+            scalars = []
+            for i, w in enumerate(run.tolist()):
                 task, phys = tasks[w], physics[w]
-                task.after_step(phys)
+                task.after_step_measured(phys, {k: v[i] for k, v in body.items()}, surfaces[i])
                 reward = task.get_reward(phys)
-                obs[w] = task.get_observation(phys)
+                scalars.append(task.scalar_observations(surfaces[i], phys.data.time))
                 self._step_count[w] += 1
                 if self._step_count[w] >= self._step_limit:
                     discount = 1.0
@@ -226,6 +229,9 @@ class BatchedEnvironment:
                     step_type[w] = StepType.LAST
                     self._reset_next[w] = True
                 rewards[w] = (reward, 1.0 if discount is None else discount)
+            body.update(zip(self.tasks[0].scalar_observation_keys(),
+                            np.array(scalars, dtype=np.float64).T[:, :, None]))
+            self._write_rows(run, body)
         return self._assemble(obs, rewards, step_type)
 
     def close(self) -> None:
@@ -274,17 +280,40 @@ class BatchedEnvironment:
                     e.field(name)[w] = value[i]
             e.forward(np.array([w]))
 
+    def _measure(self, run: np.ndarray) -> tuple[dict[str, np.ndarray], list]:
+        """The body observations ((k, ...) arrays, :func:`body_observation_rows`) and surface
+        states of the worlds ``run`` (k,), all at once from the engine's arrays."""
+        e, ix, cores = self.batch.engine, self.batch.index, self.batch.cores
+        field = e.field
+        lows = [cores[w].low for w in run.tolist()]
+        body = body_observation_rows(ix, field("ten_length")[run], field("ten_velocity")[run],
+                                     field("qpos")[run], field("sensordata")[run],
+                                     field("time")[run], lows, self.batch.legs.grip[run])
+        adr = int(ix.com_velocity_adr[0])
+        surfaces = self._meter.measure_rows(
+            field("subtree_com")[run, int(ix.bar_body[0])], field("sensordata")[run, adr:adr + 3],
+            field("xmat")[run].reshape(run.size, -1), field("site_xpos")[run], ix)
+        return body, surfaces
+
+    def _write_rows(self, worlds: np.ndarray, rows: dict[str, np.ndarray]) -> None:
+        """Observations (key -> (k, ...)) of ``worlds`` into the latest observation of every
+        world (key -> (W, ...))."""
+        if self._obs is None:
+            self._obs = collections.OrderedDict(
+                (k, np.zeros((self.num_worlds,) + spec.shape)) for k, spec in
+                self._observation_spec.items())
+        for k, v in rows.items():
+            self._obs[k][worlds] = v
+
     def _assemble(self, obs: dict[int, dict], rewards: dict[int, tuple[float, float]],
                   step_type: np.ndarray) -> BatchedTimeStep:
+        """The batched time step: ``obs`` holds the per-world observations of the worlds
+        that started an episode (the others' rows were written by :meth:`_write_rows`)."""
         W = self.num_worlds
-        if not hasattr(self, "_last_obs"):
-            self._last_obs = [None] * W
         for w, o in obs.items():
-            self._last_obs[w] = o
-        keys = list(self._observation_spec)
-        stacked = collections.OrderedDict(
-            (k, np.stack([np.asarray(self._last_obs[w][k], dtype=np.float64) for w in range(W)]))
-            for k in keys)
+            self._write_rows(np.array([w]), {k: np.asarray(v, dtype=np.float64)[None]
+                                             for k, v in o.items()})
+        stacked = collections.OrderedDict((k, v.copy()) for k, v in self._obs.items())
         reward = np.zeros(W)
         discount = np.ones(W)
         for w, (r, d) in rewards.items():

@@ -180,7 +180,12 @@ class Caterpillar(base.Task):
         The reason is recorded here, not in :meth:`get_termination`, so that a failure on
         the last step of the time limit (where dm-control does not ask) is recorded too.
         """
-        state, surface = self._measure(physics, refresh=True)
+        self.after_step_measured(physics, *self._measure(physics, refresh=True))
+
+    def after_step_measured(self, physics: Physics, state: dict[str, np.ndarray],
+                            surface: SurfaceState) -> None:
+        """:meth:`after_step` with the step's measurement given (a batch of worlds measures
+        every world at once: :func:`body_observation_rows`, ``SurfaceMeter.measure_rows``)."""
         time_s = float(physics.data.time)
         grips = state["grip_state"].tolist()
         locked = grips.count(_LOCKED)
@@ -227,14 +232,23 @@ class Caterpillar(base.Task):
         # cache then forgets them, and a second call at the same state measures again.
         self._measured = None
         obs = collections.OrderedDict(body)
-        obs["orientation"] = np.array([surface.orientation_rad])
-        obs["velocity"] = np.array([surface.velocity_m_s])
-        obs["height"] = np.array([surface.height_m])
-        if self.action_mode == "hierarchy":
-            step, phase = _cpg_step_and_phase(self.high, float(physics.data.time))
-            obs["cpg_step"] = np.array([float(step)])
-            obs["cpg_phase"] = np.array([phase])
+        for key, value in zip(self.scalar_observation_keys(),
+                              self.scalar_observations(surface, float(physics.data.time))):
+            obs[key] = np.array([value])
         return obs
+
+    def scalar_observation_keys(self) -> tuple[str, ...]:
+        """The observations after the body's, one number each (docs/suite.md)."""
+        return (("orientation", "velocity", "height", "cpg_step", "cpg_phase")
+                if self.action_mode == "hierarchy" else ("orientation", "velocity", "height"))
+
+    def scalar_observations(self, surface: SurfaceState, time_s: float) -> tuple[float, ...]:
+        """Their values (:meth:`scalar_observation_keys`) at ``time_s`` (s)."""
+        values = (surface.orientation_rad, surface.velocity_m_s, surface.height_m)
+        if self.action_mode == "hierarchy":
+            step, phase = _cpg_step_and_phase(self.high, time_s)
+            values += (float(step), phase)
+        return values
 
     def get_reward(self, physics: Physics) -> float:
         """``reward_terms["velocity"]``: clip(velocity / target velocity, 0, 1)."""
@@ -290,24 +304,58 @@ class _RewardTerms(collections.abc.Mapping):
 
 
 def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
-    """The body's observations (float64 arrays, SI units) in the order of ``docs/suite.md``:
-    the :class:`caterpillar_mj.State` fields an agent sees, read without the rest of the
-    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes; the same
-    expressions as :mod:`caterpillar_mj.views`, through the views of ``physics._reads``."""
+    """The body's observations of one world: :func:`body_observation_rows` of one row,
+    through the views of ``physics._reads``."""
     r, low = physics._reads, physics.low
-    ix, ten_length = r.index, r.ten_length
-    length = ten_length[ix.cable_tendon]
-    velocity = r.ten_velocity[ix.cable_tendon]
-    cf = low.filtered_commands(physics.data.ptr.time)
-    qpos = r.qpos
+    rows = body_observation_rows(r.index, r.ten_length[None], r.ten_velocity[None],
+                                 r.qpos[None], r.sensordata[None],
+                                 np.array([physics.data.ptr.time]), [low],
+                                 low.bank.grip[low.world][None])
+    return {k: v[0] for k, v in rows.items()}
+
+
+def body_observation_rows(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
+                          qpos: np.ndarray, sensordata: np.ndarray, time_s: np.ndarray,
+                          lows: list, grip: np.ndarray) -> dict[str, np.ndarray]:
+    """The body's observations (float64 arrays, SI units) of R worlds of one model, in the
+    order of ``docs/suite.md``: the :class:`caterpillar_mj.State` fields an agent sees, read
+    without the rest of the snapshot (areas, positions) that :meth:`Physics.snapshot` also
+    computes; the same expressions as :mod:`caterpillar_mj.views`.
+
+    Args:
+        index: the model's :class:`~caterpillar_mj.views.ModelIndex`.
+        ten_length, ten_velocity, qpos, sensordata: (R, ...) rows of those ``MjData`` fields.
+        time_s: (R,) simulated times (s).
+        lows: the R worlds' low-level controllers (their command filters; one element law:
+            the worlds share one config, tempo aside).
+        grip: (R, N+1) grip states (:class:`~caterpillar_mj.control.legs.Grip` values).
+
+    Returns:
+        key -> (R, ...) array; every entry is elementwise, so a row is the same numbers
+        whatever R.
+    """
+    ix = index
+    length = ten_length[:, ix.cable_tendon]
+    velocity = ten_velocity[:, ix.cable_tendon]
+    if len(lows) == 1:
+        low = lows[0]
+        command, start = low.command[None], low._cf_start[None]
+        elapsed = np.array([[time_s[0] - low._t_command]])
+        tau = np.array([[low.law.filter_tau_s]])
+    else:
+        command = np.array([low.command for low in lows])
+        start = np.array([low._cf_start for low in lows])
+        elapsed = (time_s - np.array([low._t_command for low in lows]))[:, None]
+        tau = np.array([low.law.filter_tau_s for low in lows])[:, None]
+    cf = laws.filtered_command(command, start, elapsed, tau)
     return {"cable_length": length, "cable_velocity": velocity,
-            "cable_tension": laws.cable_tension_n(length, velocity, cf, low.law),
+            "cable_tension": laws.cable_tension_n(length, velocity, cf, lows[0].law),
             "cable_command": cf,
-            "strut_length": ten_length[ix.strut_tendon],
-            "bending": qpos[ix.hinge_post_qpos] + qpos[ix.hinge_ant_qpos],
-            "shear": ten_length[ix.shear_tendon],
-            "foot_contact": (r.sensordata[ix.touch_adr] > 0).astype(np.float64),
-            "grip_state": low.grip_states.astype(np.float64)}
+            "strut_length": ten_length[:, ix.strut_tendon],
+            "bending": qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos],
+            "shear": ten_length[:, ix.shear_tendon],
+            "foot_contact": (sensordata[:, ix.touch_adr] > 0).astype(np.float64),
+            "grip_state": grip.astype(np.float64)}
 
 
 def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
