@@ -35,11 +35,12 @@ import mujoco
 import numpy as np
 from dm_env import StepType
 
+from .. import laws
 from ..batch import BatchCore
 from ..config import Config, default_config
 from ..engines import STATE_FIELDS
 from .physics import SurfaceMeter, _Reads
-from .task import TARGET_VELOCITY_M_S, Caterpillar, body_observation_rows
+from .task import TARGET_VELOCITY_M_S, Caterpillar, body_observations
 
 #: The tasks a batch can run (one model for every episode).
 BATCHABLE_TASKS = ("crawl", "climb_incline", "climb_vertical", "crawl_curved", "crawl_upside_down")
@@ -229,7 +230,7 @@ class BatchedEnvironment:
                     step_type[w] = StepType.LAST
                     self._reset_next[w] = True
                 rewards[w] = (reward, 1.0 if discount is None else discount)
-            body.update(zip(self.tasks[0].scalar_observation_keys(),
+            body.update(zip(self.tasks[0].scalar_observation_keys,
                             np.array(scalars, dtype=np.float64).T[:, :, None]))
             self._write_rows(run, body)
         return self._assemble(obs, rewards, step_type)
@@ -281,14 +282,19 @@ class BatchedEnvironment:
             e.forward(np.array([w]))
 
     def _measure(self, run: np.ndarray) -> tuple[dict[str, np.ndarray], list]:
-        """The body observations ((k, ...) arrays, :func:`body_observation_rows`) and surface
+        """The body observations ((k, ...) arrays, :func:`body_observations`) and surface
         states of the worlds ``run`` (k,), all at once from the engine's arrays."""
         e, ix, cores = self.batch.engine, self.batch.index, self.batch.cores
         field = e.field
         lows = [cores[w].low for w in run.tolist()]
-        body = body_observation_rows(ix, field("ten_length")[run], field("ten_velocity")[run],
-                                     field("qpos")[run], field("sensordata")[run],
-                                     field("time")[run], lows, self.batch.legs.grip[run])
+        # the filtered cable commands of every world (LowLevelController.filtered_commands)
+        elapsed = field("time")[run] - np.array([low._t_command for low in lows])
+        cf = laws.filtered_command(np.array([low.command for low in lows]),
+                                   np.array([low._cf_start for low in lows]), elapsed[:, None],
+                                   np.array([low.law.filter_tau_s for low in lows])[:, None])
+        body = body_observations(ix, field("ten_length")[run], field("ten_velocity")[run],
+                                 field("qpos")[run], field("sensordata")[run], cf,
+                                 self.batch.legs.grip[run], lows[0].law)
         adr = int(ix.com_velocity_adr[0])
         surfaces = self._meter.measure_rows(
             field("subtree_com")[run, int(ix.bar_body[0])], field("sensordata")[run, adr:adr + 3],

@@ -286,50 +286,65 @@ class SurfaceMeter:
                             if len(pieces) == 1 and pieces[0].curvature_1_m == 0.0 else None)
 
     def measure(self, r: "_Reads") -> SurfaceState:
-        """The :class:`SurfaceState` of the data that ``r`` views (:meth:`measure_rows` of one)."""
-        return self.measure_rows(r.com[None], r.com_vel[None], r.xmat[None],
-                                 r.site_xpos[None], r.index)[0]
+        """The :class:`SurfaceState` of the data that ``r`` views."""
+        cx, cz = float(r.com[0]), float(r.com[2])
+        projected, angles = self._project(cx, cz, r.site_xpos, r.index)
+        orientation = float(_mean_relative_angle(r.xmat[r.bar_xmat_02], r.xmat[r.bar_xmat_00],
+                                                 angles))
+        return _surface_state(*projected, float(r.com_vel[0]), float(r.com_vel[2]), orientation)
 
     def measure_rows(self, com: np.ndarray, com_vel: np.ndarray, xmat: np.ndarray,
                      site_xpos: np.ndarray, index: views.ModelIndex) -> list[SurfaceState]:
-        """:class:`SurfaceState` of R bodies at once (the worlds of a batch): their centres of
-        mass (R, 3) (m) and its velocities (R, 3) (m/s), rotation matrices (R, nbody * 9)
-        (row-major) and sites (R, nsite, 3) (m). The projections run per body on floats;
-        the bar angles as (R, N+1) arrays."""
+        """:meth:`measure` of R bodies at once (the worlds of a batch), the same numbers: their
+        centres of mass (R, 3) (m) and its velocities (R, 3) (m/s), rotation matrices
+        (R, nbody * 9) (row-major) and sites (R, nsite, 3) (m). The projections run per body
+        on floats, the bar angles as one (R, N+1) array."""
+        projected, angles = [], []
+        for (cx, cz), sites in zip(com[:, ::2].tolist(), site_xpos):
+            p, a = self._project(cx, cz, sites, index)
+            projected.append(p)
+            angles.append(a)
+        angles = self._line_angle if self._line_angle is not None else np.array(angles)
+        bar = index.bar_body * 9
+        orientation = _mean_relative_angle(xmat[:, bar + 2], xmat[:, bar], angles).tolist()
+        return [_surface_state(*p, vx, vz, o) for p, (vx, vz), o in
+                zip(projected, com_vel[:, ::2].tolist(), orientation)]
+
+    def _project(self, cx: float, cz: float, site_xpos: np.ndarray, index: views.ModelIndex):
+        """((s, height, tangent angle, curvature) of the centre of mass (cx, cz), the tangent
+        angles at the bar midpoints: an (N+1,) array, or the line's angle on one line)."""
         projector = self._projector
-        rows = list(zip(com[:, 0].tolist(), com[:, 2].tolist()))
         if self._line_angle is not None:
             # One straight line: the tangent at every point's nearest point is the line's.
-            projected = [projector.project_one(cx, cz) for cx, cz in rows]
-            angles = self._line_angle
-        else:
-            projected, angles = [], np.empty((len(rows), len(index.bar_mid_site)))
-            for i, (cx, cz) in enumerate(rows):
-                mids = site_xpos[i, index.bar_mid_site]           # (N+1, 3): fresh
-                mask = (None if not self._prune else   # exact pruning on long terrains
-                        self.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
-                if mask is None:
-                    projected.append(projector.project_one(cx, cz))
-                    angles[i] = [projector.project_one(x, z)[2] for x, _, z in mids.tolist()]
-                else:
-                    projected.append(projector.project_one(cx, cz, np.flatnonzero(mask[0])))
-                    angles[i] = [projector.project_one(x, z, np.flatnonzero(row))[2]
-                                 for (x, _, z), row in zip(mids.tolist(), mask[1:])]
-        # The bar's anterior axis is its body x axis; its angle in the x-z plane is -pitch.
-        bar = index.bar_body * 9
-        pitch = np.arctan2(xmat[:, bar + 2], xmat[:, bar])
-        orientation = (_wrap(-pitch - angles).sum(axis=1) / len(bar)).tolist()
-        out = []
-        for (s, height, a0, curvature), (vx, vz), o in zip(projected, com_vel[:, ::2].tolist(),
-                                                           orientation):
-            # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning
-            # toward the body) moves along the surface at v_t / (1 - k h).
-            scale = max(1.0 - curvature * height, 0.1)
-            # The centre-of-mass velocity: the model's subtreelinvel sensor on bar 0 (MuJoCo's
-            # mj_subtreeVel, computed with the other sensors at every step).
-            velocity = (vx * math.cos(a0) + vz * math.sin(a0)) / scale
-            out.append(SurfaceState(s, height, velocity, o))
-        return out
+            return projector.project_one(cx, cz), self._line_angle
+        mids = site_xpos[index.bar_mid_site]            # (N+1, 3): fresh
+        mask = (None if not self._prune else   # exact pruning on long terrains
+                self.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
+        if mask is None:
+            return (projector.project_one(cx, cz),
+                    np.array([projector.project_one(x, z)[2] for x, _, z in mids.tolist()]))
+        return (projector.project_one(cx, cz, np.flatnonzero(mask[0])),
+                np.array([projector.project_one(x, z, np.flatnonzero(row))[2]
+                          for (x, _, z), row in zip(mids.tolist(), mask[1:])]))
+
+
+def _mean_relative_angle(xmat_xz: np.ndarray, xmat_xx: np.ndarray, tangent_rad) -> np.ndarray:
+    """Mean over bars (last axis) of the angle (rad) from the surface tangent to each bar's
+    anterior axis: its body x axis, whose angle in the x-z plane is -pitch."""
+    pitch = np.arctan2(xmat_xz, xmat_xx)
+    rel = _wrap(-pitch - tangent_rad)
+    return rel.sum(axis=-1) / rel.shape[-1]
+
+
+def _surface_state(s: float, height: float, a0: float, curvature: float, vx: float, vz: float,
+                   orientation: float) -> SurfaceState:
+    # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning toward
+    # the body) moves along the surface at v_t / (1 - k h).
+    scale = max(1.0 - curvature * height, 0.1)
+    # The centre-of-mass velocity (vx, vz): the model's subtreelinvel sensor on bar 0
+    # (MuJoCo's mj_subtreeVel, computed with the other sensors at every step).
+    velocity = (vx * math.cos(a0) + vz * math.sin(a0)) / scale
+    return SurfaceState(s, height, velocity, orientation)
 
 
 class _Reads:
@@ -339,8 +354,8 @@ class _Reads:
     (row-major ``xmat``: 0 = xx, 2 = xz), tendon lengths and velocities, ``qpos`` and the
     sensors, with the index arrays of :class:`caterpillar_mj.views.ModelIndex`."""
 
-    __slots__ = ("com", "com_vel", "site_xpos", "xmat", "ten_length", "ten_velocity", "qpos",
-                 "sensordata", "index")
+    __slots__ = ("com", "com_vel", "site_xpos", "xmat", "bar_xmat_00", "bar_xmat_02",
+                 "ten_length", "ten_velocity", "qpos", "sensordata", "index")
 
     def __init__(self, index: views.ModelIndex, data) -> None:
         self.index = index
@@ -352,6 +367,8 @@ class _Reads:
         self.com_vel = data.sensordata[adr:adr + 3]   # a view: the body_com_velocity sensor
         self.site_xpos = data.site_xpos
         self.xmat = data.xmat.reshape(-1)
+        self.bar_xmat_00 = index.bar_body * 9
+        self.bar_xmat_02 = index.bar_body * 9 + 2
 
 
 def _wrap(angle: np.ndarray) -> np.ndarray:

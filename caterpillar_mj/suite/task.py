@@ -185,7 +185,7 @@ class Caterpillar(base.Task):
     def after_step_measured(self, physics: Physics, state: dict[str, np.ndarray],
                             surface: SurfaceState) -> None:
         """:meth:`after_step` with the step's measurement given (a batch of worlds measures
-        every world at once: :func:`body_observation_rows`, ``SurfaceMeter.measure_rows``)."""
+        every world at once: :func:`body_observations`, ``SurfaceMeter.measure_rows``)."""
         time_s = float(physics.data.time)
         grips = state["grip_state"].tolist()
         locked = grips.count(_LOCKED)
@@ -232,15 +232,15 @@ class Caterpillar(base.Task):
         # cache then forgets them, and a second call at the same state measures again.
         self._measured = None
         obs = collections.OrderedDict(body)
-        for key, value in zip(self.scalar_observation_keys(),
+        for key, value in zip(self.scalar_observation_keys,
                               self.scalar_observations(surface, float(physics.data.time))):
             obs[key] = np.array([value])
         return obs
 
+    @property
     def scalar_observation_keys(self) -> tuple[str, ...]:
         """The observations after the body's, one number each (docs/suite.md)."""
-        return (("orientation", "velocity", "height", "cpg_step", "cpg_phase")
-                if self.action_mode == "hierarchy" else ("orientation", "velocity", "height"))
+        return _SCALAR_KEYS[self.action_mode]
 
     def scalar_observations(self, surface: SurfaceState, time_s: float) -> tuple[float, ...]:
         """Their values (:meth:`scalar_observation_keys`) at ``time_s`` (s)."""
@@ -261,6 +261,10 @@ class Caterpillar(base.Task):
         if not self.reward_terms:   # called before any step was measured
             self.after_step(physics)
         return 0.0 if self.termination_reason else None
+
+
+_SCALAR_KEYS = {"hierarchy": ("orientation", "velocity", "height", "cpg_step", "cpg_phase"),
+                "direct": ("orientation", "velocity", "height")}
 
 
 def _velocity_reward(velocity_m_s: float, target_m_s: float) -> float:
@@ -304,58 +308,49 @@ class _RewardTerms(collections.abc.Mapping):
 
 
 def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
-    """The body's observations of one world: :func:`body_observation_rows` of one row,
-    through the views of ``physics._reads``."""
+    """The body's observations of one world (:func:`body_observations` through the views of
+    ``physics._reads``)."""
     r, low = physics._reads, physics.low
-    rows = body_observation_rows(r.index, r.ten_length[None], r.ten_velocity[None],
-                                 r.qpos[None], r.sensordata[None],
-                                 np.array([physics.data.ptr.time]), [low],
-                                 low.bank.grip[low.world][None])
-    return {k: v[0] for k, v in rows.items()}
+    return body_observations(r.index, r.ten_length, r.ten_velocity, r.qpos, r.sensordata,
+                             low.filtered_commands(physics.data.ptr.time), low.grip_states,
+                             low.law)
 
 
-def body_observation_rows(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
-                          qpos: np.ndarray, sensordata: np.ndarray, time_s: np.ndarray,
-                          lows: list, grip: np.ndarray) -> dict[str, np.ndarray]:
-    """The body's observations (float64 arrays, SI units) of R worlds of one model, in the
-    order of ``docs/suite.md``: the :class:`caterpillar_mj.State` fields an agent sees, read
-    without the rest of the snapshot (areas, positions) that :meth:`Physics.snapshot` also
-    computes; the same expressions as :mod:`caterpillar_mj.views`.
+def body_observations(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
+                      qpos: np.ndarray, sensordata: np.ndarray, cf: np.ndarray,
+                      grip: np.ndarray, law: laws.ElementLaw) -> dict[str, np.ndarray]:
+    """The body's observations (float64 arrays, SI units) in the order of ``docs/suite.md``:
+    the :class:`caterpillar_mj.State` fields an agent sees, read without the rest of the
+    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes; the same
+    expressions as :mod:`caterpillar_mj.views`.
 
-    Args:
-        index: the model's :class:`~caterpillar_mj.views.ModelIndex`.
-        ten_length, ten_velocity, qpos, sensordata: (R, ...) rows of those ``MjData`` fields.
-        time_s: (R,) simulated times (s).
-        lows: the R worlds' low-level controllers (their command filters; one element law:
-            the worlds share one config, tempo aside).
-        grip: (R, N+1) grip states (:class:`~caterpillar_mj.control.legs.Grip` values).
-
-    Returns:
-        key -> (R, ...) array; every entry is elementwise, so a row is the same numbers
-        whatever R.
+    Of one world (the ``MjData`` fields ``ten_length``, ``ten_velocity``, ``qpos``,
+    ``sensordata``, the filtered cable commands ``cf`` (2N,) and the grip states (N+1,)), or
+    of R worlds of one model at once (each of those with a leading (R,) axis; a batch):
+    every entry is elementwise, so a world's numbers are the same either way. ``law``: the
+    element law (the worlds share one config).
     """
     ix = index
-    length = ten_length[:, ix.cable_tendon]
-    velocity = ten_velocity[:, ix.cable_tendon]
-    if len(lows) == 1:
-        low = lows[0]
-        command, start = low.command[None], low._cf_start[None]
-        elapsed = np.array([[time_s[0] - low._t_command]])
-        tau = np.array([[low.law.filter_tau_s]])
-    else:
-        command = np.array([low.command for low in lows])
-        start = np.array([low._cf_start for low in lows])
-        elapsed = (time_s - np.array([low._t_command for low in lows]))[:, None]
-        tau = np.array([low.law.filter_tau_s for low in lows])[:, None]
-    cf = laws.filtered_command(command, start, elapsed, tau)
+    pick = _pick if ten_length.ndim == 1 else _pick_rows
+    length = pick(ten_length, ix.cable_tendon)
+    velocity = pick(ten_velocity, ix.cable_tendon)
     return {"cable_length": length, "cable_velocity": velocity,
-            "cable_tension": laws.cable_tension_n(length, velocity, cf, lows[0].law),
+            "cable_tension": laws.cable_tension_n(length, velocity, cf, law),
             "cable_command": cf,
-            "strut_length": ten_length[:, ix.strut_tendon],
-            "bending": qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos],
-            "shear": ten_length[:, ix.shear_tendon],
-            "foot_contact": (sensordata[:, ix.touch_adr] > 0).astype(np.float64),
+            "strut_length": pick(ten_length, ix.strut_tendon),
+            "bending": (pick(qpos, ix.hinge_post_qpos)
+                        + pick(qpos, ix.hinge_ant_qpos)),
+            "shear": pick(ten_length, ix.shear_tendon),
+            "foot_contact": (pick(sensordata, ix.touch_adr) > 0).astype(np.float64),
             "grip_state": grip.astype(np.float64)}
+
+
+def _pick(values: np.ndarray, index: np.ndarray) -> np.ndarray:
+    return values[index]
+
+
+def _pick_rows(values: np.ndarray, index: np.ndarray) -> np.ndarray:
+    return values[:, index]
 
 
 def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
