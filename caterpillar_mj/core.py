@@ -128,6 +128,10 @@ class HighLevel(Protocol):
 
         Returning the very tuple object of the previous call means "unchanged" (the core
         then skips applying it); return a new tuple after changing any array.
+
+        Optionally a high level also has ``idle_until_s() -> float``: a time (s) before
+        which, without a touchdown, :meth:`update` would return its previous tuple; the core
+        then does not call it.
         """
 
 
@@ -298,6 +302,9 @@ class Core:
             self.events.extend((t, "touchdown", j) for j in touchdowns)
             self.events.extend((t, "liftoff", j) for j in liftoffs)
         if high is not None:
+            idle = getattr(high, "idle_until_s", None)
+            if not touchdowns and idle is not None and self.data.time < idle():
+                return   # the high level would return its last output unchanged
             out = high.update(TickState(self), touchdowns, liftoffs)
             if out is not self._last_out:   # the same tuple object: unchanged
                 self._last_out = out

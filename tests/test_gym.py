@@ -245,3 +245,21 @@ def test_batched_vector_env_refuses_what_it_cannot_batch():
         BatchedEnvironment("crawl_rough", 2)
     with pytest.raises(ValueError, match="^num_worlds"):
         BatchedEnvironment("crawl", 0)
+
+
+def test_batched_env_refuses_a_bad_action_before_any_world_changes():
+    """Every world's action is validated at once: a NaN in world 2's action raises the
+    single-world task's error naming the entry, and no world's tempo or state moved."""
+    from caterpillar_mj.suite.batched import BatchedEnvironment
+    env = BatchedEnvironment("crawl", 3, config=_native(), threads=1)
+    env.reset()
+    env.step(np.zeros((3, 2)))
+    before = [(p.low.tempo, p.data.ptr.qpos.copy()) for p in env.physics]
+    bad = np.array([[0.5, 0.0], [0.5, 0.0], [np.nan, 0.0]])
+    with pytest.raises(ValueError, match="^action: entries must be finite, got .*=nan"):
+        env.step(bad)
+    for (tempo, qpos), p in zip(before, env.physics):
+        assert p.low.tempo == tempo
+        np.testing.assert_array_equal(p.data.ptr.qpos, qpos)
+    assert env.step(np.zeros((3, 2))).step_type.tolist() == [1, 1, 1]   # MID: the episodes go on
+    env.close()

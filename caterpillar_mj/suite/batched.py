@@ -40,7 +40,7 @@ from ..batch import BatchCore
 from ..config import Config, default_config
 from ..engines import STATE_FIELDS
 from .physics import SurfaceMeter, _Reads
-from .task import TARGET_VELOCITY_M_S, Caterpillar, body_observations
+from .task import TARGET_VELOCITY_M_S, Caterpillar, body_observations, validate_actions
 
 #: The tasks a batch can run (one model for every episode).
 BATCHABLE_TASKS = ("crawl", "climb_incline", "climb_vertical", "crawl_curved", "crawl_upside_down")
@@ -209,10 +209,13 @@ class BatchedEnvironment:
         run = np.flatnonzero(step_type != StepType.FIRST)
         if run.size:
             tasks, physics = self.tasks, self.physics
-            acts = [tasks[w].modulate(actions[w], physics[w]) for w in run.tolist()]
+            valid = validate_actions(actions[run], self._action_spec)
+            acts = [tasks[w].modulate_validated(a, physics[w]) for w, a in zip(run.tolist(), valid)]
             self.batch.move_legs(run)
+            lifts: list = []
             for w, a in zip(run.tolist(), acts):
-                tasks[w].control_tick(a, physics[w])
+                tasks[w].control_tick(a, physics[w], lifts)
+            self.batch.set_lifts(lifts)
             self._physics_step(run)
             body, surfaces = self._measure(run)
             scalars = []

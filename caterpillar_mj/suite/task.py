@@ -155,6 +155,11 @@ class Caterpillar(base.Task):
         modulation of the CPG and the low level's tempo (before the legs move: a batch of
         worlds moves every world's legs at once between the two halves)."""
         a = validate_action(action, self.action_spec(physics))
+        return self.modulate_validated(a, physics)
+
+    def modulate_validated(self, a: np.ndarray, physics: Physics) -> np.ndarray:
+        """:meth:`modulate` of an action already validated (a batch validates every world's
+        at once: :func:`validate_actions`)."""
         if self.action_mode == "hierarchy":
             core = physics._require_core()
             # The low level's clocks (command filter, leg paths) follow the CPG's tempo.
@@ -163,16 +168,17 @@ class Caterpillar(base.Task):
             self.high.modulation.amplitude_scale = 1.0 + _AMPLITUDE_GAIN * float(a[1])
         return a
 
-    def control_tick(self, a: np.ndarray, physics: Physics) -> None:
+    def control_tick(self, a: np.ndarray, physics: Physics, lifts: list | None = None) -> None:
         """Second half of :meth:`before_step`: the core's tick (legs, grips, events, the
-        hierarchy's commands) and, in direct mode, the action's commands."""
+        hierarchy's commands) and, in direct mode, the action's commands (``lifts``: a
+        batch's collector of the changed leg commands, :meth:`Core.apply`)."""
         core = physics._require_core()
         if self.action_mode == "hierarchy":
-            self.touchdowns, self.liftoffs = core.tick(self.high)
+            self.touchdowns, self.liftoffs = core.tick(self.high, lifts)
         else:
             n = physics.n_segments
             self.touchdowns, self.liftoffs = core.tick()
-            core.apply(a[:2 * n], a[2 * n:] > 0.5)
+            core.apply(a[:2 * n], a[2 * n:] > 0.5, lifts)
 
     def after_step(self, physics: Physics) -> None:
         """Measure once per step: state, surface state, reward terms and termination reason.
@@ -383,6 +389,19 @@ def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
         which = ", ".join(f"{labels[i]}={arr[i]}" for i in np.flatnonzero(~finite))
         raise ActionError(f"action: entries must be finite, got {which}")
     # np.clip's result for finite entries, without its Python-level dispatch.
+    return np.minimum(np.maximum(arr, spec.minimum), spec.maximum)
+
+
+def validate_actions(actions: np.ndarray, spec: specs.BoundedArray) -> np.ndarray:
+    """:func:`validate_action` of every row of ``actions`` (k, action size) at once.
+
+    Raises:
+        ActionError: as :func:`validate_action`, for the first bad row.
+    """
+    arr = np.asarray(actions, dtype=np.float64)
+    if arr.ndim != 2 or arr.shape[1:] != spec.shape or not np.isfinite(arr).all():
+        for row in arr.reshape(len(arr), -1) if arr.ndim else [arr]:
+            validate_action(row, spec)   # raises the row's error
     return np.minimum(np.maximum(arr, spec.minimum), spec.maximum)
 
 
