@@ -85,7 +85,7 @@ def cable_tension_n(length_m, velocity_m_s, cf, law: ElementLaw) -> np.ndarray:
     """Full cable law: T = F_s0/2 + K (L - L0) + C v, tension only (T >= 0)."""
     t = (law.resting_tension_n + stiffness_n_m(cf, law) * (length_m - rest_length_m(cf, law))
          + law.damping_n_s_m * velocity_m_s)
-    return np.clip(t, 0.0, law.max_tension_n)
+    return np.minimum(np.maximum(t, 0.0), law.max_tension_n)   # np.clip without its dispatch
 
 
 def strut_force_n(velocity_m_s, law: ElementLaw) -> np.ndarray:

@@ -30,16 +30,22 @@ def reference_policy(env: control.Environment):
         raise ValueError("env: reference_policy drives direct mode; in hierarchy mode the "
                          "reference crawl is the zero action")
     high = HighLevelController(physics.config)
+    last: list = [None, None]   # the hierarchy's latest output tuple and its action
 
     def policy(time_step) -> np.ndarray:
         if time_step.first():
-            cables, legs = high.reset(physics.snapshot())
+            out = high.reset(physics.snapshot())
+        elif not task.touchdowns and physics.data.time < high.idle_until_s():
+            out = last[0]   # the hierarchy would return its last output unchanged
         else:
             # What Simulation's control tick passes: the fields the hierarchy reads, the full
             # snapshot only if it reads another one.
-            cables, legs = high.update(TickState(physics._require_core()), task.touchdowns,
-                                       task.liftoffs)
-        return np.concatenate([np.asarray(cables, dtype=np.float64),
-                               np.asarray(legs, dtype=np.float64)])
+            out = high.update(TickState(physics._require_core()), task.touchdowns,
+                              task.liftoffs)
+        if out is not last[0]:
+            cables, legs = out
+            last[:] = out, np.concatenate([np.asarray(cables, dtype=np.float64),
+                                           np.asarray(legs, dtype=np.float64)])
+        return last[1].copy()
 
     return policy
