@@ -37,6 +37,10 @@ def test_each_world_matches_the_serial_simulation(terrain):
         assert np.abs(tr.qpos - ref.qpos).max() <= POSITION_BOUND_M
         assert np.abs(tr.cable_tension_n - ref.cable_tension_n).max() <= 1e-6
         assert tr.events == ref.events
+        # what the controller recorded (the batch logs it per world only when it changes)
+        for key in ("cable_command", "cpg_step", "stride", "grip_state", "leg_lift_command",
+                    "eq_active", "foot_contact"):
+            np.testing.assert_array_equal(getattr(tr, key), getattr(ref, key), err_msg=key)
         m_ref, seg_ref = compute_metrics(ref)
         m, seg = compute_metrics(tr)
         assert m["strides"] == m_ref["strides"] >= 5
