@@ -5,7 +5,7 @@ the temporary file in the destination folder (hidden: ``.NAME.XXXXXXXX.tmp``), f
 to disk and renames it onto the destination only once it is complete; on any exception
 (or interrupt) the temporary file is removed and the destination is left untouched. The
 finished file gets the permissions a plain ``open(path, "w")`` gives (``0o666`` less the
-process umask: ``0o644`` with the usual umask ``022``), not ``mkstemp``'s ``0o600``.
+process umask: ``0o644`` with the usual umask ``022``), not the temporary file's ``0o600``.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ import json
 import math
 import os
 import pathlib
-import tempfile
+import secrets
 from typing import Any, Callable, Iterator, Mapping
 
 import yaml
@@ -48,10 +48,16 @@ def atomic_path(path: str | os.PathLike, suffix: str = TMP_SUFFIX) -> Iterator[p
         The temporary file's path (an empty file already exists there).
     """
     path = pathlib.Path(path)
-    fd, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=suffix)
-    os.close(fd)
-    tmp = pathlib.Path(name)
+    tmp = _temporary_name(path, suffix)
     try:
+        # Created inside the try: an interrupt (SIGTERM as SystemExit, Ctrl-C) that lands
+        # right after the file exists still removes it below.
+        while True:
+            try:
+                os.close(os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600))
+                break
+            except FileExistsError:
+                tmp = _temporary_name(path, suffix)
         yield tmp
         fd = os.open(tmp, os.O_RDONLY)
         try:
@@ -63,6 +69,11 @@ def atomic_path(path: str | os.PathLike, suffix: str = TMP_SUFFIX) -> Iterator[p
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
+
+
+def _temporary_name(path: pathlib.Path, suffix: str) -> pathlib.Path:
+    """A hidden name beside ``path``: ``.NAME.XXXXXXXX`` + ``suffix`` (random letters)."""
+    return path.parent / f".{path.name}.{secrets.token_hex(4)}{suffix}"
 
 
 def atomic_write(path: str | os.PathLike, content: "str | bytes | Callable[[pathlib.Path], Any]",

@@ -110,3 +110,26 @@ def test_yaml_mapping_and_empty_file(tmp_path):
     (tmp_path / "empty.yaml").write_text("")
     assert fileio.read_yaml(tmp_path / "a.yaml", "config") == {"sim": {"seed": 3}}
     assert fileio.read_yaml(tmp_path / "empty.yaml", "config") == {}
+
+
+def test_an_interrupt_as_the_temporary_file_appears_leaves_nothing(tmp_path, monkeypatch):
+    """A SIGTERM (raised as SystemExit by the sweep) or Ctrl-C can land right after the
+    temporary file is created: it is made inside the block that removes it, so nothing is
+    left behind and the destination is untouched."""
+    dest = tmp_path / "run.json"
+    dest.write_text("old")
+    real_open = os.open
+
+    def open_then_interrupt(path, flags, *args):
+        fd = real_open(path, flags, *args)
+        if flags & os.O_EXCL:   # the temporary file now exists
+            os.close(fd)
+            raise KeyboardInterrupt
+        return fd
+
+    monkeypatch.setattr(fileio.os, "open", open_then_interrupt)
+    with pytest.raises(KeyboardInterrupt):
+        fileio.write_json(dest, {"a": 1})
+    monkeypatch.undo()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.json"]
+    assert dest.read_text() == "old"

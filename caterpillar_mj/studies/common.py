@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
-import pathlib
-import tempfile
 from typing import Any
+
+from .. import fileio
 
 
 @dataclasses.dataclass
@@ -58,17 +57,8 @@ class Study:
         return "\n".join(lines)
 
     def write_json(self, path: str | os.PathLike) -> None:
-        """Write :meth:`to_dict` atomically (temporary file, then rename)."""
-        path = pathlib.Path(path)
-        fd, tmp = tempfile.mkstemp(dir=path.resolve().parent, prefix=path.name, suffix=".tmp")
-        try:
-            with os.fdopen(fd, "w") as fh:
-                json.dump(self.to_dict(), fh, indent=2)
-                fh.write("\n")
-            os.replace(tmp, path)
-        except BaseException:
-            pathlib.Path(tmp).unlink(missing_ok=True)
-            raise
+        """Write :meth:`to_dict` atomically (:func:`caterpillar_mj.fileio.write_json`)."""
+        fileio.write_json(path, self.to_dict())
 
 
 def _fmt(v) -> str:
