@@ -376,12 +376,8 @@ class BatchSimulation:
         tw, ow = self.batch.move_legs(alive)
         due = set(alive[time[alive] >= self._idle_until[alive]].tolist())
         lifts: list = []
-        touched = set(tw.tolist())
-        for w in due.union(touched, ow.tolist()):
-            if w not in due and w not in touched:   # a lift-off only: the events, the high
-                self.cores[w].tick(None)            # level is quiet (it ignores lift-offs)
-                continue
-            high = self.highs[w]
+        for w in due.union(tw.tolist(), ow.tolist()):
+            high = self.highs[w]   # (Core.tick does not call it while it is idle)
             self.cores[w].tick(high, lifts)
             self._idle_until[w] = high.idle_until_s()
             self._ticked.add(w)

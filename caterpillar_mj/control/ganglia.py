@@ -36,10 +36,18 @@ def stance_commands(l1_m: float, l2_m: float, target_angle_rad: float, bar_lengt
     Returns:
         (top, bottom) commands in [0, 1] with L0(command) = the new cable lengths.
     """
-    l1_new, l2_new = geometry.single_segment_lengths(l1_m, l2_m, target_angle_rad,
-                                                     bar_length_m, leg_length_m)
-    return (float(laws.command_for_rest_length(l1_new, law)),
-            float(laws.command_for_rest_length(l2_new, law)))
+    top, bottom = _stance_rows(np.array([[l1_m, l2_m]], dtype=float), target_angle_rad,
+                               bar_length_m, leg_length_m, law)[0]
+    return float(top), float(bottom)
+
+
+def _stance_rows(lengths_m: np.ndarray, target_angle_rad: float, bar_length_m: float,
+                 leg_length_m: float, law: laws.ElementLaw) -> np.ndarray:
+    """:func:`stance_commands` of segments with cable lengths ``lengths_m`` (k, 2) (m),
+    top / bottom: (k, 2) commands."""
+    new = geometry.single_segment_lengths(lengths_m[:, 0], lengths_m[:, 1], target_angle_rad,
+                                          bar_length_m, leg_length_m)
+    return laws.command_for_rest_length(np.stack(new, axis=-1), law)
 
 
 class Ganglia:
@@ -92,14 +100,11 @@ class Ganglia:
         segs = self._fitted_segments(leg)
         if not segs:
             return []
-        L = np.asarray(cable_lengths_m).reshape(self.n, 2)
-        if leg == 1:
-            self.stance[1] = stance_commands(L[0, 0], L[0, 1], self.target_rad, self.b, self.h, self.law)
-            return [1]
-        rows = L[[i - 1 for i in segs]]          # both segments at once
-        target = float(np.mean(geometry.segment_angle_rad(rows[:, 0], rows[:, 1], self.b)))
-        lengths = geometry.single_segment_lengths(rows[:, 0], rows[:, 1], target, self.b, self.h)
-        self.stance[segs] = laws.command_for_rest_length(np.stack(lengths, axis=-1), self.law)
+        rows = np.asarray(cable_lengths_m).reshape(self.n, 2)[[i - 1 for i in segs]]
+        # one segment (L1): to the target angle; two: both to the mean of their angles
+        target = (self.target_rad if leg == 1 else
+                  float(np.mean(geometry.segment_angle_rad(rows[:, 0], rows[:, 1], self.b))))
+        self.stance[segs] = _stance_rows(rows, target, self.b, self.h, self.law)
         return segs
 
     def commands(self, level1: Sequence[float | None]) -> np.ndarray:

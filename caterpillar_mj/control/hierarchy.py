@@ -68,10 +68,9 @@ class HighLevelController:
         steps): then the previous output tuple itself is returned, which
         :class:`~caterpillar_mj.simulation.Simulation` takes as "unchanged".
         """
+        if not touchdowns and state.time_s < self.idle_until_s():
+            return self._last[2]
         mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
-        last = self._last
-        if (last is not None and not touchdowns and state.time_s < last[1] and last[0] == mod):
-            return last[2]
         if self._wave:   # proprioception and gravity; legless bars arrive by stretch
             self.cpg.sense(state.cable_length_m, state.gravity_m_s2)
             touchdowns = list(touchdowns) + self.cpg.arrivals(state.time_s)
