@@ -135,6 +135,13 @@ class HighLevel(Protocol):
         """
 
 
+def is_idle(high: HighLevel, touchdowns: Sequence[int], time_s: float) -> bool:
+    """``high.update`` would return its previous output unchanged at ``time_s`` (s): no
+    touchdown, and before the high level's ``idle_until_s()`` where it has one."""
+    idle = getattr(high, "idle_until_s", None)
+    return not touchdowns and idle is not None and time_s < idle()
+
+
 def make_low_level(config: Config, index: views.ModelIndex, terrain: Terrain,
                    model: mujoco.MjModel, data: mujoco.MjData,
                    legs=None, dynprm=None) -> LowLevelController:
@@ -302,8 +309,7 @@ class Core:
             self.events.extend((t, "touchdown", j) for j in touchdowns)
             self.events.extend((t, "liftoff", j) for j in liftoffs)
         if high is not None:
-            idle = getattr(high, "idle_until_s", None)
-            if not touchdowns and idle is not None and self.data.time < idle():
+            if is_idle(high, touchdowns, self.data.time):
                 return   # the high level would return its last output unchanged
             out = high.update(TickState(self), touchdowns, liftoffs)
             if out is not self._last_out:   # the same tuple object: unchanged

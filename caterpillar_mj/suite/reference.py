@@ -6,7 +6,7 @@ import numpy as np
 from dm_control.rl import control
 
 from ..control.hierarchy import HighLevelController
-from ..core import TickState
+from ..core import TickState, is_idle
 from .physics import Physics
 from .task import Caterpillar
 
@@ -35,7 +35,7 @@ def reference_policy(env: control.Environment):
     def policy(time_step) -> np.ndarray:
         if time_step.first():
             out = high.reset(physics.snapshot())
-        elif not task.touchdowns and physics.data.time < high.idle_until_s():
+        elif is_idle(high, task.touchdowns, physics.data.time):
             out = last[0]   # the hierarchy would return its last output unchanged
         else:
             # What Simulation's control tick passes: the fields the hierarchy reads, the full
