@@ -244,6 +244,8 @@ class Cpg(_Section):
                                                               # a hanging 6-segment end (wave.py)
     gravity_sag_factor: float = _f(0.0, 10.0, default=1.0)    # wave: x gravity_bend_command for
                                                               # a span sagging off a ceiling
+    wall_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # wave: x gravity_bend_command for
+                                                              # a span buckling on a wall
     hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # wave: hanging strides lower
                                                               # their legs this much earlier
     wall_arrival_fraction: float = _f(0.0, 1.0, default=0.0)  # wave: arrival_fraction on a wall

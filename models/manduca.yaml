@@ -48,9 +48,11 @@ cpg:
   wall_legless_stance: true  # [T] on the wall A1-A2 and A7 stayed at 3.9-4.1 mm (stance 5.5 mm): the
                              #     stance fit kept what the weight above compressed; without the
                              #     reset the wall stalls after 10 strides (1.48 mm/s), with it 2.18
-  wall_overlap_steps: 2      # [T] on a wall the next stride starts one step earlier: 2.44 mm/s
-                             #     (1, as on flat: 2.32; 3: 0.90, stalls); flat would crawl 3.34
+  wall_overlap_steps: 2      # [T] on a wall the next stride starts one step earlier: 2.64 mm/s
+                             #     (1, as on flat: 2.47; 3: 2.75; 4: 2.93); flat would crawl 3.34
                              #     mm/s at a 2.57 s period with 2, beyond the animal's 2.81 s
+  wall_buckle_factor: 0.0    # [T] no span reflex on the wall: 2.64 mm/s (0.3: 2.56, 0.6: 2.50,
+                             #     1, the reflex as on the ceiling: 2.44)
   wall_arrival_fraction: 0.8 # [T] on the wall A1, A2 took 0.37-0.43 s to regain 95 %: 2.18 mm/s;
                              #     0.9: 2.23, 0.85: 2.28, 0.8 (and 0.7, 0.6: the step then ends
                              #     when the bar is lowered): 2.32

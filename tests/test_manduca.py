@@ -28,8 +28,6 @@ LEGS = (0, 2, 3, 4, 5, 8, 9, 10)   # terminal prolegs, A6-A3 prolegs, T3-T1 legs
 RUN_UP = "run_up_m=0.075"
 TERRAINS = (f"incline:angle_deg=30,{RUN_UP}", f"incline:angle_deg=60,{RUN_UP}",
             f"vertical:{RUN_UP}", f"curved:{RUN_UP}", "upside_down")
-# Where the target velocity (>= 80 % of flat) is not reached: docs/manduca.md.
-SHORT_OF_80 = {f"vertical:{RUN_UP}"}
 
 
 @pytest.fixture(scope="module")
@@ -224,7 +222,7 @@ def test_terrain_stays_attached(terrain_runs, terrain):
     assert m["distance_m"] > 0.02          # it crawled (60 s at >= 1 mm/s)
 
 
-@pytest.mark.parametrize("terrain", [t for t in TERRAINS if t not in SHORT_OF_80])
+@pytest.mark.parametrize("terrain", TERRAINS)
 def test_terrain_velocity_within_80_percent_of_flat(terrain_runs, flat, terrain):
     """At least 80 % of the flat velocity, and not above it (+5 %, the flat tolerance): no
     terrain helps a crawl that gravity only loads."""
@@ -233,19 +231,25 @@ def test_terrain_velocity_within_80_percent_of_flat(terrain_runs, flat, terrain)
     assert terrain_runs[terrain]["strides"] >= 15
 
 
-@pytest.mark.xfail(strict=True, reason="vertical: 79 % of flat; on the wall the stride is 7.2 mm "
-                   "and a new stride starts every 2.9 s (frontier in docs/manduca.md)")
-@pytest.mark.parametrize("terrain", sorted(SHORT_OF_80))
-def test_terrain_velocity_within_80_percent_of_flat_short(terrain_runs, flat, terrain):
-    assert terrain_runs[terrain]["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
-
-
-def test_wall_crawls_without_stalling(terrain_runs, flat):
-    """Before the legless stance reset the wall stalled at 35 s (1.3 mm/s, 43 % of flat):
-    now it keeps striding to the end, above 60 % of flat (79 %)."""
+def test_wall_crawls_without_stalling(terrain_runs, flat, config):
+    """Without the legless stance reset the wall stalls (39 % of flat): with it the wall
+    keeps striding to the end (86 %). And so it does from slightly different starts: with
+    0.01 mm of initial strut noise, before the next stride's start was made once-only
+    (test_next_stride_starts_once_when_the_overlap_changes), seeds 1 and 3 stopped after 7
+    strides (29 % of flat); now 84-86 % for seeds 1-5."""
     m = terrain_runs[f"vertical:{RUN_UP}"]
     assert m["strides"] >= 15
-    assert m["velocity_m_s"] >= 0.6 * flat["metrics"]["velocity_m_s"]
+    assert m["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
+    off = crawl(f"vertical:{RUN_UP}", 60.0, config=config.replace(
+        **{"cpg.wall_legless_stance": False})).metrics
+    assert off["velocity_m_s"] < 0.6 * flat["metrics"]["velocity_m_s"]
+    noise = {"sim.randomize.enabled": True, "sim.randomize.initial_noise_m": 1e-5,
+             **{f"sim.randomize.{k}_frac": 0.0 for k in ("friction", "bar_mass", "strut_force",
+                                                         "cable_stiffness")}}
+    for seed in (1, 3):
+        m = crawl(f"vertical:{RUN_UP}", 60.0, config=config.replace(**noise), seed=seed).metrics
+        assert m["strides"] >= 15, seed
+        assert m["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"], seed
 
 
 def test_gravity_sense_keeps_it_on_the_ceiling(config):
@@ -305,3 +309,26 @@ def test_wall_overlap_only_on_a_wall(config, up, overlap):
     same = WaveGenerator(config.replace(**{"cpg.wall_overlap_steps": -1}))
     same.sense(np.full(22, 5.5e-3), np.tile(np.array(up) * 9.81, (12, 1)))
     assert same._overlap_steps() == 1
+
+
+@pytest.mark.parametrize("before, after", [((0.0, 0.0, 1.0), (1.0, 0.0, 0.0)),   # onto a wall
+                                           ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0))])  # off it
+def test_next_stride_starts_once_when_the_overlap_changes(config, before, after):
+    """The overlap is decided at each step (on a wall 2, elsewhere 1). Reaching the wall
+    between steps 11 and 12 (after the flat start step, before the wall start step) once
+    started no next stride at all, and the gait stopped: 2 of 6 wall climbs with 0.01 mm
+    initial noise stalled after 7 strides. Leaving it started two. Exactly one, either way."""
+    gen = WaveGenerator(config)
+    cables = np.full(22, 5.5e-3)
+    gen.sense(cables, np.tile(np.array(before) * 9.81, (12, 1)))
+    t = gen.start_s
+    gen.update(t, [])
+    for bar in range(10):               # steps 1 .. 10 end: stride 1 in step 11
+        t += 0.25
+        gen.update(t, [bar])
+    assert [s.step for s in gen.strides] == [11] + ([1] if before[0] else [])
+    gen.sense(cables, np.tile(np.array(after) * 9.81, (12, 1)))
+    t += 0.25
+    gen.update(t, [10])                 # step 11 ends: stride 1 in step 12
+    assert [(s.number, s.step) for s in gen.strides][0] == (1, 12)
+    assert [s.number for s in gen.strides] == [1, 2]    # one next stride, whenever it started

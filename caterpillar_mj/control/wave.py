@@ -78,6 +78,7 @@ class _Stride(_ThesisStride):
     """A stride of the thesis CPG's bookkeeping, and how this one was generated."""
     width: int = 0                  # segments contracted at once in this stride
     hanging: bool = False           # started with gravity pulling the body off the surface
+    spawned: bool = False           # the next stride has been started from this one
 
 
 #: Unit of the gravity reflex: the moment at the root of a hanging end of 6 segments (m^2/2).
@@ -217,12 +218,12 @@ class WaveGenerator(StrideBook):
         pull_r, tip_r = self._pull_and_tip(int(bars[0]))
         pull_f, tip_f = self._pull_and_tip(int(bars[-1]))
         span_pull = np.zeros(self.n)
-        sag = self.params.gravity_sag_factor
+        sag, buckle = self.params.gravity_sag_factor, self.params.wall_buckle_factor
         for a, b in zip(bars[:-1], bars[1:]):
             # A span sags when pulled off (a ceiling: x gravity_sag_factor), and buckles away
             # from the surface when gravity along it compresses it (a wall; the along share
             # counts where the body is not pulled off): straighten it toward the surface.
-            span_pull[a:b] = 0.5 * sum(sag * pull + abs(tip) * (1.0 - pull) for pull, tip in
+            span_pull[a:b] = 0.5 * sum(sag * pull + buckle * abs(tip) * (1.0 - pull) for pull, tip in
                                        (self._pull_and_tip(int(a)), self._pull_and_tip(int(b))))
         sign = ((pull_r + max(-tip_r, 0.0)) * rear + (pull_f + max(tip_f, 0.0)) * front
                 - span_pull * span) / _MOMENT_UNIT
@@ -293,14 +294,18 @@ class WaveGenerator(StrideBook):
         if stride.step == self.n + 1:
             self.strides.remove(stride)
             self.completed_strides = max(self.completed_strides, stride.number)
-            if self._overlap_steps() == 0:
+            if not stride.spawned:   # no overlap (or none decided in time): start it now
                 self._new_stride(time_s)
             return
         stride.step += 1
         stride.start_s = time_s
         stride.done = set()
         self.step_starts.append((time_s, stride.number, stride.step))
-        if stride.step == self.n + 2 - self._overlap_steps():
+        # The overlap can change between steps (on and off a wall): the next stride starts
+        # at the first step that reaches it, exactly once (checking for equality skipped it
+        # when the overlap grew between two steps, and the gait stopped).
+        if not stride.spawned and stride.step >= self.n + 2 - self._overlap_steps():
+            stride.spawned = True
             self._new_stride(time_s)
 
     def _overlap_steps(self) -> int:
