@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import functools
 import math
+import time as _time
 from typing import Any, Mapping, Sequence
 
 import mujoco
@@ -109,7 +110,9 @@ class BatchCore:
     Attributes:
         cores, worlds: per world. models: each world's compiled model (one per distinct
         config). model: the engine's. legs: the leg bank. expanded_fields: the model fields
-        given per-world values.
+        given per-world values. engine_wall_s: wall seconds spent inside the engine's
+        ``step`` since construction (the physics; the rest of a run's wall time is the
+        controller, the screen and the recorder: ``caterpillar-mj bench``'s controller share).
     """
 
     def __init__(self, configs: Sequence[Config], terrain: Terrain, threads: int | None = None,
@@ -159,6 +162,7 @@ class BatchCore:
         self._legged_grip_eq = ix.grip_eq[ix.has_leg]
         self._foot_radius_m = np.array([c.geometry.foot_radius_m for c in self.configs])
         self._edge_span_m = np.array([c.legs.edge_span_m for c in self.configs])
+        self.engine_wall_s = 0.0
 
     def _expand_model_fields(self) -> None:
         """Per-world values of the model fields in which the worlds' models differ."""
@@ -207,6 +211,7 @@ class BatchCore:
         t_before = time[worlds].copy()
         ids = None if worlds.size == self.nworld else worlds
         failed: dict[int, SimulationError] = {}
+        t0 = _time.perf_counter()
         try:
             e.step(ids, k)
         except EngineError as exc:
@@ -214,6 +219,8 @@ class BatchCore:
                 failed[w] = SimulationError(f"MuJoCo stopped: {msg}",
                                             float(t_before[np.searchsorted(worlds, w)]),
                                             cause="mujoco_error")
+        finally:
+            self.engine_wall_s += _time.perf_counter() - t0
         cores = self.cores
         for w in worlds.tolist():
             cores[w].step_count += k

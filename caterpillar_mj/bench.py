@@ -28,9 +28,11 @@ Measured, per repeat, in this order:
 7. batched worlds: :class:`caterpillar_mj.BatchSimulation` of :data:`BATCH_WORLDS` native
    crawls (flat, seeds 0..63) on :data:`BATCH_THREADS` threads, the aggregate simulated
    seconds per wall second as a ratio to the serial bare native ``mj_step`` rate (3) measured
-   just before it in the same repeat (target >= 1.7); and the engine alone stepping the same
-   worlds as long (no controller, no recording): the controller's share of the batch's wall
-   time = 1 - batch / engine-only (target <= 15 %);
+   just before it in the same repeat (target >= 1.7); the controller's share of the batch's
+   wall time: the part not spent in the engine's ``step`` during that very run
+   (``BatchCore.engine_wall_s``; target <= 15 %); and, for comparison, the engine alone
+   stepping the same worlds as long again with the controls held (1 - batch / that: it runs
+   other physics, no grip switching, and is 5-8 % faster than the run's own steps);
 8. the batched Gymnasium vector env (:data:`VECTOR_WORLDS` worlds of ``Crawl-v0``, zero
    hierarchy actions, native backend, 2 threads) against ``make_vec(..., "async")`` with 2
    processes: wall time per world-step of each, their ratio (target >= 5), and the engine
@@ -118,22 +120,26 @@ BATCH_WORLDS, BATCH_THREADS = 64, 2
 
 
 def _batch_rtf(config: Config, nworld: int, threads: int, duration_s: float
-               ) -> tuple[float, float]:
-    """(aggregate RTF of ``BatchSimulation.run``, aggregate RTF of its engine stepping the
-    same worlds as long with the controls held): construction and reset excluded."""
+               ) -> tuple[float, float, float]:
+    """(aggregate RTF of ``BatchSimulation.run``, the share of its wall time spent outside
+    the engine's ``step`` (controller, screen, recorder), aggregate RTF of its engine stepping
+    the same worlds as long again with the controls held): construction and reset excluded."""
     from .batch import BatchSimulation
 
     sim = BatchSimulation(config, "flat", list(range(nworld)), threads=threads)
+    engine_before = sim.batch.engine_wall_s
     t0 = time.perf_counter()
     sim.run(duration_s)
-    batch = nworld * duration_s / (time.perf_counter() - t0)
+    wall = time.perf_counter() - t0
+    batch = nworld * duration_s / wall
+    share = 1.0 - (sim.batch.engine_wall_s - engine_before) / wall
     steps = int(round(duration_s / config.sim.timestep_s))
     per = sim.steps_per_control
     t0 = time.perf_counter()
     for _ in range(steps // per):
         sim.engine.step(None, per)
     engine = nworld * (steps // per) * per * config.sim.timestep_s / (time.perf_counter() - t0)
-    return batch, engine
+    return batch, share, engine
 
 
 #: Worlds of the batched vector env in the vector-env benchmark (8).
@@ -359,14 +365,16 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
     batch_repeats = repeats if batch_repeats is None else batch_repeats
     if batch_repeats > 0:
         rows: dict[str, list[float]] = {"bare_native": [], "batch": [], "engine": [],
-                                        "batch_vs_bare": [], "controller_share": []}
+                                        "batch_vs_bare": [], "controller_share": [],
+                                        "controller_share_vs_held": []}
         for r in range(batch_repeats):
             bn = _bare_rtf(model_nat, states_nat, spc)
-            b, e = _batch_rtf(nat, BATCH_WORLDS, BATCH_THREADS, crawl_s)
-            for k, v in zip(rows, (bn, b, e, b / bn, 1.0 - b / e)):
+            b, share, e = _batch_rtf(nat, BATCH_WORLDS, BATCH_THREADS, crawl_s)
+            for k, v in zip(rows, (bn, b, e, b / bn, share, 1.0 - b / e)):
                 rows[k].append(v)
             log(f"batch {r + 1}/{batch_repeats}: {BATCH_WORLDS} worlds on {BATCH_THREADS} "
-                f"threads {b:.1f}x aggregate, engine alone {e:.1f}x, serial bare {bn:.1f}x")
+                f"threads {b:.1f}x aggregate ({100 * share:.1f} % outside the engine), engine "
+                f"alone with the controls held {e:.1f}x, serial bare {bn:.1f}x")
         result["batch"] = {"worlds": BATCH_WORLDS, "threads": BATCH_THREADS,
                            **{k: _median(v) for k, v in rows.items()}, "per_repeat": rows}
         vec: dict[str, list[float]] = {"batched": [], "async_2": [], "engine": [],
@@ -418,8 +426,11 @@ def format_table(res: dict[str, Any]) -> str:
         rows.append((f"BatchSimulation, {bt['worlds']} native crawls on {bt['threads']} threads "
                      "(aggregate)", f"{bt['batch']:.1f}x",
                      f"{bt['batch_vs_bare']:.2f} x serial bare native mj_step (target >= 1.7)"))
-        rows.append(("its engine alone (mujoco.batch, controls held)", f"{bt['engine']:.1f}x",
-                     f"controller share {100 * bt['controller_share']:.0f} % (target <= 15 %)"))
+        rows.append(("  its wall time outside the engine's step (controller, screen, recorder)",
+                     f"{100 * bt['controller_share']:.1f} %", "controller share (target <= 15 %)"))
+        rows.append(("its engine alone, the same worlds stepped on with the controls held",
+                     f"{bt['engine']:.1f}x", f"1 - batch / this = "
+                     f"{100 * bt['controller_share_vs_held']:.0f} % (other physics: no grips switch)"))
     if "vector_env" in res:
         ve = res["vector_env"]
         rows.append((f"Gymnasium vector env, {ve['worlds']} batched worlds, 2 threads, per world-step",

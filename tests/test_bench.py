@@ -19,5 +19,7 @@ def test_bench_runs_and_reports_ratios():
     table = format_table(res)
     assert "controller overhead" in table and "swimmer6" in table and "suite `crawl`" in table
     assert res["batch"]["batch_vs_bare"] > 0 and 0 < res["vector_env"]["async_vs_batched"]
+    # the run's own engine time (BatchCore.engine_wall_s) is part of its wall time, not all
+    assert 0 < res["batch"]["controller_share"] < 1
     assert "BatchSimulation" in table and "vector env" in table
     json.dumps(res)   # the --json output is plain JSON

@@ -271,3 +271,20 @@ def test_worker_exception_is_recorded():
     record = sweep.run_task({"hash": "x", "terrain": "moon", "seed": 0, "duration_s": 1.0,
                              "config": cm.load_config().to_dict()})
     assert record["status"] == "error" and "TerrainError" in record["error"]
+
+
+def test_a_script_without_a_main_guard_is_told_why_its_workers_die(tmp_path):
+    """Local workers are spawned and import the main module: a script that starts a sweep at
+    module level makes every worker start one too, and each dies. The error says so."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "no_guard.py"
+    script.write_text("from caterpillar_mj.sweep import parse_spec\n"
+                      "from caterpillar_mj.sweep.runner import benchmark_throughput\n"
+                      "benchmark_throughput(parse_spec(dict(terrains=['flat'], seeds=[0], "
+                      "duration_s=6.0)), (1,))\n")
+    proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                          timeout=300, cwd=tmp_path)
+    assert 'if __name__ == "__main__":' in proc.stderr
+    assert "the worker process died" in proc.stderr

@@ -78,7 +78,9 @@ def _execute_local(runs: Sequence[Run], workers: int, scheduler, finished: Calla
             if restarts > MAX_POOL_RESTARTS:
                 for run in broken:
                     finished(run, _error_record(run, RuntimeError(
-                        "the worker process died (the pool broke repeatedly)")))
+                        "the worker process died (the pool broke repeatedly; workers are "
+                        "spawned and import the main module, so a script that starts a local "
+                        "sweep must do it under `if __name__ == \"__main__\":`)")))
                     pending.pop(run.hash)
 
 
