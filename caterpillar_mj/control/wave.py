@@ -205,8 +205,8 @@ class WaveGenerator(StrideBook):
             nxt = stride.step + stride.width - 1
             if nxt <= self.n:
                 held[nxt] = False
-            if stride.step == self.n + 1 - self._overlap_steps():
-                held[:self._next_width()] = False
+            if not stride.spawned and stride.step >= self.n + 1 - self._overlap_steps():
+                held[:self._next_width()] = False   # the next stride starts at the next step
         if gain <= 0.0 or not held.any() or self._gravity_unit is None:
             return commands
         out = np.array(commands, dtype=float).reshape(self.n, 2)
