@@ -246,6 +246,9 @@ class Cpg(_Section):
                                                               # a span sagging off a ceiling
     wall_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # wave: x gravity_bend_command for
                                                               # a span buckling on a wall
+    search_unheld_s: float = _f(0.0, 5.0, default=0.0)        # wave: a lowered leg not down after
+                                                              # this long holds nothing in the
+                                                              # gravity reflex (0: off)
     hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # wave: hanging strides lower
                                                               # their legs this much earlier
     wall_arrival_fraction: float = _f(0.0, 1.0, default=0.0)  # wave: arrival_fraction on a wall

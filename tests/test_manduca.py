@@ -232,8 +232,8 @@ def test_terrain_velocity_within_80_percent_of_flat(terrain_runs, flat, terrain)
 
 
 def test_wall_crawls_without_stalling(terrain_runs, flat, config):
-    """Without the legless stance reset the wall stalls (39 % of flat): with it the wall
-    keeps striding to the end (86 %). And so it does from slightly different starts: with
+    """Without the legless stance reset the wall is slow (65 % of flat; 39 % before a
+    searching leg stopped counting as holding): with it 86 %. And so it does from slightly different starts: with
     0.01 mm of initial strut noise, before the next stride's start was made once-only
     (test_next_stride_starts_once_when_the_overlap_changes), seeds 1 and 3 stopped after 7
     strides (29 % of flat); now 84-86 % for seeds 1-5."""
@@ -242,7 +242,7 @@ def test_wall_crawls_without_stalling(terrain_runs, flat, config):
     assert m["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
     off = crawl(f"vertical:{RUN_UP}", 60.0, config=config.replace(
         **{"cpg.wall_legless_stance": False})).metrics
-    assert off["velocity_m_s"] < 0.6 * flat["metrics"]["velocity_m_s"]
+    assert off["velocity_m_s"] < 0.75 * flat["metrics"]["velocity_m_s"]
     noise = {"sim.randomize.enabled": True, "sim.randomize.initial_noise_m": 1e-5,
              **{f"sim.randomize.{k}_frac": 0.0 for k in ("friction", "bar_mass", "strut_force",
                                                          "cable_stiffness")}}
@@ -332,3 +332,36 @@ def test_next_stride_starts_once_when_the_overlap_changes(config, before, after)
     gen.update(t, [10])                 # step 11 ends: stride 1 in step 12
     assert [(s.number, s.step) for s in gen.strides][0] == (1, 12)
     assert [s.number for s in gen.strides] == [1, 2]    # one next stride, whenever it started
+
+
+def test_a_leg_that_finds_no_ceiling_stops_holding_and_the_front_is_curled_back(config):
+    """Randomized draw 2 (friction x 0.978, mass x 1.076, strut force x 1.037, cable
+    stiffness x 0.960, 0.1 mm initial noise) lost its front on the ceiling: in step 9 of the
+    first stride T3-T1 hung 12-14 mm below it, out of the legs' 3.5 mm reach, and the lowered
+    T3 never touched. Counting a leg lowered for ``search_unheld_s`` (0.5 s) without a
+    touchdown as holding nothing lets the gravity reflex curl that front back up."""
+    drawn = config.replace(**{"sim.randomize.enabled": True})
+    on = crawl("upside_down", 40.0, config=drawn, seed=2).metrics
+    off = crawl("upside_down", 40.0, config=drawn.replace(**{"cpg.search_unheld_s": 0.0}),
+                seed=2).metrics
+    assert on["strides"] >= 10 and not on["detached"] and on["velocity_m_s"] > 2.5e-3
+    assert off["strides"] == 0 and abs(off["distance_m"]) < 0.01   # waits for T3 for ever
+
+
+def test_searching_leg_holds_nothing_only_after_the_search_time(config):
+    gen = WaveGenerator(config)
+    g = np.tile(np.array((0.0, 0.0, -1.0)) * 9.81, (12, 1))   # a ceiling
+    gen.sense(np.full(22, 5.5e-3), g)
+    gen.update(gen.start_s, [])
+    gen.leg_lift[:] = False
+    gen.leg_lift[9:] = True                          # T2, T1 up: T3 holds the front end
+    gen._lowered_at[8] = gen.start_s                 # T3 lowered at the start
+    cmds = np.full(22, 0.3)
+    before = gen.gravity_bend(cmds)
+    gen.update(gen.start_s + 0.49, [])
+    assert np.array_equal(gen.gravity_bend(cmds), before)        # still searching: holds
+    assert gen.quiet_until_s() <= gen.start_s + 0.5               # the high level looks then
+    gen.update(gen.start_s + 0.5, [])
+    assert not np.array_equal(gen.gravity_bend(cmds), before)     # unheld: a longer end hangs
+    gen.update(gen.start_s + 0.6, [8])                            # it touched down: holds again
+    assert np.array_equal(gen.gravity_bend(cmds), before)

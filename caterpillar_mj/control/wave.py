@@ -116,6 +116,8 @@ class WaveGenerator(StrideBook):
         self._lengths: np.ndarray | None = None
         self._previous: np.ndarray | None = None   # at the previous reading
         self._gravity_unit: np.ndarray | None = None   # (N+1, 3) sensed g directions
+        self._lowered_at = np.full(self.n + 1, np.inf)   # lowering not yet touched down (s)
+        self._time_s: float | None = None                # of the last update
 
     # --- what the hierarchy calls --------------------------------------------------------
     def sense(self, cable_lengths_m: np.ndarray, gravity: np.ndarray) -> None:
@@ -199,6 +201,10 @@ class WaveGenerator(StrideBook):
         bend the hanging part back toward the surface."""
         gain = self.params.gravity_bend_command
         held = self.has_leg & ~self.leg_lift
+        if self.params.search_unheld_s > 0.0 and self._time_s is not None:
+            # a leg lowered this long without touching down (the surface is out of its reach)
+            # holds nothing: the part around it hangs, and the reflex bends it back
+            held &= ~(self._lowered_at + self.params.search_unheld_s <= self._time_s + 1e-12)
         # The cable filter lags by ~tau: bend the parts that hang in the next step as well
         # (the legs that step lifts count as lifted).
         for stride in self.strides:
@@ -261,6 +267,8 @@ class WaveGenerator(StrideBook):
 
     def update(self, time_s: float, touchdowns: Sequence[int]) -> None:
         """Advance steps on arrivals (touchdowns and legless arrivals), then run due actions."""
+        self._time_s = time_s
+        self._lowered_at[list(touchdowns)] = np.inf
         if not self._begin(time_s):
             return
         for bar in touchdowns:
@@ -280,6 +288,11 @@ class WaveGenerator(StrideBook):
         until = math.inf
         for stride in self.strides:
             until = min(until, self._timed_until_s(stride, self._table(stride)[stride.step - 1]))
+        if self.params.search_unheld_s > 0.0 and self._time_s is not None:
+            # a searching leg stops holding then
+            later = self._lowered_at[self._lowered_at + self.params.search_unheld_s > self._time_s]
+            if later.size:
+                until = min(until, float(later.min()) + self.params.search_unheld_s - 1e-9)
         return until
 
     # --- internals -------------------------------------------------------------------------
@@ -327,5 +340,9 @@ class WaveGenerator(StrideBook):
                 continue
             if act.kind is Kind.SHRINK and self._lengths is not None:
                 self._ref_length[act.index] = self._lengths[act.index - 1]
+            if act.kind is Kind.LOWER and self.has_leg[act.index]:
+                self._lowered_at[act.index] = time_s
+            elif act.kind is Kind.LIFT:
+                self._lowered_at[act.index] = np.inf
             self._apply(act)
             stride.done.add(k)
