@@ -300,10 +300,10 @@ THESIS = {
 # This project's Manduca model (models/manduca.yaml: 11 segments, the animal's legs, the
 # wave gait of control.wave), 60 s on flat ground (docs/manduca.md).
 MANDUCA = {
-    "stride_length_m": 8.58e-3, "stride_duration_s": 2.77, "stride_period_s": 2.78,
-    "velocity_m_s": 3.08e-3, "stance_length_m": 5.59e-3, "min_swing_length_m": 3.72e-3,
-    "length_change": 0.334, "stance_time_s": 1.56, "swing_time_s": 1.22, "step_time_s": 2.78,
-    "duty_factor": 0.44, "area_change": 0.127, "cable_force_change": 0.221,
+    "stride_length_m": 8.71e-3, "stride_duration_s": 2.77, "stride_period_s": 2.78,
+    "velocity_m_s": 3.13e-3, "stance_length_m": 5.61e-3, "min_swing_length_m": 3.72e-3,
+    "length_change": 0.336, "stance_time_s": 1.56, "swing_time_s": 1.22, "step_time_s": 2.78,
+    "duty_factor": 0.44, "area_change": 0.128, "cable_force_change": 0.190,
     "max_segments_contracting": 5,
 }
 BIOLOGICAL = {

@@ -207,10 +207,12 @@ def test_flat_area_change_at_most_8_percent(flat):
     assert flat["metrics"]["area_change"] <= 0.08
 
 
-@pytest.mark.xfail(strict=True, reason="the 8.5 mm stride needs fast 33 % shrinks: 22 % at "
-                   "8.6 mm, 20 % only at 7.8 mm (docs/manduca.md)")
-def test_flat_cable_force_change_at_most_20_percent(flat):
+def test_flat_cable_force_change_at_most_20_percent(flat, config):
+    """<= 20 % (measured 19.0 %) at the biological stride. The strut's damping is what the
+    fast 33 % shrink had to pull against: with the cables' 0.5 N s/m it was 22.3 %."""
     assert flat["metrics"]["cable_force_change"] <= 0.20
+    damped = crawl("flat", 30.0, config=config.replace(**{"strut.damping_n_s_m": 0.5})).metrics
+    assert damped["cable_force_change"] > 0.21
 
 
 # --- every terrain, same config and controller -------------------------------------------------
@@ -339,8 +341,9 @@ def test_a_leg_that_finds_no_ceiling_stops_holding_and_the_front_is_curled_back(
     stiffness x 0.960, 0.1 mm initial noise) lost its front on the ceiling: in step 9 of the
     first stride T3-T1 hung 12-14 mm below it, out of the legs' 3.5 mm reach, and the lowered
     T3 never touched. Counting a leg lowered for ``search_unheld_s`` (0.5 s) without a
-    touchdown as holding nothing lets the gravity reflex curl that front back up."""
-    drawn = config.replace(**{"sim.randomize.enabled": True})
+    touchdown as holding nothing lets the gravity reflex curl that front back up. (That was
+    with the strut damping of then, 0.5 N s/m; with 0.1 the same draw keeps its front.)"""
+    drawn = config.replace(**{"sim.randomize.enabled": True, "strut.damping_n_s_m": 0.5})
     on = crawl("upside_down", 40.0, config=drawn, seed=2).metrics
     off = crawl("upside_down", 40.0, config=drawn.replace(**{"cpg.search_unheld_s": 0.0}),
                 seed=2).metrics
