@@ -34,7 +34,9 @@ Definitions:
   * max segments contracting: most segments at once whose mean cable command is >= 0.5
     (shrink 1.0 / hold 0.7, against ~0.2 in stance and 0 when relaxing);
   * detached: at some sample no foot was locked, or the centre of mass was more than
-    3 bar lengths from the surface.
+    3 bar lengths from the surface, or more than 1 bar length behind it (fell through a gap
+    or swung under an edge; the most a crawl that stays on its side reaches is -1.6 mm,
+    around a ledge's edge, against -6.9 to -8.0 mm for the bodies that fell into a gap).
 """
 
 from __future__ import annotations
@@ -47,6 +49,21 @@ import numpy as np
 from .control.legs import Grip
 from .simulation import Trajectory
 from .terrain import Terrain, parse_terrain
+
+#: The body has left its surface when the centre of mass is farther than this many bar
+#: lengths from it, or more than :data:`BEHIND_BAR_LENGTHS` behind it (the ``detached``
+#: metric, and the dm-control tasks' episode end).
+DETACH_BAR_LENGTHS = 3.0
+BEHIND_BAR_LENGTHS = 1.0
+
+
+def off_surface(height_m, bar_length_m: float):
+    """True where a centre of mass at signed height ``height_m`` (m, + on the body's side of
+    the surface; scalar or array) has left its surface: more than 3 bar lengths from it, or
+    more than 1 behind it (fell through a gap, swung under an edge)."""
+    h = np.asarray(height_m)
+    return (np.abs(h) > DETACH_BAR_LENGTHS * bar_length_m) | (h < -BEHIND_BAR_LENGTHS * bar_length_m)
+
 
 METRIC_KEYS = ("stride_length_m", "stride_duration_s", "stride_period_s", "velocity_m_s",
                "distance_m", "strides", "stance_length_m", "min_swing_length_m", "length_change",
@@ -248,7 +265,7 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
     locked_any = (traj.grip_state == int(Grip.LOCKED)).any(1)
     _, _, height = terrain.project(traj.com_xz_m)
     bar = float(traj.config["geometry"]["bar_length_m"])
-    detached = bool((~locked_any).any() or (np.abs(height) > 3 * bar).any())
+    detached = bool((~locked_any).any() or off_surface(height, bar).any())
 
     com_h = np.abs(height)
     stages = stage_masks(traj, settle_s)

@@ -154,6 +154,17 @@ def test_crosses_the_13_mm_gap_and_keeps_crawling():
     assert np.all(np.diff(s) > 0)     # the body lies in order along the surface
 
 
+def test_a_body_that_falls_into_the_gap_is_detached():
+    """A randomized draw (seed 2) does not reach the far edge: its front droops into the gap,
+    the body swings under the run-up and hangs there by its tail feet, still gripping, its
+    centre of mass 8 mm behind the surface. That is detached (more than one bar length
+    behind); the crossing body never goes below +1.9 mm, nor a ledge crawl below -1.6 mm."""
+    drawn = cm.load_config(overrides={"sim.randomize.enabled": True})
+    fell = cm.crawl("gap:width_m=0.013", 30.0, config=drawn, seed=2)
+    assert fell.metrics["detached"] and fell.metrics["velocity_m_s"] < 0.5e-3   # crossing: 1.47
+    assert not cm.crawl("gap:width_m=0.013", 30.0, config=drawn, seed=3).metrics["detached"]
+
+
 def test_climbs_the_ledge_and_crawls_over_its_top():
     result = _crawl("ledge:height_m=0.03", 60.0)
     t = parse_terrain(result.terrain)

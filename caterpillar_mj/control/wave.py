@@ -229,8 +229,9 @@ class WaveGenerator(StrideBook):
             # A span sags when pulled off (a ceiling: x gravity_sag_factor), and buckles away
             # from the surface when gravity along it compresses it (a wall; the along share
             # counts where the body is not pulled off): straighten it toward the surface.
-            span_pull[a:b] = 0.5 * sum(sag * pull + buckle * abs(tip) * (1.0 - pull) for pull, tip in
-                                       (self._pull_and_tip(int(a)), self._pull_and_tip(int(b))))
+            span_pull[a:b] = 0.5 * sum(
+                sag * pull + buckle * abs(tip) * (1.0 - pull)
+                for pull, tip in (self._pull_and_tip(int(a)), self._pull_and_tip(int(b))))
         sign = ((pull_r + max(-tip_r, 0.0)) * rear + (pull_f + max(tip_f, 0.0)) * front
                 - span_pull * span) / _MOMENT_UNIT
         out[:, 0] -= gain * sign

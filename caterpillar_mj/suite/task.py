@@ -18,7 +18,7 @@ from dm_env import specs
 from .. import laws, names
 from ..control.hierarchy import HighLevelController
 from ..control.legs import Grip
-from ..metrics import THESIS
+from ..metrics import BEHIND_BAR_LENGTHS, DETACH_BAR_LENGTHS, THESIS, off_surface
 from .physics import Physics, SurfaceState
 
 ACTION_MODES = ("hierarchy", "direct")
@@ -40,9 +40,9 @@ INITIAL_NOISE_M = 2.0e-5
 #: for one control period now and then (each re-locks at the next touchdown), which
 #: must not end the episode.
 UNLOCKED_GRACE_S = 0.05
-#: ... or when the centre of mass is farther than this many bar lengths from the surface
-#: (the ``detached`` rule of :mod:`caterpillar_mj.metrics`).
-DETACH_BAR_LENGTHS = 3.0
+#: ... or when the centre of mass is farther than ``DETACH_BAR_LENGTHS`` bar lengths from
+#: the surface or more than one behind it (:func:`caterpillar_mj.metrics.off_surface`, the
+#: ``detached`` rule of the metrics).
 
 # Hierarchy-mode action -> modulation (cpg.Modulation documents these ranges).
 _FREQUENCY_BASE = 2.0          # frequency_scale = 2 ** a: 0.5 .. 2
@@ -212,10 +212,11 @@ class Caterpillar(base.Task):
         unlocked_s = t - self._unlocked_since if self._unlocked_since is not None else 0.0
         if unlocked_s >= UNLOCKED_GRACE_S - 1e-12:
             return f"detached: no foot locked for {unlocked_s:.3f} s (t = {t:.4f} s)"
-        limit = DETACH_BAR_LENGTHS * physics.config.geometry.bar_length_m
-        if abs(surface.height_m) > limit:
+        bar = physics.config.geometry.bar_length_m
+        if off_surface(surface.height_m, bar):
             return (f"detached: centre of mass {surface.height_m * 1e3:.2f} mm from the surface "
-                    f"(limit {limit * 1e3:.1f} mm, t = {t:.4f} s)")
+                    f"(allowed {-BEHIND_BAR_LENGTHS * bar * 1e3:.1f} .. "
+                    f"{DETACH_BAR_LENGTHS * bar * 1e3:.1f} mm, t = {t:.4f} s)")
         return ""
 
     def _measure(self, physics: Physics, refresh: bool = False
