@@ -477,7 +477,7 @@ class _Recorder:
         cores, highs, changes = s.cores, s.highs, self.changes
         for w in worlds:
             low = cores[w].low
-            row = (low.command, low._cf_start, low._t_command, low.law.filter_tau_s) + highs[w].phase()
+            row = low.filter_state() + highs[w].phase()
             log = changes[w]
             if not log or not _same_row(log[-1][1], row):
                 log.append((sample, (row[0].copy(), row[1].copy()) + row[2:]))

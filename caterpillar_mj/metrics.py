@@ -59,8 +59,9 @@ BEHIND_BAR_LENGTHS = 1.0
 
 def off_surface(height_m, bar_length_m: float):
     """True where a centre of mass at signed height ``height_m`` (m, + on the body's side of
-    the surface; scalar or array) has left its surface: more than 3 bar lengths from it, or
-    more than 1 behind it (fell through a gap, swung under an edge)."""
+    the surface; scalar or array) has left its surface: more than :data:`DETACH_BAR_LENGTHS`
+    bar lengths (``bar_length_m``, m) from it, or more than :data:`BEHIND_BAR_LENGTHS` behind
+    it (fell through a gap, swung under an edge)."""
     h = np.asarray(height_m)
     return (np.abs(h) > DETACH_BAR_LENGTHS * bar_length_m) | (h < -BEHIND_BAR_LENGTHS * bar_length_m)
 

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import Sequence
 
 import mujoco
 import numpy as np
@@ -226,6 +227,13 @@ class LowLevelController:
         self.bank.rescale_clocks(self.world, time_s, ratio)
         self._set_tempo_constants(tempo)
 
+    def filter_state(self) -> tuple[np.ndarray, np.ndarray, float, float]:
+        """The command filter's state: (commands c (2N,), filtered commands cf at the last
+        command change (2N,), the time of that change (s), the time constant tau (s)); cf at
+        time t is ``laws.filtered_command(c, cf0, t - t0, tau)``. The arrays are the
+        controller's own (copy them to keep them)."""
+        return self.command, self._cf_start, self._t_command, self.law.filter_tau_s
+
     def filtered_commands(self, time_s: float) -> np.ndarray:
         """Filtered commands cf at ``time_s`` (2N,)."""
         return laws.filtered_command(self.command, self._cf_start, time_s - self._t_command,
@@ -402,3 +410,12 @@ class LowLevelController:
     def grip_states(self) -> np.ndarray:
         """Grip state per leg (:class:`Grip` values), (N+1,) int8."""
         return self.bank.grip[self.world].copy()
+
+
+def filtered_commands_rows(lows: Sequence["LowLevelController"], time_s: np.ndarray
+                           ) -> np.ndarray:
+    """:meth:`LowLevelController.filtered_commands` of several controllers at once, each at
+    its own time ``time_s`` (k,) (s): (k, 2N)."""
+    command, start, t_command, tau = (np.array(v) for v in zip(*(low.filter_state()
+                                                                 for low in lows)))
+    return laws.filtered_command(command, start, (time_s - t_command)[:, None], tau[:, None])

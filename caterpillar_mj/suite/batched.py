@@ -35,9 +35,9 @@ import mujoco
 import numpy as np
 from dm_env import StepType
 
-from .. import laws
 from ..batch import BatchCore
 from ..config import Config, default_config
+from ..control.lowlevel import filtered_commands_rows
 from ..engines import STATE_FIELDS
 from .physics import SurfaceMeter, _Reads
 from .task import TARGET_VELOCITY_M_S, Caterpillar, body_observations, validate_actions
@@ -290,11 +290,7 @@ class BatchedEnvironment:
         e, ix, cores = self.batch.engine, self.batch.index, self.batch.cores
         field = e.field
         lows = [cores[w].low for w in run.tolist()]
-        # the filtered cable commands of every world (LowLevelController.filtered_commands)
-        elapsed = field("time")[run] - np.array([low._t_command for low in lows])
-        cf = laws.filtered_command(np.array([low.command for low in lows]),
-                                   np.array([low._cf_start for low in lows]), elapsed[:, None],
-                                   np.array([low.law.filter_tau_s for low in lows])[:, None])
+        cf = filtered_commands_rows(lows, field("time")[run])
         body = body_observations(ix, field("ten_length")[run], field("ten_velocity")[run],
                                  field("qpos")[run], field("sensordata")[run], cf,
                                  self.batch.legs.grip[run], lows[0].law)

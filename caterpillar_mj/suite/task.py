@@ -40,9 +40,8 @@ INITIAL_NOISE_M = 2.0e-5
 #: for one control period now and then (each re-locks at the next touchdown), which
 #: must not end the episode.
 UNLOCKED_GRACE_S = 0.05
-#: ... or when the centre of mass is farther than ``DETACH_BAR_LENGTHS`` bar lengths from
-#: the surface or more than one behind it (:func:`caterpillar_mj.metrics.off_surface`, the
-#: ``detached`` rule of the metrics).
+# ... or when the centre of mass has left its surface (caterpillar_mj.metrics.off_surface,
+# the ``detached`` rule of the metrics).
 
 # Hierarchy-mode action -> modulation (cpg.Modulation documents these ranges).
 _FREQUENCY_BASE = 2.0          # frequency_scale = 2 ** a: 0.5 .. 2
@@ -337,27 +336,17 @@ def body_observations(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
     every entry is elementwise, so a world's numbers are the same either way. ``law``: the
     element law (the worlds share one config).
     """
-    ix = index
-    pick = _pick if ten_length.ndim == 1 else _pick_rows
-    length = pick(ten_length, ix.cable_tendon)
-    velocity = pick(ten_velocity, ix.cable_tendon)
+    ix = index   # (every field indexed on its last axis: one world or rows of worlds)
+    length = ten_length[..., ix.cable_tendon]
+    velocity = ten_velocity[..., ix.cable_tendon]
     return {"cable_length": length, "cable_velocity": velocity,
             "cable_tension": laws.cable_tension_n(length, velocity, cf, law),
             "cable_command": cf,
-            "strut_length": pick(ten_length, ix.strut_tendon),
-            "bending": (pick(qpos, ix.hinge_post_qpos)
-                        + pick(qpos, ix.hinge_ant_qpos)),
-            "shear": pick(ten_length, ix.shear_tendon),
-            "foot_contact": (pick(sensordata, ix.touch_adr) > 0).astype(np.float64),
+            "strut_length": ten_length[..., ix.strut_tendon],
+            "bending": qpos[..., ix.hinge_post_qpos] + qpos[..., ix.hinge_ant_qpos],
+            "shear": ten_length[..., ix.shear_tendon],
+            "foot_contact": (sensordata[..., ix.touch_adr] > 0).astype(np.float64),
             "grip_state": grip.astype(np.float64)}
-
-
-def _pick(values: np.ndarray, index: np.ndarray) -> np.ndarray:
-    return values[index]
-
-
-def _pick_rows(values: np.ndarray, index: np.ndarray) -> np.ndarray:
-    return values[:, index]
 
 
 def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
