@@ -37,6 +37,7 @@ import numpy as np
 
 from . import laws, randomize, views
 from .config import Config, default_config
+from .control import gravity
 from .control.legbank import LegBank
 from .control.lowlevel import LowLevelController, lock_feet
 from .core import Core, SimulationError, make_low_level
@@ -199,6 +200,24 @@ class BatchCore:
             w, lift, t = zip(*lifts)
             self.legs.set_lifts(np.array(w), np.stack(lift), np.array(t, dtype=float))
 
+    def gravity_shares(self, worlds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The wave gait's (pull, tip) shares of g (:func:`.control.gravity.shares`) at every
+        bar of ``worlds`` (k,), from their gravity sensors in one call: (k, N+1) each."""
+        rows = views.gravity_rows(self.index, self.engine.field("sensordata")[worlds])
+        return gravity.shares(rows)
+
+    @staticmethod
+    def finish_deferred(deferred: list, lifts: list) -> None:
+        """The gravity reflex of every world whose update :meth:`Core.after_legs` deferred
+        (``(core, high, request)`` each) in one :func:`.control.gravity.bend_many`, then each
+        high level's ``finish_update`` and its output applied (``lifts`` as in
+        :meth:`Core.apply`)."""
+        if not deferred:
+            return
+        bent = gravity.bend_many([request for _, _, request in deferred])
+        for (core, high, _), cables in zip(deferred, bent):
+            core.apply_output(high.finish_update(cables), lifts)
+
     def step(self, worlds: np.ndarray, k: int) -> dict[int, SimulationError]:
         """Advance ``worlds`` by ``k`` physics steps, then screen them (vectorised
         :meth:`Core.screen`; a flagged world runs :meth:`Core.check`).
@@ -325,6 +344,7 @@ class BatchSimulation:
         self.steps_per_control = b.steps_per_control
         from .control.hierarchy import HighLevelController
         self.highs = [HighLevelController(cfg) for cfg in self.configs]
+        self._wave = any(h.senses_gravity for h in self.highs)   # some world senses gravity
         self._ticked: set[int] = set()   # worlds ticked since the recorder's last sample
         self._idle_until = np.full(self.nworld, -np.inf)   # the high levels' quiet times (s)
         self.failed = np.zeros(self.nworld, dtype=bool)
@@ -378,15 +398,23 @@ class BatchSimulation:
         (:meth:`BatchCore.move_legs`, the touchdowns locked), then :meth:`Core.tick` (the
         events, the high level, its cable commands) of each world that has an event or whose
         high level is due (the others' high levels would return their last output unchanged),
-        then their changed leg commands at once (:meth:`BatchCore.set_lifts`)."""
+        the wave gait's gravity sense and reflex of all of them in one call each
+        (:mod:`.control.gravity`), then their changed leg commands at once
+        (:meth:`BatchCore.set_lifts`)."""
         time = self.engine.field("time")
         tw, ow = self.batch.move_legs(alive)
-        due = set(alive[time[alive] >= self._idle_until[alive]].tolist())
+        due = alive[time[alive] >= self._idle_until[alive]]
+        ticking = np.union1d(due, np.union1d(tw, ow)).astype(np.int64)
+        shares = self.batch.gravity_shares(ticking) if self._wave else None
         lifts: list = []
-        for w in due.union(tw.tolist(), ow.tolist()):
-            high = self.highs[w]   # (Core.tick does not call it while it is idle)
-            self.cores[w].tick(high, lifts)
-            self._idle_until[w] = high.idle_until_s()
+        deferred: list = []
+        for i, w in enumerate(ticking.tolist()):
+            # (Core.tick does not call an idle high level)
+            self.cores[w].tick(self.highs[w], lifts, deferred,
+                               None if shares is None else (shares[0][i], shares[1][i]))
+        self.batch.finish_deferred(deferred, lifts)
+        for w in ticking.tolist():
+            self._idle_until[w] = self.highs[w].idle_until_s()
             self._ticked.add(w)
         self.batch.set_lifts(lifts)
 

@@ -32,7 +32,9 @@ Measured, per repeat, in this order:
    wall time: the part not spent in the engine's ``step`` during that very run
    (``BatchCore.engine_wall_s``; target <= 15 %); and, for comparison, the engine alone
    stepping the same worlds as long again with the controls held (1 - batch / that: it runs
-   other physics, no grip switching, and is 5-8 % faster than the run's own steps);
+   other physics, no grip switching, and is 5-8 % faster than the run's own steps); the
+   same batch of the Manduca config (``manduca``, wave gait: its gravity sense and reflex
+   for all worlds in one call each) with its share outside the engine;
 8. the batched Gymnasium vector env (:data:`VECTOR_WORLDS` worlds of ``Crawl-v0``, zero
    hierarchy actions, native backend, 2 threads) against ``make_vec(..., "async")`` with 2
    processes: wall time per world-step of each, their ratio (target >= 5), and the engine
@@ -44,6 +46,7 @@ does the same.
 
 from __future__ import annotations
 
+import math
 import importlib.util
 import json
 import os
@@ -57,7 +60,7 @@ from typing import Any, Callable
 import mujoco
 import numpy as np
 
-from .config import Config, default_config
+from .config import Config, default_config, load_config
 
 #: The throughput sweep: sweeps/quick.yaml's four terrains, two seeds, 30 s each (8 runs).
 #: quick.yaml itself (6 s runs, ~0.3 s each at the default timestep) measures process start-up,
@@ -119,11 +122,12 @@ def _bare_rtf(model: mujoco.MjModel, states: np.ndarray, steps_per_state: int) -
 BATCH_WORLDS, BATCH_THREADS = 64, 2
 
 
-def _batch_rtf(config: Config, nworld: int, threads: int, duration_s: float
-               ) -> tuple[float, float, float]:
+def _batch_rtf(config: Config, nworld: int, threads: int, duration_s: float,
+               held: bool = True) -> tuple[float, float, float]:
     """(aggregate RTF of ``BatchSimulation.run``, the share of its wall time spent outside
     the engine's ``step`` (controller, screen, recorder), aggregate RTF of its engine stepping
-    the same worlds as long again with the controls held): construction and reset excluded."""
+    the same worlds as long again with the controls held; NaN unless ``held``):
+    construction and reset excluded."""
     from .batch import BatchSimulation
 
     sim = BatchSimulation(config, "flat", list(range(nworld)), threads=threads)
@@ -133,6 +137,8 @@ def _batch_rtf(config: Config, nworld: int, threads: int, duration_s: float
     wall = time.perf_counter() - t0
     batch = nworld * duration_s / wall
     share = 1.0 - (sim.batch.engine_wall_s - engine_before) / wall
+    if not held:
+        return batch, share, math.nan
     steps = int(round(duration_s / config.sim.timestep_s))
     per = sim.steps_per_control
     t0 = time.perf_counter()
@@ -377,6 +383,19 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
                 f"alone with the controls held {e:.1f}x, serial bare {bn:.1f}x")
         result["batch"] = {"worlds": BATCH_WORLDS, "threads": BATCH_THREADS,
                            **{k: _median(v) for k, v in rows.items()}, "per_repeat": rows}
+        # The Manduca wave gait: its gravity sense and reflex run for every world at once
+        man = load_config("manduca", overrides={"controller.backend": "native"})
+        man_rows: dict[str, list[float]] = {"batch": [], "controller_share": []}
+        for r in range(batch_repeats):
+            b, share, _ = _batch_rtf(man, BATCH_WORLDS, BATCH_THREADS, crawl_s, held=False)
+            man_rows["batch"].append(b)
+            man_rows["controller_share"].append(share)
+            log(f"batch manduca {r + 1}/{batch_repeats}: {BATCH_WORLDS} worlds on "
+                f"{BATCH_THREADS} threads {b:.1f}x aggregate ({100 * share:.1f} % outside "
+                "the engine)")
+        result["batch_manduca"] = {"worlds": BATCH_WORLDS, "threads": BATCH_THREADS,
+                                   **{k: _median(v) for k, v in man_rows.items()},
+                                   "per_repeat": man_rows}
         vec: dict[str, list[float]] = {"batched": [], "async_2": [], "engine": [],
                                        "async_vs_batched": []}
         for r in range(batch_repeats):
@@ -431,6 +450,12 @@ def format_table(res: dict[str, Any]) -> str:
         rows.append(("its engine alone, the same worlds stepped on with the controls held",
                      f"{bt['engine']:.1f}x", f"1 - batch / this = "
                      f"{100 * bt['controller_share_vs_held']:.0f} % (other physics: no grips switch)"))
+    if "batch_manduca" in res:
+        bm = res["batch_manduca"]
+        rows.append((f"BatchSimulation, {bm['worlds']} native Manduca crawls (wave gait) on "
+                     f"{bm['threads']} threads", f"{bm['batch']:.1f}x",
+                     f"{100 * bm['controller_share']:.1f} % outside the engine's step "
+                     "(target <= 15 %)"))
     if "vector_env" in res:
         ve = res["vector_env"]
         rows.append((f"Gymnasium vector env, {ve['worlds']} batched worlds, 2 threads, per world-step",

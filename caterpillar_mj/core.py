@@ -33,6 +33,7 @@ from . import laws, mjcb
 from . import views
 from .builder import build_model
 from .config import Config
+from .control import gravity
 from .control.lowlevel import LowLevelController
 from .terrain import Terrain
 
@@ -288,33 +289,56 @@ class Core:
             if lift is not None:
                 lifts.append((self.low.world, lift, t))
 
-    def tick(self, high: HighLevel | None = None, lifts: list | None = None
-             ) -> tuple[list[int], list[int]]:
+    def tick(self, high: HighLevel | None = None, lifts: list | None = None,
+             deferred: list | None = None, gravity_shares=None) -> tuple[list[int], list[int]]:
         """One control tick: legs and grips, events, then ``high``'s commands (if given;
-        ``lifts`` as in :meth:`apply`).
+        ``lifts``, ``deferred`` and ``gravity_shares`` as in :meth:`after_legs`).
 
         Returns:
             (touchdowns, lift-offs) of this tick (leg indices).
         """
         touchdowns, liftoffs = self.low.update_legs(self.data)
-        self.after_legs(high, touchdowns, liftoffs, lifts)
+        self.after_legs(high, touchdowns, liftoffs, lifts, deferred, gravity_shares)
         return touchdowns, liftoffs
 
     def after_legs(self, high: HighLevel | None, touchdowns: list[int],
-                   liftoffs: list[int], lifts: list | None = None) -> None:
+                   liftoffs: list[int], lifts: list | None = None,
+                   deferred: list | None = None, gravity_shares=None) -> None:
         """The rest of :meth:`tick` once the legs have moved: the events, then ``high``'s
-        commands (a batch moves every world's legs at once, then calls this per world)."""
+        commands (a batch moves every world's legs at once, then calls this per world).
+
+        Args:
+            lifts: as in :meth:`apply`.
+            deferred: a batch's list: a high level with a gravity reflex to run
+                (``begin_update`` returned a bend request) appends ``(core, high, request)``
+                to it, and the batch bends every world's commands in one call, then calls
+                ``finish_update`` and :meth:`apply_output`; None: all of it here.
+            gravity_shares: the (pull, tip) shares of this world's gravity sensors where a
+                batch computed them for all its worlds (:class:`TickState`).
+        """
         if touchdowns or liftoffs:
             t = float(self.data.time)
             self.events.extend((t, "touchdown", j) for j in touchdowns)
             self.events.extend((t, "liftoff", j) for j in liftoffs)
-        if high is not None:
-            if is_idle(high, touchdowns, self.data.time):
-                return   # the high level would return its last output unchanged
-            out = high.update(TickState(self), touchdowns, liftoffs)
-            if out is not self._last_out:   # the same tuple object: unchanged
-                self._last_out = out
-                self.apply(*out, lifts=lifts)
+        if high is None or is_idle(high, touchdowns, self.data.time):
+            return   # (idle: the high level would return its last output unchanged)
+        state = TickState(self, gravity_shares)
+        if deferred is not None and hasattr(high, "begin_update"):
+            cables, bend = high.begin_update(state, touchdowns)
+            if bend is not None:
+                deferred.append((self, high, bend))
+                return
+            out = high.finish_update(cables)
+        else:
+            out = high.update(state, touchdowns, liftoffs)
+        self.apply_output(out, lifts)
+
+    def apply_output(self, out: tuple[np.ndarray, np.ndarray], lifts: list | None = None) -> None:
+        """Apply a high level's output tuple unless it is the very tuple applied last
+        (the high level's "unchanged")."""
+        if out is not self._last_out:
+            self._last_out = out
+            self.apply(*out, lifts=lifts)
 
     # --- stepping ----------------------------------------------------------------------------
     @contextlib.contextmanager
@@ -466,13 +490,15 @@ class TickState:
     """What a high level reads at the control tick, computed only when it is read.
 
     ``time_s``, ``cable_length_m`` and what the stance fitting and the gravity reflex read
-    (``grip_state``, ``grip_normal_xz``, ``bar_axis_xz``, ``gravity_m_s2``) are cheap; any
+    (``grip_state``, ``grip_normal_xz``, ``bar_axis_xz``, ``gravity_m_s2``,
+    ``gravity_shares``) are cheap; any
     other :class:`State` field computes the full snapshot once.
     """
-    __slots__ = ("_core", "_full", "time_s")
+    __slots__ = ("_core", "_full", "_shares", "time_s")
 
-    def __init__(self, core: Core):
+    def __init__(self, core: Core, gravity_shares: tuple[np.ndarray, np.ndarray] | None = None):
         self._core, self._full, self.time_s = core, None, float(core.data.time)
+        self._shares = gravity_shares
 
     @property
     def cable_length_m(self) -> np.ndarray:
@@ -482,6 +508,14 @@ class TickState:
     def gravity_m_s2(self) -> np.ndarray:
         """The wave gait's gravity sensors (cheap: no full snapshot)."""
         return views.gravity_in_bars(self._core.index, self._core.data)
+
+    @property
+    def gravity_shares(self) -> tuple[np.ndarray, np.ndarray]:
+        """(pull, tip) shares of g at each bar (:func:`.control.gravity.shares`), (N+1,)
+        each: as a batch computed them for all its worlds, or from this world's sensors."""
+        if self._shares is None:
+            self._shares = gravity.shares(self.gravity_m_s2)
+        return self._shares
 
     # what the stance fitting reads at a touchdown (cheap: no full snapshot)
     @property

@@ -153,9 +153,15 @@ def gravity_in_bars(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
     """(N+1, 3) accelerometer readings (m/s^2) of the gravity sensors in their bars' frames,
     NaN where a bar has none (every bar in the thesis gait, legless bars in the wave gait).
     At rest: g pointing away from the ground."""
-    out = np.full(ix.gravity_adr.shape, np.nan)
+    return gravity_rows(ix, data.sensordata[None])[0]
+
+
+def gravity_rows(ix: ModelIndex, sensordata: np.ndarray) -> np.ndarray:
+    """:func:`gravity_in_bars` of several worlds from their ``sensordata`` rows (k, nsensordata):
+    (k, N+1, 3) (m/s^2), NaN where a bar has no sensor."""
+    out = np.full((sensordata.shape[0],) + ix.gravity_adr.shape, np.nan)
     has = ix.gravity_adr[:, 0] >= 0
-    out[has] = data.sensordata[ix.gravity_adr[has]]
+    out[:, has] = sensordata[:, ix.gravity_adr[has]]
     return out
 
 

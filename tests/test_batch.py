@@ -52,6 +52,31 @@ def test_each_world_matches_the_serial_simulation(terrain):
     assert len(strides) > 1, "different seeds (randomized parameters) must crawl differently"
 
 
+@pytest.mark.parametrize("terrain", ["vertical:run_up_m=0.075", "upside_down"])
+def test_manduca_worlds_match_the_serial_simulation(terrain, monkeypatch):
+    """The wave gait's gravity sense and reflex run for all worlds at once in a batch
+    (control.gravity); each world is still its serial simulation, on a wall and a ceiling
+    where the reflex acts."""
+    from caterpillar_mj.control import gravity
+    rows = []
+    bend_many = gravity.bend_many
+    monkeypatch.setattr(gravity, "bend_many", lambda requests: rows.append(len(requests))
+                        or bend_many(requests))
+    config = cm.load_config("models/manduca.yaml", overrides={
+        "controller.backend": "native", "sim.randomize.enabled": True})
+    seeds, duration_s = [0, 1, 2, 3], 20.0
+    trajs = BatchSimulation(config, terrain, seeds, threads=2).run(duration_s)
+    assert max(rows) > 1, "the batch must bend several worlds in one call"
+    for seed, tr in zip(seeds, trajs):
+        with cm.Simulation(config, terrain, seed=seed) as sim:
+            ref = sim.run(duration_s)
+        assert not ref.failed and not tr.failed
+        assert np.abs(tr.qpos - ref.qpos).max() <= POSITION_BOUND_M
+        assert tr.events == ref.events
+        np.testing.assert_array_equal(tr.cable_command, ref.cable_command)
+        assert compute_metrics(tr)[0]["strides"] == compute_metrics(ref)[0]["strides"] >= 3
+
+
 def test_a_divergent_world_fails_alone():
     overrides = [None, {"strut.force_n": 1e9}, None]
     batch = BatchSimulation(_native(), "flat", [0, 1, 2], threads=2, overrides=overrides)

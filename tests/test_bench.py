@@ -21,5 +21,6 @@ def test_bench_runs_and_reports_ratios():
     assert res["batch"]["batch_vs_bare"] > 0 and 0 < res["vector_env"]["async_vs_batched"]
     # the run's own engine time (BatchCore.engine_wall_s) is part of its wall time, not all
     assert 0 < res["batch"]["controller_share"] < 1
+    assert 0 < res["batch_manduca"]["controller_share"] < 1 and "Manduca" in table
     assert "BatchSimulation" in table and "vector env" in table
     json.dumps(res)   # the --json output is plain JSON

@@ -219,18 +219,40 @@ def test_batched_measurement_is_the_single_worlds_on_other_surfaces(env_id):
     """The batch measures every world at once (body observations as (W, ...) arrays, the
     surface projection per world, the bar angles as one array): on arcs (curved) and on a
     ceiling, 4 worlds give the single-world envs' observations and rewards bit for bit."""
-    n, kwargs = 4, dict(config=_native(), time_limit_s=0.4)
+    _assert_batched_is_sync(env_id, 4, dict(config=_native(), time_limit_s=0.4), 3, 1, 50)
+
+
+def _assert_batched_is_sync(env_id, n, kwargs, seed, action_seed, steps):
+    """``n`` batched worlds against a SyncVectorEnv of single-world envs, ``steps`` random
+    actions: observations, rewards, terminations and truncations bit for bit."""
     vec = gymnasium.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", **kwargs)
     sync = gymnasium.make_vec(env_id, num_envs=n, vectorization_mode="sync", **kwargs)
-    np.testing.assert_array_equal(vec.reset(seed=3)[0], sync.reset(seed=3)[0])
-    rng = np.random.default_rng(1)
-    for _ in range(50):
-        a = rng.uniform(sync.action_space.low, sync.action_space.high).astype(np.float32)
-        out_vec, out_sync = vec.step(a), sync.step(a)
-        for k in range(4):   # observations, rewards, terminated, truncated
-            np.testing.assert_array_equal(out_vec[k], out_sync[k])
-    vec.close()
-    sync.close()
+    try:
+        np.testing.assert_array_equal(vec.reset(seed=seed)[0], sync.reset(seed=seed)[0])
+        rng = np.random.default_rng(action_seed)
+        for _ in range(steps):
+            a = rng.uniform(sync.action_space.low, sync.action_space.high).astype(np.float32)
+            out_vec, out_sync = vec.step(a), sync.step(a)
+            for k in range(4):   # observations, rewards, terminated, truncated
+                np.testing.assert_array_equal(out_vec[k], out_sync[k])
+    finally:
+        vec.close()
+        sync.close()
+
+
+def test_batched_manduca_on_a_ceiling_is_the_single_worlds(monkeypatch):
+    """The Manduca wave gait in the batched env: the gravity sensors of every world read in
+    one call and the gravity reflex of all of them bent in one ``bend_many`` (it acts from
+    the start on a ceiling); 4 worlds still give the single-world envs' steps bit for bit."""
+    from caterpillar_mj.control import gravity
+    rows = []
+    bend_many = gravity.bend_many
+    monkeypatch.setattr(gravity, "bend_many", lambda requests: rows.append(len(requests))
+                        or bend_many(requests))
+    config = cm.load_config("manduca", overrides={"controller.backend": "native"})
+    _assert_batched_is_sync("caterpillar_mj/CrawlUpsideDown-v0", 4,
+                            dict(config=config, time_limit_s=0.6), 5, 2, 80)
+    assert max(rows) == 4, "the batched env must bend every world in one call"
 
 
 def test_batched_vector_env_refuses_what_it_cannot_batch():

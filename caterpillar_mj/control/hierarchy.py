@@ -15,6 +15,7 @@ from ..config import Config
 from .. import laws
 from .cpg import CentralPatternGenerator
 from .fitting import BodyFitting, NoGroundWatch
+from .gravity import BendRequest, bend_many
 from .ganglia import Ganglia
 
 
@@ -47,6 +48,14 @@ class HighLevelController:
         self.no_ground = (NoGroundWatch(g.n_segments + 1, f.no_ground_s)
                           if f.enabled and not self._wave else None)
         self._last = None   # (modulation, quiet-until time, output) of the last update
+        # of the update in progress (begin_update -> finish_update): modulation, time (s), events
+        self._mod, self._now_s, self._touchdowns = None, 0.0, []
+
+    @property
+    def senses_gravity(self) -> bool:
+        """The gait reads the gravity sensors (the wave gait): its update takes
+        ``state.gravity_shares``."""
+        return self._wave
 
     @property
     def modulation(self):
@@ -67,12 +76,27 @@ class HighLevelController:
         Between touchdowns most periods change nothing (the CPG's actions are timed within
         steps): then the previous output tuple itself is returned, which
         :class:`~caterpillar_mj.simulation.Simulation` takes as "unchanged".
+
+        It is :meth:`begin_update`, the gravity reflex of this world
+        (:func:`.gravity.bend_many` of one request) and :meth:`finish_update`; a batch runs
+        the first for every world, bends them all in one call, then the last.
         """
         if not touchdowns and state.time_s < self.idle_until_s():
             return self._last[2]
-        mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
+        cables, bend = self.begin_update(state, touchdowns)
+        if bend is not None:
+            cables = bend_many([bend])[0]
+        return self.finish_update(cables)
+
+    def begin_update(self, state, touchdowns: Sequence[int]
+                     ) -> tuple[np.ndarray, BendRequest | None]:
+        """:meth:`update` up to the gravity reflex: the cable commands (2N,) before it, and
+        what the reflex needs (None: it leaves them as they are). Follow with
+        :meth:`finish_update` of the (bent) commands."""
+        self._mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
+        self._now_s = state.time_s
         if self._wave:   # proprioception and gravity; legless bars arrive by stretch
-            self.cpg.sense(state.cable_length_m, state.gravity_m_s2)
+            self.cpg.sense(state.cable_length_m, shares=state.gravity_shares)
             touchdowns = list(touchdowns) + self.cpg.arrivals(state.time_s)
         missing = self.no_ground.due(state.time_s) if self.no_ground is not None else []
         if self.no_ground is not None:   # touched legs are supported again
@@ -92,15 +116,19 @@ class HighLevelController:
                 elif leg in touchdowns:
                     self.ganglia.on_touchdown(leg, state.cable_length_m)
         self.cpg.update(state.time_s, list(touchdowns) + missing)
+        self._touchdowns = touchdowns
         cables = self.ganglia.commands(self.cpg.segment_command)
-        if self._wave:
-            cables = self.cpg.gravity_bend(cables)
+        return cables, (self.cpg.bend_request(cables) if self._wave else None)
+
+    def finish_update(self, cables: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The rest of :meth:`update` once the gravity reflex has bent ``cables`` (2N,):
+        the output tuple (cable commands, leg lift commands), remembered with its quiet time."""
         out = cables, self.cpg.leg_lift.copy()
         quiet = self.cpg.quiet_until_s()
         if self.no_ground is not None:
-            self.no_ground.track(state.time_s, self.cpg.leg_lift, touchdowns)
+            self.no_ground.track(self._now_s, self.cpg.leg_lift, self._touchdowns)
             quiet = min(quiet, self.no_ground.next_deadline_s() - 1e-9)
-        self._last = (mod, quiet, out)
+        self._last = (self._mod, quiet, out)
         return out
 
     def idle_until_s(self) -> float:

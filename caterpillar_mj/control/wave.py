@@ -38,6 +38,7 @@ from typing import Sequence
 import numpy as np
 
 from ..config import Config
+from . import gravity as gravity_sense
 from .cpg import Action, Kind, Modulation, StrideBook
 from .cpg import _Stride as _ThesisStride
 
@@ -81,10 +82,6 @@ class _Stride(_ThesisStride):
     spawned: bool = False           # the next stride has been started from this one
 
 
-#: Unit of the gravity reflex: the moment at the root of a hanging end of 6 segments (m^2/2).
-_MOMENT_UNIT = 18.0
-
-
 class WaveGenerator(StrideBook):
     """Level 1 of the wave gait, with the interface of :class:`cpg.CentralPatternGenerator`.
 
@@ -115,31 +112,36 @@ class WaveGenerator(StrideBook):
         self._ref_length = np.full(self.n + 1, np.nan)   # mean cable length before each swing
         self._lengths: np.ndarray | None = None
         self._previous: np.ndarray | None = None   # at the previous reading
-        self._gravity_unit: np.ndarray | None = None   # (N+1, 3) sensed g directions
+        self._sensed = False                             # gravity read at least once
+        # per bar: shares of g pulling off the surface and tipping an end (gravity.pull_and_tip)
+        self._pull, self._tip = np.zeros(self.n + 1), np.zeros(self.n + 1)
         self._lowered_at = np.full(self.n + 1, np.inf)   # lowering not yet touched down (s)
         self._time_s: float | None = None                # of the last update
 
     # --- what the hierarchy calls --------------------------------------------------------
-    def sense(self, cable_lengths_m: np.ndarray, gravity: np.ndarray) -> None:
-        """Read the proprioceptive (cable lengths, (2N,)) and gravity ((k, 3)) sensors."""
+    def sense(self, cable_lengths_m: np.ndarray, gravity: np.ndarray | None = None,
+              shares: tuple[np.ndarray, np.ndarray] | None = None) -> None:
+        """Read the proprioceptive (cable lengths, (2N,)) and gravity ((N+1, 3), m/s^2)
+        sensors; ``shares``: their (pull, tip) shares (:func:`.gravity.shares`) where a batch
+        computed them for every world at once (then ``gravity`` is not read)."""
         self._previous = self._lengths
         self._lengths = np.asarray(cable_lengths_m).reshape(self.n, 2).mean(1)
-        g = np.asarray(gravity, dtype=float)
-        self._gravity_unit = g / np.maximum(np.linalg.norm(g, axis=1), 1e-9)[:, None]
+        self._pull, self._tip = shares if shares is not None else gravity_sense.shares(gravity)
+        self._sensed = True
+
+    def _held_bars(self) -> np.ndarray:
+        """Indices of the bars held by a leg that is down."""
+        return np.flatnonzero(self.has_leg & ~self.leg_lift)
 
     def _hanging(self) -> bool:
         """Most legs that are down sense gravity pulling the body off the surface (past 60
         degrees beyond a wall: pull-off share > 0.5)."""
-        held = np.flatnonzero(self.has_leg & ~self.leg_lift)
-        pulls = [self._pull_and_tip(int(j))[0] for j in held]
-        return bool(pulls) and float(np.median(pulls)) > 0.5
+        return gravity_sense.median_above(self._pull[self._held_bars()])
 
     def on_wall(self) -> bool:
         """Most legs that are down sense gravity along the body tipping an end over (a wall:
-        tip share > 0.5, see :meth:`_pull_and_tip`)."""
-        held = np.flatnonzero(self.has_leg & ~self.leg_lift)
-        tips = [abs(self._pull_and_tip(int(j))[1]) for j in held]
-        return bool(tips) and float(np.median(tips)) > 0.5
+        tip share > 0.5, see :func:`.gravity.pull_and_tip`)."""
+        return gravity_sense.median_above(np.abs(self._tip[self._held_bars()]))
 
     def keeps_stance(self, bar: int) -> bool:
         """The arrival of ``bar`` sets the stance commands of the two segments behind it
@@ -155,41 +157,9 @@ class WaveGenerator(StrideBook):
         (:meth:`_hanging`), else ``wave_segments``."""
         return self.hanging_width if self._hanging() else self.width
 
-    def _pull_and_tip(self, bar: int) -> tuple[float, float]:
-        """What gravity does at held bar ``bar`` (from its sensor, which reads g away from
-        the ground at rest: +z of the bar on flat ground, 0 on a wall, -z on a ceiling):
-        (share pulling the body off the surface, 0..1; share tipping an end above the bar
-        over, + toward the head, -1..1). An end above its support tips over unless gravity
-        presses it on the surface: fully on a wall, not on a 60 degree slope (along 0.87,
-        pressing 0.5: 0.87 - 2 x 0.5 < 0)."""
-        u = self._gravity_unit[bar] if self._gravity_unit is not None else None
-        if u is None or not np.isfinite(u[0]):
-            return 0.0, 0.0
-        normal, along = float(u[2]), float(u[0])
-        press = max(normal, 0.0)
-        tip = min(max(abs(along) - 2.0 * press, 0.0), 1.0)
-        return min(max(-normal, 0.0), 1.0), tip if along > 0 else -tip
-
     def hanging_moments(self, held: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Gravity moments the segments carry, in units of one segment's weight x one segment
-        length, from the bars ``held`` ((N+1,) bool) by a leg that is down: (rear, front,
-        span), each (N,). A free end of m segments out to its tip carries m^2 / 2 (rear:
-        behind the first held bar, front: ahead of the last); a span of L segments between
-        two held bars carries x (L - x) / 2 at x from one end; 0 elsewhere."""
-        n = self.n
-        rear, front, span = np.zeros(n), np.zeros(n), np.zeros(n)
-        bars = np.flatnonzero(held)
-        if not bars.size:
-            return rear, front, span
-        seg = np.arange(1, n + 1)                    # segment i joins bars i-1 and i
-        first, last = bars[0], bars[-1]
-        rear[:first] = seg[:first] ** 2 / 2.0        # segments 1..i hang behind bar i
-        front[last:] = (n + 1 - seg[last:]) ** 2 / 2.0
-        for a, b in zip(bars[:-1], bars[1:]):
-            if b - a > 1:
-                x = seg[a:b] - 0.5 - a               # segment middles from bar a
-                span[a:b] = x * ((b - a) - x) / 2.0
-        return rear, front, span
+        """:func:`.gravity.hanging_moments` of the bars ``held`` ((N+1,) bool)."""
+        return gravity_sense.hanging_moments(held)
 
     def gravity_bend(self, commands: np.ndarray) -> np.ndarray:
         """Cable commands (2N,) with the gravity reflex: where gravity pulls the body off the
@@ -198,8 +168,18 @@ class WaveGenerator(StrideBook):
         on its ventral side) it shortens its ventral (bottom) cable and lengthens the dorsal
         one by ``gravity_bend_command`` x the pulled-off share of g; in a span between two
         legs that are down (which sags, concave on its ventral side) the reverse. Both
-        bend the hanging part back toward the surface."""
+        bend the hanging part back toward the surface (:func:`.gravity.bend_commands`)."""
+        request = self.bend_request(commands)
+        return commands if request is None else gravity_sense.bend_many([request])[0]
+
+    def bend_request(self, commands: np.ndarray) -> gravity_sense.BendRequest | None:
+        """What :meth:`gravity_bend` computes for ``commands``, as data (a batch bends every
+        world's in one call); None where the reflex leaves them as they are: no gain, no
+        bar held, nothing sensed, or no bar feeling gravity pull it off or tip it over (flat
+        ground and gentle slopes)."""
         gain = self.params.gravity_bend_command
+        if gain <= 0.0 or not self._sensed or not (self._pull.any() or self._tip.any()):
+            return None
         held = self.has_leg & ~self.leg_lift
         if self.params.search_unheld_s > 0.0 and self._time_s is not None:
             # a leg lowered this long without touching down (the surface is out of its reach)
@@ -213,33 +193,12 @@ class WaveGenerator(StrideBook):
                 held[nxt] = False
             if not stride.spawned and stride.step >= self.n + 1 - self._overlap_steps():
                 held[:self._next_width()] = False   # the next stride starts at the next step
-        if gain <= 0.0 or not held.any() or self._gravity_unit is None:
-            return commands
-        out = np.array(commands, dtype=float).reshape(self.n, 2)
-        rear, front, span = self.hanging_moments(held)
-        # Pulled off the surface, ends droop (bend them ventrally) and spans sag (dorsally);
-        # an end above its support tips over: bend it toward the surface too. Each end reads
-        # the sensor of the bar it hangs from, a span the mean of its two bars.
-        bars = np.flatnonzero(held)
-        pull_r, tip_r = self._pull_and_tip(int(bars[0]))
-        pull_f, tip_f = self._pull_and_tip(int(bars[-1]))
-        span_pull = np.zeros(self.n)
-        sag, buckle = self.params.gravity_sag_factor, self.params.wall_buckle_factor
-        for a, b in zip(bars[:-1], bars[1:]):
-            # A span sags when pulled off (a ceiling: x gravity_sag_factor), and buckles away
-            # from the surface when gravity along it compresses it (a wall; the along share
-            # counts where the body is not pulled off): straighten it toward the surface.
-            span_pull[a:b] = 0.5 * sum(
-                sag * pull + buckle * abs(tip) * (1.0 - pull)
-                for pull, tip in (self._pull_and_tip(int(a)), self._pull_and_tip(int(b))))
-        sign = ((pull_r + max(-tip_r, 0.0)) * rear + (pull_f + max(tip_f, 0.0)) * front
-                - span_pull * span) / _MOMENT_UNIT
-        out[:, 0] -= gain * sign
-        out[:, 1] += gain * sign
-        # Keep the difference where a command would leave [0, 1]: shift the pair back.
-        out -= np.maximum(out.max(1) - 1.0, 0.0)[:, None]
-        out += np.maximum(-out.min(1), 0.0)[:, None]
-        return np.clip(out, 0.0, 1.0).reshape(2 * self.n)
+        if not held.any():
+            return None
+        p = self.params
+        return gravity_sense.BendRequest(np.asarray(commands, dtype=float), held, self._pull,
+                                         self._tip, gain, p.gravity_sag_factor,
+                                         p.wall_buckle_factor)
 
     def arrivals(self, time_s: float) -> list[int]:
         """Legless bars that arrive now: in the step that lowers them, once lowered, the

@@ -213,8 +213,14 @@ class BatchedEnvironment:
             acts = [tasks[w].modulate_validated(a, physics[w]) for w, a in zip(run.tolist(), valid)]
             self.batch.move_legs(run)
             lifts: list = []
-            for w, a in zip(run.tolist(), acts):
-                tasks[w].control_tick(a, physics[w], lifts)
+            deferred: list = []   # the wave gait's gravity reflex of every world, in one call
+            high = tasks[run[0]].high
+            shares = (self.batch.gravity_shares(run)
+                      if high is not None and high.senses_gravity else None)
+            for i, (w, a) in enumerate(zip(run.tolist(), acts)):
+                tasks[w].control_tick(a, physics[w], lifts, deferred,
+                                      None if shares is None else (shares[0][i], shares[1][i]))
+            self.batch.finish_deferred(deferred, lifts)
             self.batch.set_lifts(lifts)
             self._physics_step(run)
             body, surfaces = self._measure(run)

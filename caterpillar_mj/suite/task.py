@@ -167,13 +167,15 @@ class Caterpillar(base.Task):
             self.high.modulation.amplitude_scale = 1.0 + _AMPLITUDE_GAIN * float(a[1])
         return a
 
-    def control_tick(self, a: np.ndarray, physics: Physics, lifts: list | None = None) -> None:
+    def control_tick(self, a: np.ndarray, physics: Physics, lifts: list | None = None,
+                     deferred: list | None = None, gravity_shares=None) -> None:
         """Second half of :meth:`before_step`: the core's tick (legs, grips, events, the
         hierarchy's commands) and, in direct mode, the action's commands (``lifts``: a
-        batch's collector of the changed leg commands, :meth:`Core.apply`)."""
+        batch's collector of the changed leg commands, :meth:`Core.apply`; ``deferred``,
+        ``gravity_shares``: a batch's gravity reflex of all worlds, :meth:`Core.after_legs`)."""
         core = physics._require_core()
         if self.action_mode == "hierarchy":
-            self.touchdowns, self.liftoffs = core.tick(self.high, lifts)
+            self.touchdowns, self.liftoffs = core.tick(self.high, lifts, deferred, gravity_shares)
         else:
             n = physics.n_segments
             self.touchdowns, self.liftoffs = core.tick()
