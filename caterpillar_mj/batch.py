@@ -38,6 +38,7 @@ import numpy as np
 from . import laws, randomize, views
 from .config import Config, default_config
 from .control import gravity
+from .control.hierarchy import cable_commands
 from .control.legbank import LegBank
 from .control.lowlevel import LowLevelController, lock_feet
 from .core import Core, SimulationError, make_low_level
@@ -208,15 +209,16 @@ class BatchCore:
 
     @staticmethod
     def finish_deferred(deferred: list, lifts: list) -> None:
-        """The gravity reflex of every world whose update :meth:`Core.after_legs` deferred
-        (``(core, high, request)`` each) in one :func:`.control.gravity.bend_many`, then each
-        high level's ``finish_update`` and its output applied (``lifts`` as in
-        :meth:`Core.apply`)."""
+        """The cable commands of every world whose update :meth:`Core.after_legs` deferred
+        (``(core, high, pending commands)`` each) in one
+        :func:`.control.hierarchy.cable_commands` (the ganglia's Mode II and the gravity
+        reflex of all of them), then each high level's ``finish_update`` and its output
+        applied (``lifts`` as in :meth:`Core.apply`)."""
         if not deferred:
             return
-        bent = gravity.bend_many([request for _, _, request in deferred])
-        for (core, high, _), cables in zip(deferred, bent):
-            core.apply_output(high.finish_update(cables), lifts)
+        cables = cable_commands([pending for _, _, pending in deferred])
+        for (core, high, _), row in zip(deferred, cables):
+            core.apply_output(high.finish_update(row), lifts)
 
     def step(self, worlds: np.ndarray, k: int) -> dict[int, SimulationError]:
         """Advance ``worlds`` by ``k`` physics steps, then screen them (vectorised

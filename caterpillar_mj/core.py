@@ -309,10 +309,10 @@ class Core:
 
         Args:
             lifts: as in :meth:`apply`.
-            deferred: a batch's list: a high level with a gravity reflex to run
-                (``begin_update`` returned a bend request) appends ``(core, high, request)``
-                to it, and the batch bends every world's commands in one call, then calls
-                ``finish_update`` and :meth:`apply_output`; None: all of it here.
+            deferred: a batch's list: a high level that has ``begin_update`` appends
+                ``(core, high, pending commands)`` to it, and the batch makes every world's
+                cable commands in one call (:func:`.control.hierarchy.cable_commands`), then
+                calls ``finish_update`` and :meth:`apply_output`; None: all of it here.
             gravity_shares: the (pull, tip) shares of this world's gravity sensors where a
                 batch computed them for all its worlds (:class:`TickState`).
         """
@@ -324,14 +324,9 @@ class Core:
             return   # (idle: the high level would return its last output unchanged)
         state = TickState(self, gravity_shares)
         if deferred is not None and hasattr(high, "begin_update"):
-            cables, bend = high.begin_update(state, touchdowns)
-            if bend is not None:
-                deferred.append((self, high, bend))
-                return
-            out = high.finish_update(cables)
-        else:
-            out = high.update(state, touchdowns, liftoffs)
-        self.apply_output(out, lifts)
+            deferred.append((self, high, high.begin_update(state, touchdowns)))
+            return
+        self.apply_output(high.update(state, touchdowns, liftoffs), lifts)
 
     def apply_output(self, out: tuple[np.ndarray, np.ndarray], lifts: list | None = None) -> None:
         """Apply a high level's output tuple unless it is the very tuple applied last

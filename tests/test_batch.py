@@ -60,8 +60,8 @@ def test_manduca_worlds_match_the_serial_simulation(terrain, monkeypatch):
     from caterpillar_mj.control import gravity
     rows = []
     bend_many = gravity.bend_many
-    monkeypatch.setattr(gravity, "bend_many", lambda requests: rows.append(len(requests))
-                        or bend_many(requests))
+    monkeypatch.setattr(gravity, "bend_many", lambda reflexes, commands:
+                        rows.append(len(reflexes)) or bend_many(reflexes, commands))
     config = cm.load_config("models/manduca.yaml", overrides={
         "controller.backend": "native", "sim.randomize.enabled": True})
     seeds, duration_s = [0, 1, 2, 3], 20.0

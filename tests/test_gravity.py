@@ -42,11 +42,11 @@ def test_moments_and_bend_of_many_worlds_are_each_worlds_own():
     rng = np.random.default_rng(7)
     commands, held, pull, tip = _random_worlds(rng, 6)
     rear, front, span = gravity.hanging_moments(held)
-    requests = [gravity.BendRequest(commands[w], held[w], pull[w], tip[w], 0.3 + 0.1 * w,
-                                    1.0 + w, 0.5 * w) for w in range(6)]
-    together = gravity.bend_many(requests)
-    for w, r in enumerate(requests):
-        alone = gravity.bend_many([r])[0]
+    reflexes = [gravity.Reflex(held[w], pull[w], tip[w], 0.3 + 0.1 * w, 1.0 + w, 0.5 * w)
+                for w in range(6)]
+    together = gravity.bend_many(reflexes, commands)
+    for w, r in enumerate(reflexes):
+        alone = gravity.bend_many([r], commands[w:w + 1])[0]
         np.testing.assert_array_equal(together[w], alone)
         for both, one in zip((rear, front, span), gravity.hanging_moments(held[w])):
             np.testing.assert_array_equal(both[w], one)
@@ -64,7 +64,7 @@ def test_a_hanging_end_bends_toward_the_surface():
     held[:6] = True
     pull, tip = gravity.shares(np.tile([0.0, 0.0, -G], (n + 1, 1)))
     cmd = np.full(2 * n, 0.5)
-    out = gravity.bend_many([gravity.BendRequest(cmd, held, pull, tip, 0.3, 1.0, 1.0)])[0]
+    out = gravity.bend_many([gravity.Reflex(held, pull, tip, 0.3, 1.0, 1.0)], cmd[None])[0]
     dorsal, ventral = out.reshape(n, 2).T
     assert np.all(dorsal[:5] == 0.5) and np.all(ventral[:5] == 0.5)   # between held bars: still
     assert np.all(np.diff(dorsal[5:]) > 0) and np.all(dorsal[5:] < 0.5)      # toward the tip: less

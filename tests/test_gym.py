@@ -247,8 +247,8 @@ def test_batched_manduca_on_a_ceiling_is_the_single_worlds(monkeypatch):
     from caterpillar_mj.control import gravity
     rows = []
     bend_many = gravity.bend_many
-    monkeypatch.setattr(gravity, "bend_many", lambda requests: rows.append(len(requests))
-                        or bend_many(requests))
+    monkeypatch.setattr(gravity, "bend_many", lambda reflexes, commands:
+                        rows.append(len(reflexes)) or bend_many(reflexes, commands))
     config = cm.load_config("manduca", overrides={"controller.backend": "native"})
     _assert_batched_is_sync("caterpillar_mj/CrawlUpsideDown-v0", 4,
                             dict(config=config, time_limit_s=0.6), 5, 2, 80)

@@ -75,7 +75,6 @@ class Ganglia:
 
     def reset(self) -> None:
         self.stance = np.full((self.n + 1, 2), self.initial_command)   # rows 1..N used
-        self._cache: tuple | None = None   # (level-1 commands, stance bytes, output)
 
     def _fitted_segments(self, leg: int) -> list[int]:
         """The segments a touchdown of leg ``leg`` refits: the one or two behind it."""
@@ -108,19 +107,25 @@ class Ganglia:
         return segs
 
     def commands(self, level1: Sequence[float | None]) -> np.ndarray:
-        """(2N,) cable commands: stance commands, or Mode II where level 1 commands a segment."""
-        key = (tuple(level1), self.stance.tobytes())
-        if self._cache is not None and self._cache[:2] == key:
-            return self._cache[2].copy()   # unchanged inputs (most control periods)
-        out = self.stance[1:].tolist()      # plain floats: this runs every control period
-        for i in range(1, self.n + 1):
-            c = level1[i]
-            if c is None:
-                continue
-            if self.enabled:
-                out[i - 1] = swing_commands(c, *out[i - 1])
-            else:
-                out[i - 1] = (c, c)
-        result = np.array(out, dtype=float).reshape(2 * self.n)
-        self._cache = key + (result,)
-        return result.copy()
+        """(2N,) cable commands: stance commands, or Mode II where level 1 commands a segment
+        (:func:`commands_rows` of this one world)."""
+        return commands_rows(level1_row(level1)[None], self.stance[None, 1:],
+                             np.array([[self.enabled]]))[0]
+
+
+def level1_row(level1: Sequence[float | None]) -> np.ndarray:
+    """Level-1 commands indexed 1..N (``None``: stance) as an (N,) array, NaN in stance."""
+    return np.array([math.nan if c is None else c for c in level1[1:]], dtype=float)
+
+
+def commands_rows(level1: np.ndarray, stance: np.ndarray, enabled: np.ndarray) -> np.ndarray:
+    """:meth:`Ganglia.commands` of many worlds at once: level-1 commands ``level1`` (k, N)
+    (NaN: the segment is in stance), the stored stance commands ``stance`` (k, N, 2) (top,
+    bottom) and ``enabled`` (k, 1) bool (without ganglia a swing segment takes level 1's
+    command on both cables). Returns (k, 2N)."""
+    half = 0.5 * (stance[..., 0] - stance[..., 1])
+    top = np.minimum(np.maximum(level1 + half, 0.0), 1.0)      # eq. 7.3-7.4
+    bottom = np.minimum(np.maximum(level1 - half, 0.0), 1.0)
+    swing = np.stack([np.where(enabled, top, level1), np.where(enabled, bottom, level1)], -1)
+    out = np.where(np.isnan(level1)[..., None], stance, swing)
+    return out.reshape(level1.shape[0], -1)

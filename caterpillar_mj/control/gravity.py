@@ -138,9 +138,9 @@ def bend_commands(commands: np.ndarray, held: np.ndarray, pull: np.ndarray, tip:
 
 
 @dataclasses.dataclass(frozen=True)
-class BendRequest:
-    """One world's inputs to :func:`bend_commands` (arrays of that world, gains scalars)."""
-    commands: np.ndarray      # (2N,) cable commands in [0, 1]
+class Reflex:
+    """One world's inputs to :func:`bend_commands` besides its commands (arrays of that
+    world, gains scalars)."""
     held: np.ndarray          # (N+1,) bool
     pull: np.ndarray          # (N+1,)
     tip: np.ndarray           # (N+1,)
@@ -149,9 +149,10 @@ class BendRequest:
     buckle_factor: float
 
 
-def bend_many(requests: Sequence[BendRequest]) -> np.ndarray:
-    """:func:`bend_commands` of several worlds in one call: (k, 2N), in request order."""
-    stack = lambda name: np.stack([getattr(r, name) for r in requests])  # noqa: E731
-    gains = lambda name: np.array([[getattr(r, name)] for r in requests], dtype=float)  # noqa: E731
-    return bend_commands(stack("commands"), stack("held"), stack("pull"), stack("tip"),
+def bend_many(reflexes: Sequence[Reflex], commands: np.ndarray) -> np.ndarray:
+    """:func:`bend_commands` of several worlds in one call: ``commands`` (k, 2N) bent by the
+    worlds' ``reflexes`` (k of them, in row order)."""
+    stack = lambda name: np.stack([getattr(r, name) for r in reflexes])  # noqa: E731
+    gains = lambda name: np.array([[getattr(r, name)] for r in reflexes], dtype=float)  # noqa: E731
+    return bend_commands(commands, stack("held"), stack("pull"), stack("tip"),
                          gains("gain"), gains("sag_factor"), gains("buckle_factor"))

@@ -6,6 +6,7 @@ lift commands. Touchdown events (from the grip state machines) drive both levels
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Sequence
 
@@ -15,8 +16,31 @@ from ..config import Config
 from .. import laws
 from .cpg import CentralPatternGenerator
 from .fitting import BodyFitting, NoGroundWatch
-from .gravity import BendRequest, bend_many
-from .ganglia import Ganglia
+from . import gravity
+from .ganglia import Ganglia, commands_rows, level1_row
+
+
+@dataclasses.dataclass(frozen=True)
+class PendingCommands:
+    """What one world's cable commands are made of at a control tick (between
+    :meth:`HighLevelController.begin_update` and ``finish_update``)."""
+    level1: np.ndarray                 # (N,) level-1 commands, NaN for a segment in stance
+    stance: np.ndarray                 # (N, 2) stored stance commands (top, bottom)
+    ganglia_enabled: bool
+    reflex: gravity.Reflex | None      # the wave gait's gravity reflex (None: no bend)
+
+
+def cable_commands(pending: Sequence[PendingCommands]) -> np.ndarray:
+    """The cable commands (k, 2N) of k worlds in one pass: the ganglia's Mode II of every
+    world (:func:`.ganglia.commands_rows`), then the gravity reflex of those that have one
+    (:func:`.gravity.bend_many`)."""
+    out = commands_rows(np.stack([p.level1 for p in pending]),
+                        np.stack([p.stance for p in pending]),
+                        np.array([[p.ganglia_enabled] for p in pending]))
+    bent = [i for i, p in enumerate(pending) if p.reflex is not None]
+    if bent:
+        out[bent] = gravity.bend_many([pending[i].reflex for i in bent], out[bent])
+    return out
 
 
 class HighLevelController:
@@ -77,22 +101,18 @@ class HighLevelController:
         steps): then the previous output tuple itself is returned, which
         :class:`~caterpillar_mj.simulation.Simulation` takes as "unchanged".
 
-        It is :meth:`begin_update`, the gravity reflex of this world
-        (:func:`.gravity.bend_many` of one request) and :meth:`finish_update`; a batch runs
-        the first for every world, bends them all in one call, then the last.
+        It is :meth:`begin_update`, :func:`cable_commands` of this one world (the ganglia's
+        Mode II and the gravity reflex) and :meth:`finish_update`; a batch runs the first
+        for every world, the second once for all of them, then the last.
         """
         if not touchdowns and state.time_s < self.idle_until_s():
             return self._last[2]
-        cables, bend = self.begin_update(state, touchdowns)
-        if bend is not None:
-            cables = bend_many([bend])[0]
-        return self.finish_update(cables)
+        return self.finish_update(cable_commands([self.begin_update(state, touchdowns)])[0])
 
-    def begin_update(self, state, touchdowns: Sequence[int]
-                     ) -> tuple[np.ndarray, BendRequest | None]:
-        """:meth:`update` up to the gravity reflex: the cable commands (2N,) before it, and
-        what the reflex needs (None: it leaves them as they are). Follow with
-        :meth:`finish_update` of the (bent) commands."""
+    def begin_update(self, state, touchdowns: Sequence[int]) -> PendingCommands:
+        """:meth:`update` up to its cable commands: the events handled, the CPG advanced, and
+        what the commands are made of (:class:`PendingCommands`). Follow with
+        :meth:`finish_update` of their :func:`cable_commands`."""
         self._mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
         self._now_s = state.time_s
         if self._wave:   # proprioception and gravity; legless bars arrive by stretch
@@ -117,12 +137,13 @@ class HighLevelController:
                     self.ganglia.on_touchdown(leg, state.cable_length_m)
         self.cpg.update(state.time_s, list(touchdowns) + missing)
         self._touchdowns = touchdowns
-        cables = self.ganglia.commands(self.cpg.segment_command)
-        return cables, (self.cpg.bend_request(cables) if self._wave else None)
+        return PendingCommands(level1_row(self.cpg.segment_command), self.ganglia.stance[1:].copy(),
+                               self.ganglia.enabled, self.cpg.reflex() if self._wave else None)
 
     def finish_update(self, cables: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The rest of :meth:`update` once the gravity reflex has bent ``cables`` (2N,):
-        the output tuple (cable commands, leg lift commands), remembered with its quiet time."""
+        """The rest of :meth:`update` once ``cables`` (2N,), the :func:`cable_commands` of
+        :meth:`begin_update`, are known: the output tuple (cable commands, leg lift
+        commands), remembered with its quiet time."""
         out = cables, self.cpg.leg_lift.copy()
         quiet = self.cpg.quiet_until_s()
         if self.no_ground is not None:

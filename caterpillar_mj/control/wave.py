@@ -169,14 +169,16 @@ class WaveGenerator(StrideBook):
         one by ``gravity_bend_command`` x the pulled-off share of g; in a span between two
         legs that are down (which sags, concave on its ventral side) the reverse. Both
         bend the hanging part back toward the surface (:func:`.gravity.bend_commands`)."""
-        request = self.bend_request(commands)
-        return commands if request is None else gravity_sense.bend_many([request])[0]
+        reflex = self.reflex()
+        if reflex is None:
+            return commands
+        return gravity_sense.bend_many([reflex], np.asarray(commands, dtype=float)[None])[0]
 
-    def bend_request(self, commands: np.ndarray) -> gravity_sense.BendRequest | None:
-        """What :meth:`gravity_bend` computes for ``commands``, as data (a batch bends every
-        world's in one call); None where the reflex leaves them as they are: no gain, no
-        bar held, nothing sensed, or no bar feeling gravity pull it off or tip it over (flat
-        ground and gentle slopes)."""
+    def reflex(self) -> gravity_sense.Reflex | None:
+        """What :meth:`gravity_bend` needs besides the commands, as data (a batch bends every
+        world's commands in one call); None where the reflex leaves them as they are: no
+        gain, no bar held, nothing sensed, or no bar feeling gravity pull it off or tip it
+        over (flat ground and gentle slopes; the bend would be 0)."""
         gain = self.params.gravity_bend_command
         if gain <= 0.0 or not self._sensed or not (self._pull.any() or self._tip.any()):
             return None
@@ -196,9 +198,8 @@ class WaveGenerator(StrideBook):
         if not held.any():
             return None
         p = self.params
-        return gravity_sense.BendRequest(np.asarray(commands, dtype=float), held, self._pull,
-                                         self._tip, gain, p.gravity_sag_factor,
-                                         p.wall_buckle_factor)
+        return gravity_sense.Reflex(held, self._pull, self._tip, gain, p.gravity_sag_factor,
+                                    p.wall_buckle_factor)
 
     def arrivals(self, time_s: float) -> list[int]:
         """Legless bars that arrive now: in the step that lowers them, once lowered, the
