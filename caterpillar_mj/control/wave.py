@@ -183,10 +183,11 @@ class WaveGenerator(StrideBook):
         if gain <= 0.0 or not self._sensed or not (self._pull.any() or self._tip.any()):
             return None
         held = self.has_leg & ~self.leg_lift
-        if self.params.search_unheld_s > 0.0 and self._time_s is not None:
+        deadlines = self._search_deadlines_s()
+        if deadlines is not None:
             # a leg lowered this long without touching down (the surface is out of its reach)
             # holds nothing: the part around it hangs, and the reflex bends it back
-            held &= ~(self._lowered_at + self.params.search_unheld_s <= self._time_s + 1e-12)
+            held &= ~(deadlines <= self._time_s + 1e-12)
         # The cable filter lags by ~tau: bend the parts that hang in the next step as well
         # (the legs that step lifts count as lifted).
         for stride in self.strides:
@@ -249,12 +250,20 @@ class WaveGenerator(StrideBook):
         until = math.inf
         for stride in self.strides:
             until = min(until, self._timed_until_s(stride, self._table(stride)[stride.step - 1]))
-        if self.params.search_unheld_s > 0.0 and self._time_s is not None:
-            # a searching leg stops holding then
-            later = self._lowered_at[self._lowered_at + self.params.search_unheld_s > self._time_s]
+        deadlines = self._search_deadlines_s()
+        if deadlines is not None:   # a searching leg stops holding then
+            later = deadlines[deadlines > self._time_s]
             if later.size:
-                until = min(until, float(later.min()) + self.params.search_unheld_s - 1e-9)
+                until = min(until, float(later.min()) - 1e-9)
         return until
+
+    def _search_deadlines_s(self) -> np.ndarray | None:
+        """(N+1,) times (s) at which each lowered leg that has not touched down stops
+        counting as holding (``cpg.search_unheld_s`` after its lowering; inf: not
+        searching); None with that key off or before the first update."""
+        if self.params.search_unheld_s > 0.0 and self._time_s is not None:
+            return self._lowered_at + self.params.search_unheld_s
+        return None
 
     # --- internals -------------------------------------------------------------------------
     def _new_stride(self, time_s: float) -> None:
