@@ -79,3 +79,23 @@ def test_median_above():
     assert not gravity.median_above(np.array([0.9, 0.1, 0.2]))
     assert gravity.median_above(np.array([0.6, 0.5]))                # mean of the middle two
     assert not gravity.median_above(np.array([0.5, 0.5]))
+
+
+def test_the_hierarchy_takes_a_full_state_snapshot_too():
+    """A high level fed a ``core.State`` (no batch-computed shares) reads the raw gravity
+    sensors itself: the same commands as from the tick's lazy state."""
+    import caterpillar_mj as cm
+    from caterpillar_mj.control.hierarchy import HighLevelController
+    from caterpillar_mj.core import TickState
+    cfg = cm.load_config("manduca")
+    with cm.Simulation(cfg, "upside_down", seed=0) as sim:
+        sim.run(6.0)
+        full, lazy = sim.core.state(), TickState(sim.core)
+        a, b = HighLevelController(cfg), HighLevelController(cfg)
+        a.reset(full)
+        b.reset(full)
+        out_full, out_lazy = a.update(full, []), b.update(lazy, [])
+    np.testing.assert_array_equal(out_full[0], out_lazy[0])
+    np.testing.assert_array_equal(out_full[1], out_lazy[1])
+    assert not np.array_equal(out_full[0], a.ganglia.commands(a.cpg.segment_command)), \
+        "on a ceiling the gravity reflex bends the commands"

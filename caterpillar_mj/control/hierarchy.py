@@ -116,7 +116,11 @@ class HighLevelController:
         self._mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
         self._now_s = state.time_s
         if self._wave:   # proprioception and gravity; legless bars arrive by stretch
-            self.cpg.sense(state.cable_length_m, shares=state.gravity_shares)
+            # (a TickState has the shares, computed by the batch for every world; any other
+            # state object gives the raw readings)
+            shares = getattr(state, "gravity_shares", None)
+            self.cpg.sense(state.cable_length_m, state.gravity_m_s2 if shares is None else None,
+                           shares)
             touchdowns = list(touchdowns) + self.cpg.arrivals(state.time_s)
         missing = self.no_ground.due(state.time_s) if self.no_ground is not None else []
         if self.no_ground is not None:   # touched legs are supported again
