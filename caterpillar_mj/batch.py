@@ -201,11 +201,14 @@ class BatchCore:
             w, lift, t = zip(*lifts)
             self.legs.set_lifts(np.array(w), np.stack(lift), np.array(t, dtype=float))
 
-    def gravity_shares(self, worlds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The wave gait's (pull, tip) shares of g (:func:`.control.gravity.shares`) at every
-        bar of ``worlds`` (k,), from their gravity sensors in one call: (k, N+1) each."""
+    def gravity_shares(self, worlds: np.ndarray, needed: bool = True) -> list:
+        """Per world of ``worlds`` (k,), the wave gait's (pull, tip) shares of g at every bar
+        ((N+1,) each, :func:`.control.gravity.shares`), from the gravity sensors of all of
+        them in one call; k Nones when not ``needed`` (no world senses gravity)."""
+        if not needed:
+            return [None] * len(worlds)
         rows = views.gravity_rows(self.index, self.engine.field("sensordata")[worlds])
-        return gravity.shares(rows)
+        return list(zip(*gravity.shares(rows)))
 
     @staticmethod
     def finish_deferred(deferred: list, lifts: list) -> None:
@@ -400,20 +403,18 @@ class BatchSimulation:
         (:meth:`BatchCore.move_legs`, the touchdowns locked), then :meth:`Core.tick` (the
         events, the high level, its cable commands) of each world that has an event or whose
         high level is due (the others' high levels would return their last output unchanged),
-        the wave gait's gravity sense and reflex of all of them in one call each
-        (:mod:`.control.gravity`), then their changed leg commands at once
-        (:meth:`BatchCore.set_lifts`)."""
+        with the gravity sensors of all of them read in one call and all their cable
+        commands made in one call (:meth:`BatchCore.finish_deferred`), then their changed
+        leg commands at once (:meth:`BatchCore.set_lifts`)."""
         time = self.engine.field("time")
         tw, ow = self.batch.move_legs(alive)
         due = alive[time[alive] >= self._idle_until[alive]]
         ticking = np.union1d(due, np.union1d(tw, ow)).astype(np.int64)
-        shares = self.batch.gravity_shares(ticking) if self._wave else None
         lifts: list = []
         deferred: list = []
-        for i, w in enumerate(ticking.tolist()):
+        for w, shares in zip(ticking.tolist(), self.batch.gravity_shares(ticking, self._wave)):
             # (Core.tick does not call an idle high level)
-            self.cores[w].tick(self.highs[w], lifts, deferred,
-                               None if shares is None else (shares[0][i], shares[1][i]))
+            self.cores[w].tick(self.highs[w], lifts, deferred, shares)
         self.batch.finish_deferred(deferred, lifts)
         for w in ticking.tolist():
             self._idle_until[w] = self.highs[w].idle_until_s()

@@ -17,6 +17,7 @@ import pytest
 from caterpillar_mj import crawl, load_config, names
 from caterpillar_mj.builder import build_model, build_xml
 from caterpillar_mj.config import ConfigError, default_config
+from caterpillar_mj.control import gravity
 from caterpillar_mj.control.cpg import step_table
 from caterpillar_mj.control.wave import WaveGenerator, wave_table
 from caterpillar_mj.metrics import BIOLOGICAL
@@ -170,11 +171,9 @@ def test_wave_contracts_width_segments_and_moves_each_bar_once(n, width):
 
 
 def test_gravity_reflex_moments():
-    cfg = load_config(MANDUCA)
-    gen = WaveGenerator(cfg)
-    held = np.zeros(12, dtype=bool)
+    held = np.zeros(12, dtype=bool)     # the Manduca body's 12 bars
     held[[5, 8]] = True
-    rear, front, span = gen.hanging_moments(held)
+    rear, front, span = gravity.hanging_moments(held)
     assert rear[:5].tolist() == [0.5, 2.0, 4.5, 8.0, 12.5]          # i^2 / 2 behind bar 5
     assert front[8:].tolist() == [4.5, 2.0, 0.5]                    # ahead of bar 8
     assert span[5:8].tolist() == [0.625, 1.125, 0.625]              # x (3 - x) / 2, x = 0.5, 1.5, 2.5

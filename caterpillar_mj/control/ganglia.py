@@ -23,10 +23,12 @@ from .. import laws
 
 
 def swing_commands(level1: float, stance_top: float, stance_bottom: float) -> tuple[float, float]:
-    """Eq. 7.3-7.4: combine a level-1 command with the stance commands; bounded to [0, 1]."""
-    half = 0.5 * (float(stance_top) - float(stance_bottom))
-    level1 = float(level1)
-    return min(max(level1 + half, 0.0), 1.0), min(max(level1 - half, 0.0), 1.0)
+    """Eq. 7.3-7.4: combine a level-1 command with the stance commands; bounded to [0, 1]
+    (:func:`commands_rows` of one swinging segment)."""
+    top, bottom = commands_rows(np.array([[float(level1)]]),
+                                np.array([[[float(stance_top), float(stance_bottom)]]]),
+                                np.array([[True]]))[0]
+    return float(top), float(bottom)
 
 
 def stance_commands(l1_m: float, l2_m: float, target_angle_rad: float, bar_length_m: float,

@@ -82,10 +82,15 @@ def hanging_moments(held: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarra
     held bars carries x (L - x) / 2 at x from one end; 0 elsewhere (and everywhere when no
     bar is held)."""
     held = np.asarray(held, dtype=bool)
+    return _moments(held, *_neighbours(held))
+
+
+def _moments(held: np.ndarray, before: np.ndarray, after: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`hanging_moments` with the held neighbours (:func:`_neighbours`) at hand."""
     n = held.shape[-1] - 1
     seg = np.arange(1, n + 1)                        # segment i joins bars i-1 and i
     i = seg - 1
-    before, after = _neighbours(held)
     first, last = after[..., :1], before[..., -1:]   # first and last held bar
     rear = np.where(i < first, seg ** 2 / 2.0, 0.0)  # segments 1..j hang behind bar j
     front = np.where((i >= last) & (last >= 0), (n + 1 - seg) ** 2 / 2.0, 0.0)
@@ -114,8 +119,8 @@ def bend_commands(commands: np.ndarray, held: np.ndarray, pull: np.ndarray, tip:
     held = np.asarray(held, dtype=bool)
     n = held.shape[-1] - 1
     out = np.array(commands, dtype=float).reshape(held.shape[:-1] + (n, 2))
-    rear, front, span = hanging_moments(held)
     before, after = _neighbours(held)
+    rear, front, span = _moments(held, before, after)
     first, last = np.maximum(after[..., :1], 0), np.maximum(before[..., -1:], 0)
     take = lambda v, j: np.take_along_axis(v, np.minimum(j, n), axis=-1)  # noqa: E731
     pull_r, tip_r = take(pull, first), take(tip, first)

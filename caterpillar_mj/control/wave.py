@@ -157,10 +157,6 @@ class WaveGenerator(StrideBook):
         (:meth:`_hanging`), else ``wave_segments``."""
         return self.hanging_width if self._hanging() else self.width
 
-    def hanging_moments(self, held: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """:func:`.gravity.hanging_moments` of the bars ``held`` ((N+1,) bool)."""
-        return gravity_sense.hanging_moments(held)
-
     def gravity_bend(self, commands: np.ndarray) -> np.ndarray:
         """Cable commands (2N,) with the gravity reflex: where gravity pulls the body off the
         surface, every segment not held by a leg that is down at both ends hangs: at a free

@@ -213,13 +213,11 @@ class BatchedEnvironment:
             acts = [tasks[w].modulate_validated(a, physics[w]) for w, a in zip(run.tolist(), valid)]
             self.batch.move_legs(run)
             lifts: list = []
-            deferred: list = []   # the wave gait's gravity reflex of every world, in one call
-            high = tasks[run[0]].high
-            shares = (self.batch.gravity_shares(run)
-                      if high is not None and high.senses_gravity else None)
-            for i, (w, a) in enumerate(zip(run.tolist(), acts)):
-                tasks[w].control_tick(a, physics[w], lifts, deferred,
-                                      None if shares is None else (shares[0][i], shares[1][i]))
+            deferred: list = []   # every world's cable commands, made in one call
+            high = tasks[run[0]].high   # (the worlds share one config)
+            shares = self.batch.gravity_shares(run, high is not None and high.senses_gravity)
+            for w, a, sh in zip(run.tolist(), acts, shares):
+                tasks[w].control_tick(a, physics[w], lifts, deferred, sh)
             self.batch.finish_deferred(deferred, lifts)
             self.batch.set_lifts(lifts)
             self._physics_step(run)

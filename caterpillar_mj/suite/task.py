@@ -172,7 +172,8 @@ class Caterpillar(base.Task):
         """Second half of :meth:`before_step`: the core's tick (legs, grips, events, the
         hierarchy's commands) and, in direct mode, the action's commands (``lifts``: a
         batch's collector of the changed leg commands, :meth:`Core.apply`; ``deferred``,
-        ``gravity_shares``: a batch's gravity reflex of all worlds, :meth:`Core.after_legs`)."""
+        ``gravity_shares``: a batch's cable commands and gravity sensing of all its worlds
+        at once, :meth:`Core.after_legs`)."""
         core = physics._require_core()
         if self.action_mode == "hierarchy":
             self.touchdowns, self.liftoffs = core.tick(self.high, lifts, deferred, gravity_shares)
