@@ -8,7 +8,7 @@ OUT ?= out
 DURATION ?= 40
 export MPLBACKEND := Agg
 
-.PHONY: setup system-deps crawl test models bench check-wheel clean
+.PHONY: setup system-deps crawl test models bench bench-readme check-wheel clean
 
 $(BIN)/caterpillar-mj: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -34,8 +34,16 @@ test: system-deps setup
 models: setup
 	$(BIN)/caterpillar-mj generate
 
+# The benchmark writes docs/benchmarks.md (generated: the figures) and copies its headline
+# block into README.md; BENCH=--quick for the short run. bench-readme copies the block again
+# from docs/benchmarks.md without benchmarking.
 bench: setup
-	$(BIN)/python scripts/benchmark.py --json $(OUT)/bench.json
+	mkdir -p $(OUT)
+	$(BIN)/python -m caterpillar_mj.bench $(BENCH) --json $(OUT)/bench.json \
+	  --markdown docs/benchmarks.md --readme README.md
+
+bench-readme: setup
+	$(BIN)/python -m caterpillar_mj.bench --no-run --markdown docs/benchmarks.md --readme README.md
 
 # Build the wheel and check it in a fresh virtual environment outside the checkout (as CI does).
 check-wheel:

@@ -41,16 +41,25 @@ Measured, per repeat, in this order:
    alone stepping the same worlds (the physics' share of the batched env's step).
 
 ``caterpillar-mj bench [--quick] [--json FILE]`` prints the table; ``scripts/benchmark.py``
-does the same.
+does the same. ``python -m caterpillar_mj.bench [--quick] [--json FILE] [--markdown FILE]
+[--readme README.md]`` (``make bench``) also writes the markdown file of the figures,
+``docs/benchmarks.md`` (:func:`format_markdown`: the table with the date, the machine and
+the run's settings), and copies its headline block into README.md's performance section
+(:func:`update_readme`; ``--no-run`` copies the block of an existing file without
+benchmarking). ``tests/test_docs.py`` fails when README's block differs from the file's
+(:func:`readme_mismatch`).
 """
 
 from __future__ import annotations
 
-import math
+import argparse
+import datetime
 import importlib.util
 import json
+import math
 import os
 import pathlib
+import platform
 import statistics
 import subprocess
 import sys
@@ -61,6 +70,7 @@ import mujoco
 import numpy as np
 
 from .config import Config, default_config, load_config
+from .fileio import atomic_write, write_json
 
 #: The throughput sweep: sweeps/quick.yaml's four terrains, two seeds, 30 s each (8 runs).
 #: quick.yaml itself (6 s runs, ~0.3 s each at the default timestep) measures process start-up,
@@ -337,6 +347,7 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
                    "contact_timeconst_s": base.sim.contact_timeconst_s,
                    "integrator": base.sim.integrator, "record_period_s": base.sim.record_period_s},
         "repeats": repeats, "crawl_s": crawl_s, "cpus": os.cpu_count(),
+        "machine": machine_context(),
         "rtf": {k: _median(v) for k, v in per.items()},
         "rtf_per_repeat": per,
         "steps_per_s": {"bare": _median(per["bare"]) / base.sim.timestep_s,
@@ -416,7 +427,7 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
 
 
 def format_table(res: dict[str, Any]) -> str:
-    """The benchmark as a markdown table (README / docs/performance.md)."""
+    """The benchmark as a markdown table, every row (docs/benchmarks.md)."""
     rtf, ratio, cfg = res["rtf"], res["ratios"], res["config"]
     rows = [
         ("full crawl, callback backend (hierarchy + Python law)", f"{rtf['crawl_callback']:.1f}x", ""),
@@ -477,15 +488,266 @@ def format_table(res: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _cpu_model() -> str:
+    """The processor's model name (Linux ``/proc/cpuinfo``), else ``platform.processor()``."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def machine_context() -> dict[str, Any]:
+    """Where and with what a benchmark ran: date (UTC), CPU, cores, Python and library versions."""
+    return {"date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+            "cpu": _cpu_model(), "cpus": os.cpu_count(), "system": platform.system(),
+            "python": platform.python_version(), "mujoco": mujoco.__version__,
+            "numpy": np.__version__}
+
+
+#: The marker comments around the block of :func:`format_markdown` that README.md copies.
+BLOCK_BEGIN, BLOCK_END = "<!-- bench:begin -->", "<!-- bench:end -->"
+#: The generated file and the README that copies its block (paths from the checkout's root).
+MARKDOWN_FILE, README_FILE = "docs/benchmarks.md", "README.md"
+#: The command that regenerates :data:`MARKDOWN_FILE` (named in the file itself).
+REGENERATE = "make bench"
+
+
+def _repeats(res: dict[str, Any]) -> str:
+    n = res["repeats"]
+    return (f"{n} interleaved repeat{'s' if n != 1 else ''} of {res['crawl_s']:g} s simulated, "
+            f"median{'s' if n != 1 else ''}")
+
+
+def _context_line(res: dict[str, Any]) -> str:
+    mc = res.get("machine") or {}
+    kind = "quick" if res.get("quick") else "full"
+    cpus = mc.get("cpus", res.get("cpus"))
+    return (f"`bench` ({kind}: {_repeats(res)}), {mc.get('date', '?')}, {cpus} cores "
+            f"({mc.get('cpu', '?')}), Python {mc.get('python', '?')}, MuJoCo "
+            f"{mc.get('mujoco', '?')}; yardstick: dm-control `swimmer6` at "
+            f"{res['rtf']['reference']:.0f}x real time.")
+
+
+def headline_rows(res: dict[str, Any]) -> list[tuple[str, str, str]]:
+    """The figures README shows: (measure, value, note) for each measured part of ``res``."""
+    rtf, ratio = res["rtf"], res["ratios"]
+    rows = [("full flat crawl, callback backend (Python law)", f"{rtf['crawl_callback']:.1f}x real time",
+             f"controller overhead {100 * ratio['overhead_callback']:.0f} % of bare `mj_step` "
+             "(target <= 25 %)"),
+            ("full flat crawl, native backend (the law as MuJoCo actuators)",
+             f"{rtf['crawl_native']:.1f}x real time", f"{ratio['native_vs_bare']:.2f} x the bare rate"),
+            ("dm-control suite `crawl` (hierarchy / direct mode)",
+             f"{ratio['suite_hierarchy_vs_crawl']:.2f} x / {ratio['suite_direct_vs_crawl']:.2f} x "
+             "the crawl", "target >= 0.85")]
+    if "sweep" in res:
+        sw = res["sweep"]
+        rows.append((f"sweep of {sw['runs']} crawls, 2 workers against 1", f"{sw['ratio_2_vs_1']:.2f} x "
+                     "the wall time", "target <= 0.6"))
+    if "batch" in res:
+        bt = res["batch"]
+        rows.append((f"`BatchSimulation`, {bt['worlds']} native crawls, {bt['threads']} threads",
+                     f"{bt['batch_vs_bare']:.2f} x serial bare `mj_step`",
+                     f"{100 * bt['controller_share']:.1f} % outside the engine (targets >= 1.7 x, "
+                     "<= 15 %)"))
+    if "batch_manduca" in res:
+        bm = res["batch_manduca"]
+        rows.append((f"the same, {bm['worlds']} Manduca crawls (wave gait)", f"{bm['batch']:.1f}x aggregate",
+                     f"{100 * bm['controller_share']:.1f} % outside the engine (target <= 15 %)"))
+    if "vector_env" in res:
+        ve = res["vector_env"]
+        rows.append((f"Gymnasium vector env, {ve['worlds']} batched worlds", f"{ve['batched'] * 1e6:.0f} us "
+                     "per world-step", f"{ve['async_vs_batched']:.2f} x faster than async with 2 "
+                     "processes (target >= 5)"))
+    if "peak_memory_mib" in res:
+        pm = res["peak_memory_mib"]
+        rows.append((f"peak memory of one {pm['crawl_s']:g} s crawl process", f"{pm['callback']:.0f} MiB",
+                     f"native backend {pm['native']:.0f} MiB"))
+    return rows
+
+
+def format_block(res: dict[str, Any]) -> str:
+    """The headline block (markers included) that README.md copies verbatim."""
+    lines = [BLOCK_BEGIN, _context_line(res), "", "| measure | value | note |", "|---|---|---|"]
+    lines += [f"| {a} | {b} | {c} |" for a, b, c in headline_rows(res)]
+    lines.append(BLOCK_END)
+    return "\n".join(lines)
+
+
+def _per_repeat(res: dict[str, Any]) -> list[str]:
+    """Rows of every repeat's values: real-time factors, ratios, shares (%), times (us)."""
+    def row(name, values, kind):
+        scale, digits, unit = {"rtf": (1.0, 1, "x"), "ratio": (1.0, 2, " x"),
+                               "share": (100.0, 1, " %"), "us": (1e6, 0, " us"),
+                               "s": (1.0, 1, " s")}[kind]
+        return f"| `{name}` | " + ", ".join(f"{v * scale:.{digits}f}{unit}" for v in values) + " |"
+
+    lines = ["| measure | per repeat |", "|---|---|"]
+    lines += [row(f"rtf.{k}", v, "rtf") for k, v in res["rtf_per_repeat"].items()]
+    lines += [row(f"ratios.{k}", v, "share" if k.startswith("overhead") else "ratio")
+              for k, v in res["ratios_per_repeat"].items()]
+    if "sweep" in res:
+        lines.append(row("sweep.ratio_2_vs_1", res["sweep"]["ratio_per_repeat"], "ratio"))
+    kinds = {"batch_vs_bare": "ratio", "async_vs_batched": "ratio", "controller_share": "share",
+             "controller_share_vs_held": "share"}
+    for name in ("batch", "batch_manduca", "vector_env"):
+        for k, v in res.get(name, {}).get("per_repeat", {}).items():
+            kind = kinds.get(k, "us" if name == "vector_env" else "rtf")
+            lines.append(row(f"{name}.{k}", v, kind))
+    return lines
+
+
+def format_markdown(res: dict[str, Any]) -> str:
+    """``docs/benchmarks.md``: the generated page of the figures (:func:`cli_bench`'s
+    ``--markdown``): what generated it, the run's context, the headline block README copies
+    (:func:`format_block`), the full table (:func:`format_table`) and every repeat's values."""
+    mc = res.get("machine") or {}
+    cfg = res["config"]
+    kind = ("quick (`--quick`: fewer and shorter repeats, a 10 s sweep, a 10 s memory crawl)"
+            if res.get("quick") else "full")
+    context = [
+        "| | |", "|---|---|",
+        f"| date | {mc.get('date', '?')} |",
+        f"| machine | {mc.get('cpus', res.get('cpus'))} cores, {mc.get('cpu', '?')}, "
+        f"{mc.get('system', '?')} |",
+        f"| software | Python {mc.get('python', '?')}, MuJoCo {mc.get('mujoco', '?')}, "
+        f"numpy {mc.get('numpy', '?')} |",
+        f"| run | {kind}; {_repeats(res)} |",
+        f"| model | the defaults: timestep {cfg['timestep_s'] * 1e3:g} ms ({cfg['integrator']}), "
+        f"control period {cfg['control_period_s'] * 1e3:g} ms |",
+        f"| yardstick | dm-control `swimmer6`, `Physics.step`: {res['rtf']['reference']:.0f}x real "
+        f"time ({res['steps_per_s']['reference']:.0f} steps/s); compare runs by it |",
+    ]
+    parts = [
+        "<!-- Generated by caterpillar_mj.bench; do not edit: rerun `make bench`. -->",
+        "# Benchmarks",
+        "",
+        f"Generated by `{REGENERATE}` (`python -m caterpillar_mj.bench --markdown {MARKDOWN_FILE} "
+        f"--readme {README_FILE}`, `--quick` for the short run); do not edit it by hand. "
+        "README.md shows the block between the `bench` markers below, copied verbatim "
+        "(`tests/test_docs.py` checks it). What each row measures and how: "
+        "[performance.md](performance.md); earlier runs: [history.md](history.md).",
+        "",
+        *context,
+        "",
+        "## Headline",
+        "",
+        format_block(res),
+        "",
+        "## Every row",
+        "",
+        format_table(res),
+        "",
+        "## Per repeat",
+        "",
+        "The ratios are taken within each repeat, then their median is reported.",
+        "",
+        *_per_repeat(res),
+    ]
+    return "\n".join(parts) + "\n"
+
+
+def extract_block(text: str) -> str | None:
+    """The block between :data:`BLOCK_BEGIN` and :data:`BLOCK_END` (markers included), or
+    None unless ``text`` holds exactly one, in that order."""
+    if text.count(BLOCK_BEGIN) != 1 or text.count(BLOCK_END) != 1:
+        return None
+    start, end = text.index(BLOCK_BEGIN), text.index(BLOCK_END)
+    if end < start:
+        return None
+    return text[start:end + len(BLOCK_END)]
+
+
+def readme_mismatch(readme_text: str, markdown_text: str) -> str | None:
+    """None when README's benchmark block is the generated file's, verbatim; else why not."""
+    generated = extract_block(markdown_text)
+    if generated is None:
+        return f"the generated file has no single {BLOCK_BEGIN} ... {BLOCK_END} block"
+    shown = extract_block(readme_text)
+    if shown is None:
+        return f"README has no single {BLOCK_BEGIN} ... {BLOCK_END} block"
+    if shown == generated:
+        return None
+    for k, (a, b) in enumerate(zip(shown.splitlines(), generated.splitlines())):
+        if a != b:
+            return f"block line {k + 1} differs: README {a!r}, generated {b!r}"
+    return (f"the blocks differ in length: README {len(shown.splitlines())} lines, generated "
+            f"{len(generated.splitlines())}")
+
+
+def update_readme(readme: "str | os.PathLike", markdown: "str | os.PathLike") -> bool:
+    """Replace README's benchmark block by the generated file's (atomically); True if it
+    changed. Raises ValueError when either file lacks a single block."""
+    readme, markdown = pathlib.Path(readme), pathlib.Path(markdown)
+    text = readme.read_text(encoding="utf-8")
+    block = extract_block(markdown.read_text(encoding="utf-8"))
+    old = extract_block(text)
+    if block is None or old is None:
+        raise ValueError(f"{markdown if block is None else readme}: no single "
+                         f"{BLOCK_BEGIN} ... {BLOCK_END} block")
+    if old == block:
+        return False
+    atomic_write(readme, text.replace(old, block))
+    return True
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    """The options of ``bench`` (for the ``caterpillar-mj`` parser and :func:`main`)."""
+    p.add_argument("--json", type=pathlib.Path, help="write every figure as JSON")
+    p.add_argument("--quick", action="store_true", help="fewer repeats")
+    p.add_argument("--markdown", type=pathlib.Path,
+                   help=f"write the figures as a markdown page ({MARKDOWN_FILE})")
+    p.add_argument("--readme", type=pathlib.Path,
+                   help="copy the markdown page's headline block into this README (with --markdown)")
+    p.add_argument("--no-run", action="store_true",
+                   help="do not benchmark: only copy --markdown's block into --readme")
+
+
 def cli_bench(args) -> int:
-    """``caterpillar-mj bench [--quick] [--json FILE]``."""
+    """``caterpillar-mj bench [--quick] [--json FILE] [--markdown FILE [--readme FILE] [--no-run]]``."""
+    markdown, readme = getattr(args, "markdown", None), getattr(args, "readme", None)
+    if readme is not None and markdown is None:
+        raise ValueError("--readme needs --markdown: the file whose block it copies")
+    if getattr(args, "no_run", False):
+        if readme is None:
+            raise ValueError("--no-run only copies --markdown's block into --readme: give both")
+        changed = update_readme(readme, markdown)
+        print(f"{'updated' if changed else 'unchanged'}: {readme}")
+        return 0
     quick = bool(getattr(args, "quick", False))
     kwargs = dict(repeats=3, crawl_s=4.0, reference_s=4.0, sweep_repeats=1, memory_crawl_s=10.0,
                   sweep_spec=dict(BENCH_SWEEP, duration_s=10.0)) if quick else {}
     res = run_bench(log=lambda s: print(s, file=sys.stderr), **kwargs)
+    res["quick"] = quick
     print(format_table(res))
     path = getattr(args, "json", None)
     if path is not None:
-        pathlib.Path(path).write_text(json.dumps(res, indent=2) + "\n")
+        write_json(path, res)
         print(f"wrote {path}")
+    if markdown is not None:
+        atomic_write(markdown, format_markdown(res))
+        print(f"wrote {markdown}")
+        if readme is not None:
+            changed = update_readme(readme, markdown)
+            print(f"{'updated' if changed else 'unchanged'}: {readme}")
     return 0
+
+
+def main(argv: "list[str] | None" = None) -> int:
+    """``python -m caterpillar_mj.bench``: :func:`cli_bench` with :func:`add_arguments`'s options."""
+    p = argparse.ArgumentParser(prog="python -m caterpillar_mj.bench",
+                                description="benchmarks, as ratios measured in one run")
+    add_arguments(p)
+    args = p.parse_args(argv)
+    try:
+        return cli_bench(args)
+    except (ValueError, OSError) as exc:
+        print(f"bench: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":   # the guard matters: sweep workers are spawned processes
+    sys.exit(main())
