@@ -8,9 +8,9 @@ world's rows of the engine's arrays, so its controller is the same code as a sin
 all of them, on arrays with a leading world axis:
 
 * the physics: one engine call per control tick steps every live world (threads);
-* which worlds need their controller this tick (:meth:`Core.tick_due`, from the leg and
-  grip states and the high level's quiet-until time): a world with no leg on a path, no
-  grip that can change and a quiet high level skips its tick, which is then exactly a no-op;
+* which worlds' high levels run this tick (:func:`caterpillar_mj.core.is_idle`: no
+  touchdown and before the high level's ``idle_until_s``); an idle one is skipped, which is
+  exactly a no-op;
 * the recorder: one copy per sample of every world's state rows;
 * the divergence screen: finite state, cable lengths and time (MuJoCo resets a world
   whose accelerations blow up) over all worlds in a few array operations; only a flagged
@@ -35,7 +35,7 @@ from typing import Any, Mapping, Sequence
 import mujoco
 import numpy as np
 
-from . import laws, randomize, views
+from . import randomize, views
 from .config import Config, default_config
 from .control import gravity
 from .control.hierarchy import cable_commands
@@ -465,7 +465,7 @@ class _Recorder:
         self.buffers: dict[str, np.ndarray] | None = None   # key -> (capacity, W, ...)
         self.capacity = int(capacity)
         self.live = np.zeros((self.capacity, sim.nworld), dtype=bool)
-        # per world: [(first sample, (command, cf_start, t_command, tau, step, stride)), ...]
+        # per world: [(first sample, (command, step, stride)), ...]
         self.changes: list[list[tuple[int, tuple]]] = [[] for _ in range(sim.nworld)]
 
     def _rows(self) -> dict[str, np.ndarray]:
@@ -477,12 +477,15 @@ class _Recorder:
             "state": (e.field("time")[:, None], e.field("qpos"), e.field("qvel"),
                       e.field("eq_active"), e.field("mocap_pos").reshape(W, -1)),
             "ten_length": e.field("ten_length")[:, s._rec_tendons],
-            "cable_velocity_m_s": e.field("ten_velocity")[:, ix.cable_tendon],
             "site_xz": e.field("site_xpos")[:, s._rec_sites][:, :, ::2],
             "sensordata": e.field("sensordata")[:, ix.touch_adr],
             "com_xz_m": e.field("subtree_com")[:, ix.bar_body[0], ::2],
             "grip_state": s.legs.grip,
             "leg_lift_command": s.legs.lift,
+            # the tension sensors (a world at its reset state: see record)
+            "cable_tension_n": -e.field("sensordata")[:, ix.tension_adr],
+            **dict(zip(("cable_tension_max_n", "cable_tension_min_n"),
+                       views.tension_extremes_n(ix, e.field("history")))),
         }
 
     def record(self, alive: np.ndarray) -> None:
@@ -502,16 +505,22 @@ class _Recorder:
                 self.buffers[k][sample] = v
         self.live[sample, alive] = True
         self.count += 1
+        buffers = self.buffers
+        for w in alive.tolist():
+            core = s.cores[w]
+            if core.step_count == 0:   # a reset state: the tension its first step applies
+                tension = core.cable_tensions_n()
+                for key in ("cable_tension_n", "cable_tension_max_n", "cable_tension_min_n"):
+                    buffers[key][sample, w] = tension
         # the worlds whose controller ticked since the last sample (every world at the first)
         worlds = alive.tolist() if sample == 0 else sorted(s._ticked.intersection(alive.tolist()))
         s._ticked.clear()
         cores, highs, changes = s.cores, s.highs, self.changes
         for w in worlds:
-            low = cores[w].low
-            row = low.filter_state() + highs[w].phase()
+            row = (cores[w].low.command,) + tuple(highs[w].phase())
             log = changes[w]
             if not log or not _same_row(log[-1][1], row):
-                log.append((sample, (row[0].copy(), row[1].copy()) + row[2:]))
+                log.append((sample, (row[0].copy(),) + row[1:]))
 
     def trajectory(self, w: int) -> Trajectory:
         s = self.sim
@@ -520,12 +529,8 @@ class _Recorder:
         log = self.changes[w]
         held = np.searchsorted([first for first, _ in log], np.arange(n),
                                side="right") - 1   # the change in force at each sample
-        command, cf_start, t_command, tau, step, stride = (np.asarray(v)[held] for v in
-                                                           zip(*(row for _, row in log)))
-        elapsed = raw["state"][:, 0] - t_command
-        raw.update(cable_command=command, cpg_step=step, stride=stride,
-                   cable_filtered_command=laws.filtered_command(
-                       command, cf_start, elapsed[:, None], tau[:, None]))
+        command, step, stride = (np.asarray(v)[held] for v in zip(*(row for _, row in log)))
+        raw.update(cable_command=command, cpg_step=step, stride=stride)
         core = s.cores[w]
         arrays = assemble(raw, s.index, core.low.law, s.models[w])
         return Trajectory(**arrays, events=list(core.events), terrain=s.terrain.label,
@@ -534,5 +539,5 @@ class _Recorder:
 
 
 def _same_row(a: tuple, b: tuple) -> bool:
-    """Two recorder rows (command, cf_start, t_command, tau, step, stride) are equal."""
-    return (a[2:] == b[2:] and np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]))
+    """Two recorder rows (command, step, stride) are equal."""
+    return a[1:] == b[1:] and np.array_equal(a[0], b[0])

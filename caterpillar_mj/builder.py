@@ -382,6 +382,15 @@ def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: 
         for j in legged:
             spec.add_sensor(name=names.gravity_sensor(j), type=S.mjSENS_ACCELEROMETER,
                             objtype=mujoco.mjtObj.mjOBJ_SITE, objname=names.bar_site(j, "mid"))
+    # The tension each cable applied in a physics step: the total actuator force on its tendon
+    # (every actuator on it, after the ctrlrange and actuatorfrcrange clamps; < 0 pulls), for
+    # either backend. Its history holds the steps of one recording period, so that a sample
+    # also carries the extremes since the previous one (docs/mujoco_notes.md).
+    for i in range(1, n + 1):
+        for side in names.CABLE_SIDES:
+            spec.add_sensor(name=names.tension_sensor(names.cable(i, side)),
+                            type=S.mjSENS_TENDONACTFRC, objtype=mujoco.mjtObj.mjOBJ_TENDON,
+                            objname=names.cable(i, side), nsample=config.sim.steps_per_record)
 
 
 def _cameras(spec: mujoco.MjSpec, rot: np.ndarray, root_pos: np.ndarray) -> None:

@@ -312,6 +312,11 @@ class SimParams(_Section):
     # the engine of a BatchSimulation: mujoco (mujoco.batch, C threads) or warp (MJWarp)
     engine: str = _f(choices=("mujoco", "warp"), kind=str, default="mujoco")
 
+    @property
+    def steps_per_record(self) -> int:
+        """Physics steps per recorded sample: ``record_period_s / timestep_s``, rounded, >= 1."""
+        return max(1, int(round(self.record_period_s / self.timestep_s)))
+
 
 @dataclasses.dataclass(frozen=True)
 class Controller(_Section):

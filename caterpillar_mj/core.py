@@ -67,7 +67,13 @@ class SimulationError(RuntimeError):
 
 @dataclasses.dataclass
 class State:
-    """A snapshot of the caterpillar (SI units). Cable arrays (2N,), segment arrays (N,), legs (N+1,)."""
+    """A snapshot of the caterpillar (SI units). Cable arrays (2N,), segment arrays (N,), legs (N+1,).
+
+    ``cable_tension_n`` is the tension each cable applied in the last physics step (as
+    ``cable_length_m`` and ``cable_velocity_m_s``, read after ``mj_step``, are those the step
+    used; :func:`cable_tensions_n`); ``strut_force_n`` is F_s0 - C_strut v of the strut
+    velocities now.
+    """
     time_s: float
     cable_length_m: np.ndarray
     cable_velocity_m_s: np.ndarray
@@ -92,8 +98,30 @@ class State:
     grip_normal_xz: np.ndarray | None = None   # (N+1, 2) surface normal felt at each grip
 
 
-def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelController) -> State:
-    """Snapshot of the caterpillar in ``data``."""
+def cable_tensions_n(index: views.ModelIndex, sensordata: np.ndarray, stepped,
+                     length_m: np.ndarray, velocity_m_s: np.ndarray, cf: np.ndarray,
+                     law: laws.ElementLaw) -> np.ndarray:
+    """The tension (N) each cable applied in the last physics step, (..., 2N).
+
+    Of one world, or of rows of worlds (every argument with a leading axis; ``stepped`` (k,)).
+    Where ``stepped`` (a physics step ran since the reset), MuJoCo's tension sensors
+    (:func:`views.applied_cable_tensions_n`); at a reset state, the law there
+    (:func:`laws.cable_tension_n` of ``length_m``, ``velocity_m_s`` and the filtered command
+    ``cf``), which is what the first step applies: the callback backend's reset runs
+    ``mj_forward`` without the law, so its sensors hold nothing yet.
+    """
+    sensed = -sensordata[..., index.tension_adr]
+    stepped = np.asarray(stepped)
+    if stepped.all():
+        return sensed
+    at_reset = laws.cable_tension_n(length_m, velocity_m_s, cf, law)
+    return np.where(stepped[..., None], sensed, at_reset)
+
+
+def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelController,
+               stepped: bool = True) -> State:
+    """Snapshot of the caterpillar in ``data`` (``stepped``: a physics step ran since the
+    reset, see :func:`cable_tensions_n`)."""
     ix, d, law = index, data, low.law
     L = views.cable_lengths_m(ix, d)
     v = views.cable_velocities_m_s(ix, d)
@@ -102,7 +130,7 @@ def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelContro
     vs = views.strut_velocities_m_s(ix, d)
     return State(
         time_s=float(d.time), cable_length_m=L, cable_velocity_m_s=v,
-        cable_tension_n=laws.cable_tension_n(L, v, cf, law),
+        cable_tension_n=cable_tensions_n(ix, d.sensordata, stepped, L, v, cf, law),
         cable_command=low.command.copy(), cable_filtered_command=cf,
         strut_length_m=views.strut_lengths_m(ix, d),
         strut_force_n=laws.strut_force_n(vs, law),
@@ -265,11 +293,18 @@ class Core:
     def start(self, high: HighLevel | None) -> None:
         """Apply the high level's first commands (after :meth:`reset_controller`)."""
         if high is not None:
-            self.apply(*high.reset(read_state(self.index, self.data, self.low)))
+            self.apply(*high.reset(self.state()))
 
     def state(self) -> State:
         """A snapshot of the current state."""
-        return read_state(self.index, self.data, self.low)
+        return read_state(self.index, self.data, self.low, self.step_count > 0)
+
+    def cable_tensions_n(self) -> np.ndarray:
+        """(2N,) tension (N) each cable applied in the last physics step (:func:`cable_tensions_n`)."""
+        ix, d, low = self.index, self.data, self.low
+        return cable_tensions_n(ix, d.sensordata, self.step_count > 0, views.cable_lengths_m(ix, d),
+                                views.cable_velocities_m_s(ix, d), low.filtered_commands(d.time),
+                                low.law)
 
     # --- control -----------------------------------------------------------------------------
     def apply(self, cables, legs, lifts: list | None = None) -> None:

@@ -31,7 +31,8 @@ class ElementLaw:
         strut_force_n: F_s0, constant strut compression (N).
         stiffness_relaxed_n_m, stiffness_shrunk_n_m: K at cf = 0 and cf = 1 (N/m).
         rest_length_relaxed_m, rest_length_shrunk_m: L0 at cf = 0 and cf = 1 (m).
-        damping_n_s_m: C, the same for cables and struts (N s/m).
+        cable_damping_n_s_m: C of the cables (``cable.damping_n_s_m``, N s/m).
+        strut_damping_n_s_m: C of the struts (``strut.damping_n_s_m``, N s/m).
         filter_tau_s: time constant of the command low-pass filter (s).
         max_tension_n: cable tension clamp (N).
         shear_stiffness_n_m_rad: K_M of the internal torque (N m/rad).
@@ -41,7 +42,8 @@ class ElementLaw:
     stiffness_shrunk_n_m: float
     rest_length_relaxed_m: float
     rest_length_shrunk_m: float
-    damping_n_s_m: float
+    cable_damping_n_s_m: float
+    strut_damping_n_s_m: float
     filter_tau_s: float
     max_tension_n: float
     shear_stiffness_n_m_rad: float
@@ -51,7 +53,7 @@ class ElementLaw:
         c = config.cable
         return cls(config.strut.force_n, c.stiffness_relaxed_n_m, c.stiffness_shrunk_n_m,
                    c.rest_length_relaxed_m, c.rest_length_shrunk_m, c.damping_n_s_m,
-                   c.filter_tau_s, c.max_tension_n, config.shear.stiffness_n_m_rad)
+                   config.strut.damping_n_s_m, c.filter_tau_s, c.max_tension_n, config.shear.stiffness_n_m_rad)
 
     @property
     def resting_tension_n(self) -> float:
@@ -84,13 +86,13 @@ def command_for_rest_length(length_m, law: ElementLaw) -> np.ndarray:
 def cable_tension_n(length_m, velocity_m_s, cf, law: ElementLaw) -> np.ndarray:
     """Full cable law: T = F_s0/2 + K (L - L0) + C v, tension only (T >= 0)."""
     t = (law.resting_tension_n + stiffness_n_m(cf, law) * (length_m - rest_length_m(cf, law))
-         + law.damping_n_s_m * velocity_m_s)
+         + law.cable_damping_n_s_m * velocity_m_s)
     return np.minimum(np.maximum(t, 0.0), law.max_tension_n)   # np.clip without its dispatch
 
 
 def strut_force_n(velocity_m_s, law: ElementLaw) -> np.ndarray:
-    """Strut law (7.1): F = F_s0 - C v (compression > 0)."""
-    return law.strut_force_n - law.damping_n_s_m * np.asarray(velocity_m_s)
+    """Strut law (7.1): F = F_s0 - C_strut v (compression > 0, N), v in m/s."""
+    return law.strut_force_n - law.strut_damping_n_s_m * np.asarray(velocity_m_s)
 
 
 def shear_torque_n_m(beta_rad, law: ElementLaw) -> np.ndarray:
@@ -151,7 +153,7 @@ def cable_coefficients(law: ElementLaw) -> CableCoefficients:
     dl = l0r - law.rest_length_shrunk_m
     return CableCoefficients(gain0_n=dk * l0r - kr * dl, gain1_n_m=-dk,
                              bias0_n=-law.resting_tension_n + kr * l0r, bias1_n_m=-kr,
-                             bias2_n_s_m=-law.damping_n_s_m, quadratic_n=-dk * dl)
+                             bias2_n_s_m=-law.cable_damping_n_s_m, quadratic_n=-dk * dl)
 
 
 def quadratic_states(command: np.ndarray, filtered: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -15,7 +15,9 @@ Definitions:
     mean over swings of the minimum strut length; length change: (stance - min) / stance;
   * duty factor (thesis footnote 12): swing time / step time;
   * area change: (max - min) / max of the body area;
-  * cable force change: max |T - F_s0/2| / (F_s0/2) over both H3 cables;
+  * cable force change: max |T - F_s0/2| / (F_s0/2) over both H3 cables, T the tension they
+    applied at every physics step after settling (the recorded extremes between samples: a
+    peak lasts less than a sampling period);
   * cable force change vs standing (``cable_force_change_standing``): max over the two H3
     cables of |T - T_rest| / T_rest, where T_rest is that cable's tension measured on the
     standing model (same config, flat ground, every foot locked, stance commands, after
@@ -141,6 +143,17 @@ def standing_tensions_n(config: dict) -> np.ndarray:
     return np.array(_standing_tensions(json.dumps(config, sort_keys=True)))
 
 
+def tension_extremes(traj: Trajectory, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(max, min) cable tensions (N) of the samples in ``mask`` (every sample if none is),
+    each (k, 2N): the extremes over every physics step since the previous sample where the
+    trajectory has them, else the sampled tensions (a trajectory saved before they existed)."""
+    mask = mask if mask.any() else np.ones_like(mask)
+    high, low = traj.cable_tension_max_n, traj.cable_tension_min_n
+    if high is None or low is None:
+        high = low = traj.cable_tension_n
+    return high[mask], low[mask]
+
+
 def swing_windows(traj: Trajectory, segment: int, settle_s: float) -> list[tuple[float, float]]:
     """(start, end) of every swing of segment ``segment`` (1-based) starting after ``settle_s``."""
     lifts = _events(traj, "liftoff", segment - 1)
@@ -256,11 +269,11 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
 
     area = traj.area_m2[after] if after.any() else traj.area_m2
     h3 = min(3, n)
-    tension = traj.cable_tension_n[after][:, 2 * h3 - 2: 2 * h3] if after.any() else traj.cable_tension_n
     rest = 0.5 * fs0
     standing = standing_tensions_n(traj.config)[2 * h3 - 2: 2 * h3]
-    h3_tension = traj.cable_tension_n[:, 2 * h3 - 2: 2 * h3]
-    h3_tension = h3_tension[after] if after.any() else h3_tension
+    # the H3 tensions' extremes at every physics step after settling (a peak between samples)
+    high, low = tension_extremes(traj, after)
+    h3_extremes = np.concatenate([high[:, 2 * h3 - 2: 2 * h3], low[:, 2 * h3 - 2: 2 * h3]])
     lifted = traj.leg_lift_command[:, legged].sum(1)
     contracting = (traj.cable_command.reshape(len(t), n, 2).mean(2) >= 0.5).sum(1)
     locked_any = (traj.grip_state == int(Grip.LOCKED)).any(1)
@@ -291,8 +304,8 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
         "step_time_s": seg_mean("step_time_s"),
         "duty_factor": seg_mean("duty_factor"),
         "area_change": float((area.max() - area.min()) / area.max()),
-        "cable_force_change": float(np.abs(tension - rest).max() / rest),
-        "cable_force_change_standing": float(np.max(np.abs(h3_tension - standing) / standing)),
+        "cable_force_change": float(np.abs(h3_extremes - rest).max() / rest),
+        "cable_force_change_standing": float(np.max(np.abs(h3_extremes - standing) / standing)),
         "max_legs_lifted": int(lifted.max()),
         "max_segments_contracting": int(contracting.max()),
         "detached": detached,

@@ -96,6 +96,11 @@ def velocity_sensor(element: str) -> str:
     return f"{element}_velocity"
 
 
+def tension_sensor(cable_name: str) -> str:
+    """Total actuator force on a cable's tendon (N, < 0 pulls): the tension it applied."""
+    return f"{cable_name}_tension"
+
+
 def terrain_geom(k: int) -> str:
     return f"{TERRAIN_PREFIX}_{k}"
 

@@ -26,9 +26,9 @@ from .terrain import Terrain, parse_terrain
 __all__ = ["HighLevel", "Simulation", "SimulationError", "State", "Trajectory", "read_state"]
 
 #: Raw per-sample buffers of Simulation._record.
-_RAW = ("state", "ten_length", "cable_velocity_m_s", "site_xz", "sensordata", "com_xz_m",
-        "cable_filtered_command", "cable_command", "grip_state", "leg_lift_command", "cpg_step",
-        "stride")
+_RAW = ("state", "ten_length", "site_xz", "sensordata", "com_xz_m", "cable_command",
+        "grip_state", "leg_lift_command", "cpg_step", "stride", "cable_tension_n",
+        "cable_tension_max_n", "cable_tension_min_n")
 # One mj_getState call records these, concatenated in this order (MuJoCo's mjtState order).
 _RECORDED_STATE = (mujoco.mjtState.mjSTATE_TIME | mujoco.mjtState.mjSTATE_QPOS
                    | mujoco.mjtState.mjSTATE_QVEL | mujoco.mjtState.mjSTATE_EQ_ACTIVE
@@ -44,7 +44,11 @@ class Trajectory:
     """Recorded arrays, one row per sample (``sim.record_period_s``).
 
     ``qpos`` and ``mocap_pos`` / ``eq_active`` allow an exact kinematic replay
-    (rendering). ``events`` lists (time_s, kind, leg) with kind ``touchdown`` or
+    (rendering). ``cable_tension_n`` is the tension each cable applied in the physics step
+    before the sample (:class:`caterpillar_mj.core.State`); ``cable_tension_max_n`` /
+    ``cable_tension_min_n`` are its extremes over every physics step since the previous
+    sample (``sim.steps_per_record`` of them; None in trajectories saved before they
+    existed), for measures of a peak. ``events`` lists (time_s, kind, leg) with kind ``touchdown`` or
     ``liftoff``; ``cpg_step`` / ``stride`` come from the high level (-1 without one).
     """
     time_s: np.ndarray
@@ -72,6 +76,8 @@ class Trajectory:
     seed: int
     failed: bool = False
     error: str = ""
+    cable_tension_max_n: np.ndarray | None = None
+    cable_tension_min_n: np.ndarray | None = None
 
     @property
     def n_segments(self) -> int:
@@ -225,7 +231,7 @@ class Simulation:
         if not (isinstance(duration_s, (int, float)) and math.isfinite(duration_s) and duration_s > 0):
             raise ValueError(f"duration_s: must be a positive number of seconds, got {duration_s!r}")
         dt = self.config.sim.timestep_s
-        per_sample = max(1, int(round(self.config.sim.record_period_s / dt)))
+        per_sample = self.config.sim.steps_per_record
         n_samples = int(round(duration_s / dt)) // per_sample
         rows: dict[str, list] = {k: [] for k in _RAW}
         bar = _progress(n_samples, progress, f"crawl {self.terrain.label}")
@@ -254,21 +260,24 @@ class Simulation:
         state = np.empty(self._state_size)   # time, qpos, qvel, eq_active, mocap_pos
         mujoco.mj_getState(self.model, d, state, _RECORDED_STATE)
         phase = self._phase() if self._phase is not None else (-1, -1)
+        tension = self.core.cable_tensions_n()
+        extremes = (views.tension_extremes_n(ix, d.history) if self.core.step_count > 0
+                    else (tension, tension))   # a reset state: no step since
         for key, value in (
                 ("state", state),
                 ("ten_length", d.ten_length[self._rec_tendons]),
-                ("cable_velocity_m_s", d.ten_velocity[ix.cable_tendon]),
                 ("site_xz", d.site_xpos[self._rec_sites][:, ::2]),
                 ("sensordata", d.sensordata[ix.touch_adr]),
                 ("com_xz_m", d.subtree_com[ix.bar_body[0]][::2].copy()),
-                ("cable_filtered_command", low.filtered_commands(d.time)),
                 ("cable_command", low.command.copy()),
                 ("grip_state", low.grip_states),
                 ("leg_lift_command", low.leg_lift.copy()),
                 ("cpg_step", phase[0]),
-                ("stride", phase[1])):
+                ("stride", phase[1]),
+                ("cable_tension_n", tension),
+                ("cable_tension_max_n", extremes[0]),
+                ("cable_tension_min_n", extremes[1])):
             rows[key].append(value)
-
 
     def _assemble(self, raw: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         return assemble(raw, self.index, self.low.law, self.model)
@@ -288,11 +297,12 @@ def assemble(raw: dict[str, np.ndarray], ix: views.ModelIndex, law: laws.Element
     ten, sites = raw.pop("ten_length"), raw.pop("site_xz")
     L, strut, shear = ten[:, :2 * n], ten[:, 2 * n:3 * n], ten[:, 3 * n:]
     feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2], sites[:, 2 * n + 2:]
-    vs, v, cf = qvel[:, ix.slide_dof], raw.pop("cable_velocity_m_s"), raw.pop("cable_filtered_command")
+    vs = qvel[:, ix.slide_dof]
     out = {k: raw[k] for k in ("time_s", "qpos", "mocap_pos", "eq_active", "cable_command",
-                               "grip_state", "leg_lift_command", "com_xz_m", "cpg_step", "stride")}
+                               "grip_state", "leg_lift_command", "com_xz_m", "cpg_step", "stride",
+                               "cable_tension_n", "cable_tension_max_n", "cable_tension_min_n")}
     out.update(
-        cable_length_m=L, cable_tension_n=laws.cable_tension_n(L, v, cf, law),
+        cable_length_m=L,
         strut_length_m=strut, strut_force_n=laws.strut_force_n(vs, law),
         bending_rad=qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos], shear_rad=shear,
         foot_contact=raw["sensordata"] > 0, foot_xz_m=feet,

@@ -58,6 +58,8 @@ class ModelIndex:
     has_leg: np.ndarray = None     # (N+1,) bool: bar j carries leg j
     gravity_adr: np.ndarray = None  # (N+1, 3) sensordata addresses of the gravity sensors, -1 where none
     com_velocity_adr: np.ndarray = None  # (3,) sensordata addresses of the body COM velocity
+    tension_adr: np.ndarray = None  # (2N,) sensordata addresses of the cable tension sensors
+    tension_history: np.ndarray = None  # (2N, k) data.history addresses of their last k values
 
     @classmethod
     def from_model(cls, model: mujoco.MjModel) -> "ModelIndex":
@@ -76,6 +78,7 @@ class ModelIndex:
         leg_or = lambda j, f: f() if has[j] else -1
         touch = lambda j: _id(model, O.mjOBJ_SENSOR, names.foot_touch(j) if has[j] else names.bar_touch(j))
         grav = [mujoco.mj_name2id(model, O.mjOBJ_SENSOR, names.gravity_sensor(j)) for j in legs]
+        tension = [_id(model, O.mjOBJ_SENSOR, names.tension_sensor(c)) for c in cables]
         return cls(
             n_segments=n,
             cable_tendon=arr(ten(c) for c in cables),
@@ -106,10 +109,46 @@ class ModelIndex:
                                   for k in grav], dtype=np.int64).reshape(-1, 3),
             com_velocity_adr=model.sensor_adr[_id(model, O.mjOBJ_SENSOR,
                                                   names.COM_VELOCITY_SENSOR)] + np.arange(3),
+            tension_adr=arr(model.sensor_adr[k] for k in tension),
+            tension_history=_history_values(model, tension),
         )
 
 
+def _history_values(model: mujoco.MjModel, sensors: list[int]) -> np.ndarray:
+    """(len(sensors), k) addresses in ``data.history`` of the k values that scalar sensors
+    ``sensors`` (each with ``nsample`` = k) hold of their last k physics steps.
+
+    MuJoCo's buffer of such a sensor, from ``sensor_historyadr``, is 2 + 2k numbers: two of
+    bookkeeping (the second the ring cursor), the k sample times, then the k values, in ring
+    order (docs/mujoco_notes.md). The order does not matter to the extremes read from it.
+    """
+    k = {int(model.sensor_history[i, 0]) for i in sensors}
+    if len(k) != 1 or min(k) < 1 or (model.sensor_dim[sensors] != 1).any():
+        raise ValueError(f"sensors {sensors}: expected scalar sensors with one nsample >= 1")
+    (k,) = k
+    return model.sensor_historyadr[sensors][:, None] + 2 + k + np.arange(k)[None, :]
+
+
 # --- reads (all return fresh arrays) ------------------------------------------------------
+
+def applied_cable_tensions_n(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """(2N,) tension (N) each cable applied in the last physics step (its tension sensor).
+
+    After ``mj_step`` this is the force of the step just taken (computed from the state
+    before it, as every derived quantity of ``MjData`` after a step); after ``mj_forward``,
+    of the current state. In the callback backend a reset's ``mj_forward`` runs without the
+    law, so there it reads 0 (:meth:`caterpillar_mj.core.Core.cable_tensions_n` knows).
+    """
+    return -data.sensordata[ix.tension_adr]
+
+
+def tension_extremes_n(ix: ModelIndex, history: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(max, min) over the last ``sim.steps_per_record`` physics steps of each cable's applied
+    tension (N), from ``data.history`` (or a batch's rows of it, (..., nhistory)): (..., 2N) each."""
+    values = -history[..., ix.tension_history]
+    return values.max(-1), values.min(-1)
+
+
 
 def cable_lengths_m(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
     return data.ten_length[ix.cable_tendon]

@@ -515,5 +515,37 @@
     <contact geom1="foot_7" body2="world" name="foot_7_touch"/>
     <contact geom1="foot_8" body2="world" name="foot_8_touch"/>
     <subtreelinvel body="bar_0" name="body_com_velocity"/>
+
+    <tendonactuatorfrc tendon="cable_1_top" name="cable_1_top_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_1_bottom" name="cable_1_bottom_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_2_top" name="cable_2_top_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_2_bottom" name="cable_2_bottom_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_3_top" name="cable_3_top_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_3_bottom" name="cable_3_bottom_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_4_top" name="cable_4_top_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_4_bottom" name="cable_4_bottom_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_5_top" name="cable_5_top_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_5_bottom" name="cable_5_bottom_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_6_top" name="cable_6_top_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_6_bottom" name="cable_6_bottom_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_7_top" name="cable_7_top_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_7_bottom" name="cable_7_bottom_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_8_top" name="cable_8_top_tension" nsample="8"/>
+
+    <tendonactuatorfrc tendon="cable_8_bottom" name="cable_8_bottom_tension" nsample="8"/>
   </sensor>
 </mujoco>

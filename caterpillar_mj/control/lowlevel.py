@@ -335,7 +335,7 @@ class LowLevelController:
         as_built = (not model.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_CLAMPCTRL
                     and model.actuator_ctrllimited[acts].all()
                     and np.allclose(model.actuator_ctrlrange[acts], [-tmax, 0.0])
-                    and np.allclose(model.actuator_biasprm[acts, 2], -law.damping_n_s_m)
+                    and np.allclose(model.actuator_biasprm[acts, 2], -law.cable_damping_n_s_m)
                     and model.tendon_actfrclimited[tendons].all()
                     and np.allclose(model.tendon_actfrcrange[tendons], [-tmax, 0.0]))
         if not as_built:

@@ -10,7 +10,8 @@ out. Two kinds of field:
   ``mocap_pos``, ``eq_active``. Writable; a write is the world's state at its next call.
   ``eq_active`` is float (1.0 on, 0.0 off), as ``mujoco.batch`` binds it.
 * **derived** (:data:`DERIVED_FIELDS`): ``ten_length``, ``ten_velocity``, ``site_xpos``,
-  ``sensordata``, ``subtree_com``, ``xmat``. Read-only; after :meth:`Engine.step` they are
+  ``sensordata``, ``subtree_com``, ``xmat``, ``history`` (the sensors' sample buffers: the
+  recorder reads the cable tensions of every step from it). Read-only; after :meth:`Engine.step` they are
   those of the state before the last substep, exactly as ``MjData`` after ``mj_step``, and
   after :meth:`Engine.forward` those of the current state.
 
@@ -29,7 +30,8 @@ import numpy as np
 #: Fields that are the worlds' state: writable between calls.
 STATE_FIELDS = ("time", "qpos", "qvel", "act", "ctrl", "mocap_pos", "eq_active")
 #: Fields computed by the engine: read-only host copies.
-DERIVED_FIELDS = ("ten_length", "ten_velocity", "site_xpos", "sensordata", "subtree_com", "xmat")
+DERIVED_FIELDS = ("ten_length", "ten_velocity", "site_xpos", "sensordata", "subtree_com", "xmat",
+                  "history")
 
 
 class EngineError(RuntimeError):

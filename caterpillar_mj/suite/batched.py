@@ -297,7 +297,8 @@ class BatchedEnvironment:
         cf = filtered_commands_rows(lows, field("time")[run])
         body = body_observations(ix, field("ten_length")[run], field("ten_velocity")[run],
                                  field("qpos")[run], field("sensordata")[run], cf,
-                                 self.batch.legs.grip[run], lows[0].law)
+                                 self.batch.legs.grip[run], lows[0].law,
+                                 np.array([cores[w].step_count > 0 for w in run.tolist()]))
         adr = int(ix.com_velocity_adr[0])
         surfaces = self._meter.measure_rows(
             field("subtree_com")[run, int(ix.bar_body[0])], field("sensordata")[run, adr:adr + 3],

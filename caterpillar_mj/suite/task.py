@@ -17,6 +17,7 @@ from dm_env import specs
 
 from .. import laws, names
 from ..control.hierarchy import HighLevelController
+from ..core import cable_tensions_n
 from ..control.legs import Grip
 from ..metrics import BEHIND_BAR_LENGTHS, DETACH_BAR_LENGTHS, THESIS, off_surface
 from .physics import Physics, SurfaceState
@@ -322,12 +323,12 @@ def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
     r, low = physics._reads, physics.low
     return body_observations(r.index, r.ten_length, r.ten_velocity, r.qpos, r.sensordata,
                              low.filtered_commands(physics.data.ptr.time), low.grip_states,
-                             low.law)
+                             low.law, physics._require_core().step_count > 0)
 
 
 def body_observations(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
                       qpos: np.ndarray, sensordata: np.ndarray, cf: np.ndarray,
-                      grip: np.ndarray, law: laws.ElementLaw) -> dict[str, np.ndarray]:
+                      grip: np.ndarray, law: laws.ElementLaw, stepped) -> dict[str, np.ndarray]:
     """The body's observations (float64 arrays, SI units) in the order of ``docs/suite.md``:
     the :class:`caterpillar_mj.State` fields an agent sees, read without the rest of the
     snapshot (areas, positions) that :meth:`Physics.snapshot` also computes; the same
@@ -337,13 +338,15 @@ def body_observations(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
     ``sensordata``, the filtered cable commands ``cf`` (2N,) and the grip states (N+1,)), or
     of R worlds of one model at once (each of those with a leading (R,) axis; a batch):
     every entry is elementwise, so a world's numbers are the same either way. ``law``: the
-    element law (the worlds share one config).
+    element law (the worlds share one config). ``stepped`` (bool, or (R,) bools): a physics
+    step ran since the world's reset (the cable tension is the one applied in that step:
+    :func:`caterpillar_mj.core.cable_tensions_n`).
     """
     ix = index   # (every field indexed on its last axis: one world or rows of worlds)
     length = ten_length[..., ix.cable_tendon]
     velocity = ten_velocity[..., ix.cable_tendon]
     return {"cable_length": length, "cable_velocity": velocity,
-            "cable_tension": laws.cable_tension_n(length, velocity, cf, law),
+            "cable_tension": cable_tensions_n(ix, sensordata, stepped, length, velocity, cf, law),
             "cable_command": cf,
             "strut_length": ten_length[..., ix.strut_tendon],
             "bending": qpos[..., ix.hinge_post_qpos] + qpos[..., ix.hinge_ant_qpos],
