@@ -310,6 +310,7 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
         batch_repeats: repeats of the batched-worlds benchmark (None: ``repeats``; 0 skips).
     """
     log = log or (lambda s: None)
+    machine = machine_context()
     base = config or default_config()
     cb = base.replace(**{"controller.backend": "callback"})
     nat = base.replace(**{"controller.backend": "native"})
@@ -347,7 +348,7 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
                    "contact_timeconst_s": base.sim.contact_timeconst_s,
                    "integrator": base.sim.integrator, "record_period_s": base.sim.record_period_s},
         "repeats": repeats, "crawl_s": crawl_s, "cpus": os.cpu_count(),
-        "machine": machine_context(),
+        "machine": machine,
         "rtf": {k: _median(v) for k, v in per.items()},
         "rtf_per_repeat": per,
         "steps_per_s": {"bare": _median(per["bare"]) / base.sim.timestep_s,
@@ -423,6 +424,7 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
         result["peak_memory_mib"] = {
             "callback": peak_memory_mib(cb, memory_crawl_s),
             "native": peak_memory_mib(nat, memory_crawl_s), "crawl_s": memory_crawl_s}
+    machine["load_end"] = _load()
     return result
 
 
@@ -500,12 +502,21 @@ def _cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
+def _load() -> list[float] | None:
+    """The machine's load averages over 1, 5 and 15 minutes (None where unknown)."""
+    try:
+        return [round(x, 2) for x in os.getloadavg()]
+    except (AttributeError, OSError):
+        return None
+
+
 def machine_context() -> dict[str, Any]:
-    """Where and with what a benchmark ran: date (UTC), CPU, cores, Python and library versions."""
+    """Where and with what a benchmark ran: date (UTC), CPU, cores, Python and library
+    versions, the load average at the start (:func:`run_bench` adds the one at the end)."""
     return {"date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
             "cpu": _cpu_model(), "cpus": os.cpu_count(), "system": platform.system(),
             "python": platform.python_version(), "mujoco": mujoco.__version__,
-            "numpy": np.__version__}
+            "numpy": np.__version__, "load_start": _load()}
 
 
 #: The marker comments around the block of :func:`format_markdown` that README.md copies.
@@ -577,6 +588,10 @@ def format_block(res: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
+def _fmt_load(load) -> str:
+    return ", ".join(f"{x:.2f}" for x in load) if load else "?"
+
+
 def _per_repeat(res: dict[str, Any]) -> list[str]:
     """Rows of every repeat's values: real-time factors, ratios, shares (%), times (us)."""
     def row(name, values, kind):
@@ -615,6 +630,10 @@ def format_markdown(res: dict[str, Any]) -> str:
         f"{mc.get('system', '?')} |",
         f"| software | Python {mc.get('python', '?')}, MuJoCo {mc.get('mujoco', '?')}, "
         f"numpy {mc.get('numpy', '?')} |",
+        *([f"| load average | {_fmt_load(mc.get('load_start'))} at the start, "
+           f"{_fmt_load(mc.get('load_end'))} at the end (1, 5, 15 min; the run itself adds up to "
+           "the core count, more means other processes competed for the cores) |"]
+          if mc.get("load_start") or mc.get("load_end") else []),
         f"| run | {kind}; {_repeats(res)} |",
         f"| model | the defaults: timestep {cfg['timestep_s'] * 1e3:g} ms ({cfg['integrator']}), "
         f"control period {cfg['control_period_s'] * 1e3:g} ms |",

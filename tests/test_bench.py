@@ -32,6 +32,7 @@ def test_bench_runs_and_reports_ratios(res):
     assert 0 < res["batch_manduca"]["controller_share"] < 1 and "Manduca" in table
     assert "BatchSimulation" in table and "vector env" in table
     assert res["machine"]["cpus"] >= 1 and res["machine"]["mujoco"]
+    assert len(res["machine"]["load_start"]) == 3 and len(res["machine"]["load_end"]) == 3
     json.dumps(res)   # the --json output is plain JSON
 
 
@@ -45,6 +46,7 @@ def test_markdown_page_holds_the_table_its_context_and_one_block(res):
     assert format_table(res) in page               # every row, as printed
     assert "BatchSimulation" in block and "vector env" in block and "MiB" in block
     assert "## Per repeat" in page and "`rtf.crawl_callback`" in page
+    assert "| load average |" in page
 
 
 def test_readme_block_is_copied_and_checked(res, tmp_path):
