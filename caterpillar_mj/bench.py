@@ -631,8 +631,9 @@ def format_markdown(res: dict[str, Any]) -> str:
         f"| software | Python {mc.get('python', '?')}, MuJoCo {mc.get('mujoco', '?')}, "
         f"numpy {mc.get('numpy', '?')} |",
         *([f"| load average | {_fmt_load(mc.get('load_start'))} at the start, "
-           f"{_fmt_load(mc.get('load_end'))} at the end (1, 5, 15 min; the run itself adds up to "
-           "the core count, more means other processes competed for the cores) |"]
+           f"{_fmt_load(mc.get('load_end'))} at the end (1, 5, 15 min; the bench keeps about one "
+           "core busy, two in the sweep and the batched rows; more means other processes "
+           "competed for the cores) |"]
           if mc.get("load_start") or mc.get("load_end") else []),
         f"| run | {kind}; {_repeats(res)} |",
         f"| model | the defaults: timestep {cfg['timestep_s'] * 1e3:g} ms ({cfg['integrator']}), "
