@@ -39,11 +39,11 @@ models: setup
 # from docs/benchmarks.md without benchmarking.
 bench: setup
 	mkdir -p $(OUT)
-	$(BIN)/python -m caterpillar_mj.bench $(BENCH) --json $(OUT)/bench.json \
+	$(BIN)/caterpillar-mj bench $(BENCH) --json $(OUT)/bench.json \
 	  --markdown docs/benchmarks.md --readme README.md
 
 bench-readme: setup
-	$(BIN)/python -m caterpillar_mj.bench --no-run --markdown docs/benchmarks.md --readme README.md
+	$(BIN)/caterpillar-mj bench --no-run --markdown docs/benchmarks.md --readme README.md
 
 # Build the wheel and check it in a fresh virtual environment outside the checkout (as CI does).
 check-wheel:

@@ -145,8 +145,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", type=pathlib.Path, help="write the results as JSON")
 
     p = sub.add_parser("bench", help="benchmarks, as ratios measured in one run")
-    p.add_argument("--json", type=pathlib.Path)
-    p.add_argument("--quick", action="store_true", help="fewer repeats")
+    from .bench import add_arguments as add_bench_arguments
+    add_bench_arguments(p)
     return parser
 
 
@@ -323,7 +323,7 @@ def _check_creatable_dir(path: pathlib.Path | None, option: str) -> None:
 # Output paths of each subcommand, checked before the subcommand does any work.
 _OUTPUT_FILES = {"crawl": ("json", "video", "trajectory"), "segment": ("json",),
                  "study": ("json", "plot"),
-                 "render": ("out",), "bench": ("json",), "evaluate": ("video", "json")}
+                 "render": ("out",), "bench": ("json", "markdown"), "evaluate": ("video", "json")}
 _OUTPUT_DIRS = {"crawl": ("plots",), "generate": ("out",), "sweep": ("out",), "train": ("out",)}
 
 

@@ -4,7 +4,7 @@
 Usage:
     python scripts/benchmark.py [--quick] [--json FILE]
 
-Prints the markdown table of docs/performance.md: real-time factors of the full crawl
+Prints the generated page docs/benchmarks.md: real-time factors of the full crawl
 (callback and native backends), the bare step rate of the same model, dm-control's
 swimmer6 as a reference, sweep throughput with 1 and 2 workers and the peak memory of one
 crawl process; every ratio is measured in the same run, interleaved, median of repeats.
