@@ -341,7 +341,9 @@ class BatchSimulation:
         self.initial_noise_m = noise
         if not seeds:
             raise ValueError("seeds: need at least one seed (one world each)")
-        self.batch = BatchCore(configs, parse_terrain(terrain, seed=seeds[0]), threads, engine)
+        terrain = parse_terrain(terrain, seed=seeds[0],
+                                body_length_m=configs[0].geometry.body_length_m)
+        self.batch = BatchCore(configs, terrain, threads, engine)
         b = self.batch
         self.configs, self.terrain, self.models, self.model = b.configs, b.terrain, b.models, b.model
         self.engine, self.engine_name, self.expanded_fields = b.engine, b.engine_name, b.expanded_fields

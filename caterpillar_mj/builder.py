@@ -78,7 +78,7 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
             (used for ``models/caterpillar.xml``).
     """
     config = config or default_config()
-    terrain = parse_terrain(terrain)
+    terrain = parse_terrain(terrain, body_length_m=config.geometry.body_length_m)
     g, cab, st = config.geometry, config.cable, config.strut
     n, b, s0 = g.n_segments, g.bar_length_m, g.strut_length_m
     native = config.controller.backend == "native"

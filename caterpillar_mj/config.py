@@ -139,6 +139,11 @@ class Geometry(_Section):
     scale: float = _f(0.4, 3.0, default=1.0)            # size factor k, applied when the config is built
 
     @property
+    def body_length_m(self) -> float:
+        """Tail to head along the body at its initial stance: N x strut_length_m (m)."""
+        return self.n_segments * self.strut_length_m
+
+    @property
     def pin_offset_m(self) -> float:
         """Bar bottom to the grip pin (the foot centre) along the bar: h - foot radius (m)."""
         return self.leg_length_m - self.foot_radius_m

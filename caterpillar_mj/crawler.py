@@ -56,7 +56,7 @@ def crawl(terrain="flat", duration_s: float = 30.0, config: Config | None = None
     if (isinstance(duration_s, bool) or not isinstance(duration_s, (int, float, np.number))
             or not (math.isfinite(duration_s) and duration_s > 0)):
         raise ValueError(f"duration_s: expected a positive number of seconds, got {duration_s!r}")
-    terrain = parse_terrain(terrain, seed=seed)
+    terrain = parse_terrain(terrain, seed=seed, body_length_m=config.geometry.body_length_m)
     check_duration(config, duration_s)
     with Simulation(config, terrain, seed=seed) as sim:
         traj = sim.run(duration_s, progress=progress)

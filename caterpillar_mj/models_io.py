@@ -48,7 +48,7 @@ def scene_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
     same terrain (the simulation's own model; a test checks it).
     """
     config = config or default_config()
-    terrain = parse_terrain(terrain)
+    terrain = parse_terrain(terrain, body_length_m=config.geometry.body_length_m)
     spec = build_spec(config, terrain)
     robot = build_spec(config, "flat", robot_only=True)
     lines = [f'<mujoco model="caterpillar_{terrain.name}">',

@@ -132,7 +132,9 @@ class Simulation:
                  spec_hook: "Callable[[mujoco.MjSpec], None] | None" = None):
         # sim.randomize: this run's parameters drawn from the seed (unchanged when disabled)
         self.config, noise_m = randomize.draw(config or default_config(), seed)
-        self.terrain = parse_terrain(terrain, seed=seed)   # a random profile: the run's seed
+        # a random profile: the run's seed; a default run-up: the body's
+        self.terrain = parse_terrain(terrain, seed=seed,
+                                     body_length_m=self.config.geometry.body_length_m)
         self.seed = int(seed)
         self.initial_noise_m = float(initial_noise_m) or noise_m
         self.model = Core.compile(self.config, self.terrain, spec_hook)

@@ -9,8 +9,9 @@ which is the tangent turned +90 degrees in the (x, z) plane. On the ceiling
 Terrain strings (parameters in SI units / degrees, defaults in brackets):
 
 * ``flat``: the ground plane z = 0;
-* ``incline:angle_deg=30`` (angle_deg [30] in 0..90, radius_m [0.01] of the rounded
-  transition, run_up_m [0.05] of flat before it);
+* ``incline:angle_deg=30`` (angle_deg [30] in 0..90, radius_m [0.02] of the rounded
+  transition, run_up_m of flat before it [from the body: :func:`default_run_up_m`, 0.05 for
+  the thesis body, 0.075 for Manduca's] in 0.02..1);
 * ``vertical`` (radius_m, run_up_m as for incline; a 90 degree incline);
 * ``curved`` (radius_m [0.03], angle_deg [30], run_up_m): a bump, concave-convex-concave;
 * ``upside_down``: the underside of a ceiling, gravity unchanged;
@@ -369,6 +370,19 @@ def _float_param(params: Mapping[str, Any], name: str, default: float, lo: float
 # the body over it. A longer body needs a longer ``run_up_m`` (it must spawn on the flat).
 START_S_M = 0.01
 RUN_UP_M = 0.05
+#: A default run-up leaves the head this far (m) short of its end (the thesis body: ~4 mm).
+RUN_UP_HEAD_ROOM_M = 0.004
+#: Terrains that start with a run-up (``run_up_m``).
+RUN_UP_TERRAINS = frozenset({"incline", "vertical", "curved", "ledge", "step", "gap", "rough"})
+
+
+def default_run_up_m(body_length_m: float) -> float:
+    """The run-up (m) of a terrain whose string gives none, for a body ``body_length_m`` long
+    (tail to head, m): the tail at :data:`START_S_M`, the body, :data:`RUN_UP_HEAD_ROOM_M`
+    beyond the head, rounded up to whole 5 mm, and at least :data:`RUN_UP_M`. The thesis
+    body (8 x 4.45 mm) gets 0.05 m, Manduca's (11 x 5.54 mm) 0.075 m."""
+    need_mm = (START_S_M + body_length_m + RUN_UP_HEAD_ROOM_M) * 1e3
+    return max(RUN_UP_M, math.ceil(need_mm / 5.0 - 1e-9) * 5 / 1000)
 TERRAIN_LENGTH_M = 0.4   # beyond the run-up: several minutes of crawling at ~2 mm/s
 TRANSITION_RADIUS_M = 0.02
 
@@ -582,7 +596,8 @@ def _no_params(name: str, params: Mapping[str, Any], allowed: tuple[str, ...]) -
             raise TerrainError(f"{name}.{key}", f"unknown parameter; allowed: {hint}")
 
 
-def parse_terrain(spec: "str | Terrain | Mapping[str, Any]", seed: int | None = None) -> Terrain:
+def parse_terrain(spec: "str | Terrain | Mapping[str, Any]", seed: int | None = None,
+                  body_length_m: float | None = None) -> Terrain:
     """Turn ``name:key=value,...``, a YAML file path or a mapping into a :class:`Terrain`.
 
     Args:
@@ -592,6 +607,9 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]", seed: int | None = 
             gives no ``seed`` parameter (default 0). The label then carries the seed used,
             so that ``parse_terrain(terrain.label)`` gives the same profile back. A Terrain
             is returned unchanged.
+        body_length_m: the body that will crawl on it (m, ``Geometry.body_length_m``): a
+            terrain with a run-up whose spec gives no ``run_up_m`` gets
+            :func:`default_run_up_m` of it (None: :data:`RUN_UP_M`). The label carries it.
 
     Raises:
         TerrainError: unknown name, unknown or repeated parameter, or a value out of range.
@@ -611,7 +629,7 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]", seed: int | None = 
     elif isinstance(spec, str):
         text = spec.strip()
         if text.endswith((".yaml", ".yml")):
-            return parse_terrain(_read_terrain_file(pathlib.Path(text)), seed)
+            return parse_terrain(_read_terrain_file(pathlib.Path(text)), seed, body_length_m)
         name, _, rest = text.partition(":")
         name = name.strip()
         params = {}
@@ -633,6 +651,8 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]", seed: int | None = 
                            "or a .yaml file")
     if name in SEEDED_TERRAINS and "seed" not in params:
         params["seed"] = 0 if seed is None else int(seed)
+    if name in RUN_UP_TERRAINS and "run_up_m" not in params and body_length_m is not None:
+        params["run_up_m"] = default_run_up_m(body_length_m)
     return TERRAINS[name](**params)
 
 

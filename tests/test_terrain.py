@@ -8,6 +8,7 @@ import pytest
 
 import caterpillar_mj as cm
 from caterpillar_mj import names
+from caterpillar_mj import terrain as terrain_module
 from caterpillar_mj.control.legs import Grip
 from caterpillar_mj.terrain import TERRAINS, TerrainError, parse_terrain
 
@@ -210,3 +211,37 @@ def test_stands_one_second_on_every_terrain(spec, config):
     assert np.abs(height - config.geometry.foot_radius_m).max() < 20e-6
     _, _, com_height = terrain.project(traj.com_xz_m)
     assert np.all(com_height > 0), "the body is on the surface's side"
+
+
+# --- run-up defaults from the body ----------------------------------------------------------
+
+RUN_UP_SPECS = ("incline", "vertical", "curved", "ledge", "step", "gap", "rough")
+
+
+@pytest.mark.parametrize("name", RUN_UP_SPECS)
+@pytest.mark.parametrize("config_name, expected_m", [("caterpillar", 0.05), ("manduca", 0.075)])
+def test_default_run_up_follows_the_body(name, config_name, expected_m):
+    """A terrain string without ``run_up_m`` gets the body's run-up: the thesis body's 50 mm
+    (its head 4.4 mm short of the transition) and Manduca's 75 mm (61 mm body: 4.1 mm short),
+    the body spawns on it, and the label carries it; an explicit value is kept."""
+    g = cm.load_config(config_name).geometry
+    t = parse_terrain(name, body_length_m=g.body_length_m)
+    assert t.params["run_up_m"] == expected_m
+    assert t.start_s_m + g.body_length_m + 4e-3 <= t.pieces[0].length_m
+    t.check_fits(g.body_length_m)
+    assert parse_terrain(t.label) == t
+    explicit = parse_terrain(f"{name}:run_up_m=0.3", body_length_m=g.body_length_m)
+    assert explicit.params["run_up_m"] == 0.3
+    assert parse_terrain(name).params["run_up_m"] == terrain_module.RUN_UP_M   # no body given
+
+
+def test_default_run_up_rounds_up_to_5_mm():
+    assert terrain_module.default_run_up_m(0.0) == 0.05
+    assert terrain_module.default_run_up_m(0.0361) == 0.055   # 50.1 mm needed
+    assert terrain_module.default_run_up_m(0.2) == 0.215      # 214 mm needed
+
+
+def test_an_explicit_run_up_too_short_for_the_body_names_the_field():
+    config = cm.load_config("manduca")
+    with pytest.raises(TerrainError, match=r"^vertical\.run_up_m: 0\.05 is too short"):
+        cm.Simulation(config, "vertical:run_up_m=0.05")

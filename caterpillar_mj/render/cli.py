@@ -34,7 +34,7 @@ def cli_render(args: argparse.Namespace, config: Config) -> int:
     out = validate_video_path(args.out)
     trajectory = load_trajectory(args.trajectory) if args.trajectory is not None else None
     if trajectory is None:
-        parse_terrain(args.terrain)
+        parse_terrain(args.terrain, body_length_m=config.geometry.body_length_m)
     announced_backend()
     if trajectory is None:
         with Simulation(config, args.terrain, seed=args.seed) as sim:

@@ -95,7 +95,8 @@ def _hard_ground(terrain: str, time_limit, random, environment_kwargs, action_mo
         state = random if isinstance(random, np.random.RandomState) else np.random.RandomState()
         seed, random = int(state.randint(2 ** 31)), state
     config = randomize.draw(config or default_config(), seed)[0]
-    return make_environment(parse_terrain(terrain, seed=seed), time_limit, random,
+    terrain = parse_terrain(terrain, seed=seed, body_length_m=config.geometry.body_length_m)
+    return make_environment(terrain, time_limit, random,
                             environment_kwargs, action_mode=action_mode, config=config)
 
 

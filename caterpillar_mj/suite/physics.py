@@ -99,7 +99,7 @@ class Physics(mujoco.Physics):
             terrain: terrain string or Terrain.
         """
         config = config or default_config()
-        terrain = parse_terrain(terrain)
+        terrain = parse_terrain(terrain, body_length_m=config.geometry.body_length_m)
         model = Core.compile(config, terrain)
         physics = cls.from_model(mujoco.wrapper.MjModel(model))
         # No trailing mj_step1: the control tick then reads the same (one physics step old)

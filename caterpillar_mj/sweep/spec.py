@@ -122,7 +122,9 @@ def parse_spec(data: Mapping[str, Any], base_dir: str | os.PathLike | None = Non
     for (text, terrain), (overrides, config), seed in itertools.product(
             terrains, zip(combos, configs), seeds):
         config_dict = config.to_dict()
-        terrain = parse_terrain(text, seed=seed) if terrain.name in SEEDED_TERRAINS else terrain
+        # this run's terrain: a random profile from its seed, a default run-up from its body
+        terrain = parse_terrain(text, seed=seed if terrain.name in SEEDED_TERRAINS else None,
+                                body_length_m=config.geometry.body_length_m)
         digest = run_hash(config_dict, terrain.label, seed, duration)
         if digest in seen:   # e.g. "incline" and "incline:angle_deg=30": one run
             continue
