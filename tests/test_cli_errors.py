@@ -6,6 +6,7 @@ places are paths under a regular file and /proc.
 
 from __future__ import annotations
 
+import argparse
 import subprocess
 import sys
 
@@ -135,6 +136,18 @@ CASES = {
         (["sweep", "spec.yaml", "--out", "afile/o"], "not a folder"),
         (["sweep", "spec.yaml", "--out", "/proc/o"], "not writable"),
     ],
+    "study": [
+        (["study", "nonsense"], "invalid choice"),
+        (["study", "tetanic-table", "--json", "afile/s.json"], "afile"),
+    ],
+    "train": [
+        (["train", "crawl", "--action-mode", "x", "--iterations", "1", "--out", "o"], "invalid choice"),
+        (["train", "crawl", "--action-mode", "direct", "--iterations", "0", "--out", "o"],
+         "--iterations"),
+    ],
+    "evaluate": [
+        (["evaluate", "nofile.npz", "crawl"], "no such file"),
+    ],
     "bench": [
         (["bench", "--bogus"], "unrecognized"),
         (["bench", "--json", "/proc/b.json"], "not writable"),
@@ -189,8 +202,10 @@ def test_help_exits_0(capsys):
     assert "crawl" in capsys.readouterr().out
 
 
-def test_case_counts(capsys):
-    """Not a check: the number of bad-argument cases per subcommand (pytest -s)."""
-    with capsys.disabled():
-        print("\n  bad CLI arguments: " + ", ".join(f"{k} {len(v)}" for k, v in CASES.items())
-              + f" (total {len(ALL)}), each exit 2 with one line", end="")
+def test_every_subcommand_has_bad_argument_cases():
+    """CASES covers the top level and every subcommand of the parser (a new subcommand
+    without a bad-argument case fails here)."""
+    subcommands = next(a for a in cli.build_parser()._actions
+                       if isinstance(a, argparse._SubParsersAction)).choices
+    assert set(CASES) == {"top"} | set(subcommands)
+    assert all(CASES.values()), [k for k, v in CASES.items() if not v]

@@ -318,14 +318,6 @@ def _simulate(config, terrain="flat", duration_s=0.5):
     return traj, counts, [str(w.message) for w in caught]
 
 
-OUTCOMES: dict[str, dict[str, int]] = {}   # entry point -> outcome -> count (for the report)
-
-
-def _count(entry: str, outcome: str) -> None:
-    OUTCOMES.setdefault(entry, {}).setdefault(outcome, 0)
-    OUTCOMES[entry][outcome] += 1
-
-
 @settings(max_examples=300, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(any_overrides())
@@ -338,7 +330,6 @@ def test_any_config_value_is_refused_by_name_or_runs_cleanly(overrides):
         config = cm.load_config(overrides=overrides)
     except ConfigError as exc:
         assert _names_a_key(exc, overrides), (overrides, str(exc))
-        _count("config", "ConfigError")
         return
     try:
         sim_config = config
@@ -348,14 +339,11 @@ def test_any_config_value_is_refused_by_name_or_runs_cleanly(overrides):
         traj, counts, py_warnings = _simulate(sim_config, duration_s=duration)
     except (ConfigError, TerrainError) as exc:   # e.g. the CPG needs >= 4 segments
         assert _names_a_key(exc, overrides), (overrides, str(exc))
-        _count("config", "ConfigError at build")
         return
     if traj.failed:
         assert traj.error.startswith("t = "), traj.error
-        _count("config", "failed run (SimulationError)")
     else:
         assert not any(counts), (overrides, counts)
-        _count("config", "ran clean")
 
 
 @settings(max_examples=60, deadline=None, derandomize=True, database=None,
@@ -369,18 +357,15 @@ def test_plausible_configs_simulate_without_warnings(overrides):
         config = cm.load_config(overrides=overrides)
     except ConfigError as exc:
         assert _names_a_key(exc, overrides), (overrides, str(exc))
-        _count("config (plausible)", "ConfigError")
         return
     try:
         traj, counts, py_warnings = _simulate(config)
     except TerrainError as exc:   # a body too long for the flat start
         assert _names_a_key(exc, overrides) or "body" in str(exc), (overrides, str(exc))
-        _count("config (plausible)", "TerrainError at build")
         return
     assert not traj.failed, (overrides, traj.error)
     assert not any(counts), (overrides, counts)
     assert not py_warnings, (overrides, py_warnings)
-    _count("config (plausible)", "ran clean")
 
 
 @pytest.mark.parametrize("overrides, field", [
@@ -433,18 +418,15 @@ def test_any_terrain_string_is_refused_by_name_or_runs_cleanly(text):
         name = text.partition(":")[0].strip()
         assert exc.field == "terrain" or exc.field.startswith(("terrain.", f"{name}.")), (
             text, str(exc))
-        _count("terrain string", "TerrainError")
         return
     assert parse_terrain(terrain.label) == terrain   # the label reads back
     try:
         traj, counts, _ = _simulate(CONFIG, terrain)
     except TerrainError as exc:   # run-up too short for the body
         assert exc.field == f"{terrain.name}.run_up_m", str(exc)
-        _count("terrain string", "TerrainError at build")
         return
     assert not traj.failed, (text, traj.error)
     assert not any(counts), (text, counts)
-    _count("terrain string", "ran clean")
 
 
 @st.composite
@@ -472,11 +454,9 @@ def test_in_range_terrain_parameters_stand_or_name_the_run_up(spec):
         assert exc.field == f"{terrain.name}.run_up_m" and "must be >=" in str(exc)
         body = CONFIG.geometry.n_segments * CONFIG.geometry.strut_length_m
         assert terrain.params["run_up_m"] < terrain.start_s_m + body
-        _count("terrain (in range)", "TerrainError run_up_m")
         return
     assert not traj.failed, (spec, traj.error)
     assert not any(counts) and not py_warnings, (spec, counts, py_warnings)
-    _count("terrain (in range)", "ran clean")
 
 
 @pytest.mark.parametrize("spec, field", [
@@ -543,8 +523,6 @@ def test_broken_config_files_raise_config_error(tmp_path):
             assert name.startswith("truncated"), name
             outcomes["valid"] += 1
     assert outcomes["ConfigError"] >= 13
-    for k, v in outcomes.items():
-        OUTCOMES.setdefault("config file", {})[k] = v
 
 
 def test_broken_terrain_files_raise_terrain_error(tmp_path):
@@ -562,7 +540,7 @@ def test_broken_terrain_files_raise_terrain_error(tmp_path):
     good.write_text("params: {angle_deg: 45}\n")
     with pytest.raises(TerrainError, match="name"):
         parse_terrain(str(good))
-    OUTCOMES.setdefault("terrain file", {})["TerrainError"] = n + 1
+    assert n >= 10, n
 
 
 
@@ -615,7 +593,6 @@ def test_crawl_api_refuses_bad_arguments_by_name(kwargs, field):
     with pytest.raises((ValueError, TypeError)) as err:
         cm.crawl(**args)
     assert str(err.value).startswith(field + ":"), str(err.value)
-    _count("crawl() API", type(err.value).__name__)
 
 
 def test_simulation_run_refuses_bad_durations():
@@ -623,12 +600,5 @@ def test_simulation_run_refuses_bad_durations():
         for bad in (-1.0, 0.0, float("nan"), float("inf"), "1"):
             with pytest.raises(ValueError, match="^duration_s:"):
                 sim.run(bad)
-            _count("Simulation.run()", "ValueError")
         assert sim.time_s == 0.0, "nothing was simulated"
 
-
-def test_report_outcome_counts(capsys):
-    """Not a check: prints the bad-input outcome counts gathered in this file (pytest -s)."""
-    with capsys.disabled():
-        for entry, counts in OUTCOMES.items():
-            print(f"\n  bad input via {entry}: {sum(counts.values())} cases: {counts}", end="")
