@@ -24,7 +24,6 @@ import dataclasses
 import io
 import math
 import multiprocessing
-import os
 import pathlib
 import sys
 import time
@@ -32,6 +31,7 @@ from typing import Callable
 
 import numpy as np
 
+from . import fileio
 from .errors import FieldError
 
 #: Clock features: period (s) and number of harmonics. 2 s is about the thesis stride
@@ -118,7 +118,7 @@ class Policy:
                  episode_s=self.episode_s, iteration=self.iteration, seed=self.seed,
                  count=self.count,
                  clock_period_s=CLOCK_PERIOD_S, clock_harmonics=CLOCK_HARMONICS)
-        _atomic_write(path, buf.getvalue())
+        fileio.atomic_write(path, buf.getvalue(), suffix=".tmp.npz")
 
     @classmethod
     def load(cls, path: pathlib.Path) -> "Policy":
@@ -152,17 +152,6 @@ def raw_features(obs: np.ndarray, time_s: float) -> np.ndarray:
     w = 2.0 * math.pi * time_s / CLOCK_PERIOD_S
     clock = [f(k * w) for k in range(1, CLOCK_HARMONICS + 1) for f in (math.sin, math.cos)]
     return np.concatenate([obs, clock])
-
-
-def _atomic_write(path: pathlib.Path, data: bytes) -> None:
-    path = pathlib.Path(path)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    try:
-        tmp.write_bytes(data)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
 
 
 # --- episodes -------------------------------------------------------------------------------
@@ -396,7 +385,7 @@ def _write_progress(path: pathlib.Path, rows) -> None:
     w.writerow(PROGRESS_COLUMNS)
     for row in rows:
         w.writerow([row[0], row[1]] + [f"{x:.6g}" for x in row[2:]])
-    _atomic_write(path, buf.getvalue().encode())
+    fileio.atomic_write(path, buf.getvalue())
 
 
 # --- evaluation -----------------------------------------------------------------------------
@@ -462,11 +451,6 @@ def evaluate(policy: Policy, task: str, episodes: int = 5, episode_s: float | No
     if video:
         import mediapy
 
-        tmp = pathlib.Path(video).with_name(f".{pathlib.Path(video).name}.tmp{os.getpid()}.mp4")
-        try:
-            mediapy.write_video(tmp, frames, fps=video_fps)
-            os.replace(tmp, video)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
+        fileio.atomic_write(video, lambda tmp: mediapy.write_video(tmp, frames, fps=video_fps),
+                            suffix=".tmp.mp4")
     return result

@@ -4,13 +4,14 @@ The bank advances only the candidate grips (a lowering foot in contact, a liftin
 its path, a leg whose command changed); this drives a bank of several worlds with random
 commands, contacts and tick times and checks every grip against legs.next_state applied to
 every leg at every tick (the machine of thesis Fig. 7.4, one leg at a time), and the
-servo targets against legs.cubic_path.
+servo targets against the cubic path written out here (cubic_path).
 """
 
 import numpy as np
+import pytest
 
 from caterpillar_mj.control.legbank import LegBank
-from caterpillar_mj.control.legs import Grip, cubic_path, next_state
+from caterpillar_mj.control.legs import Grip, next_state
 
 W, L = 3, 5
 
@@ -65,6 +66,13 @@ def test_bank_grips_follow_next_state_for_every_leg():
     assert transitions > 100
 
 
+def cubic_path(start: float, end: float, elapsed_s: float, duration_s: float) -> float:
+    """The leg path of docs/equations.md written out for one leg: h(t) = h0 + (h1 - h0)
+    (3u^2 - 2u^3), u = t / T clipped to [0, 1] (zero end velocities)."""
+    u = min(max(elapsed_s / duration_s, 0.0), 1.0)
+    return start + (end - start) * (3 * u ** 2 - 2 * u ** 3)
+
+
 def test_bank_targets_are_the_cubic_path():
     bank, _ = _bank()
     bank.set_lift(1, np.array([True, False, False, True, False]), 0.0)
@@ -73,5 +81,5 @@ def test_bank_targets_are_the_cubic_path():
         for wi, ji, v in zip(w.tolist(), j.tolist(), values.tolist()):
             expected = cubic_path(float(bank.leg_from[wi, ji]), float(bank.leg_to[wi, ji]),
                                   t - float(bank.leg_t0[wi, ji]), 0.05)
-            assert v == expected
+            assert v == pytest.approx(expected, rel=1e-12, abs=1e-15)   # (other arithmetic)
     assert not bank.moving[1, [0, 3]].any()   # the lift paths ended (and no search)

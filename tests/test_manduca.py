@@ -350,6 +350,12 @@ def test_a_leg_that_finds_no_ceiling_stops_holding_and_the_front_is_curled_back(
     assert off["strides"] == 0 and abs(off["distance_m"]) < 0.01   # waits for T3 for ever
 
 
+def _gravity_bend(gen: WaveGenerator, commands: np.ndarray) -> np.ndarray:
+    """``commands`` bent by the generator's gravity reflex now (unchanged without one)."""
+    reflex = gen.reflex()
+    return commands if reflex is None else gravity.bend_many([reflex], commands[None])[0]
+
+
 def test_searching_leg_holds_nothing_only_after_the_search_time(config):
     gen = WaveGenerator(config)
     g = np.tile(np.array((0.0, 0.0, -1.0)) * 9.81, (12, 1))   # a ceiling
@@ -359,11 +365,11 @@ def test_searching_leg_holds_nothing_only_after_the_search_time(config):
     gen.leg_lift[9:] = True                          # T2, T1 up: T3 holds the front end
     gen._lowered_at[8] = gen.start_s                 # T3 lowered at the start
     cmds = np.full(22, 0.3)
-    before = gen.gravity_bend(cmds)
+    before = _gravity_bend(gen, cmds)
     gen.update(gen.start_s + 0.49, [])
-    assert np.array_equal(gen.gravity_bend(cmds), before)        # still searching: holds
+    assert np.array_equal(_gravity_bend(gen, cmds), before)        # still searching: holds
     assert gen.quiet_until_s() <= gen.start_s + 0.5               # the high level looks then
     gen.update(gen.start_s + 0.5, [])
-    assert not np.array_equal(gen.gravity_bend(cmds), before)     # unheld: a longer end hangs
+    assert not np.array_equal(_gravity_bend(gen, cmds), before)     # unheld: a longer end hangs
     gen.update(gen.start_s + 0.6, [8])                            # it touched down: holds again
-    assert np.array_equal(gen.gravity_bend(cmds), before)
+    assert np.array_equal(_gravity_bend(gen, cmds), before)

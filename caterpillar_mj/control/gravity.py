@@ -104,7 +104,7 @@ def _moments(held: np.ndarray, before: np.ndarray, after: np.ndarray
 def bend_commands(commands: np.ndarray, held: np.ndarray, pull: np.ndarray, tip: np.ndarray,
                   gain, sag_factor, buckle_factor) -> np.ndarray:
     """Cable commands (..., 2N) with the gravity reflex (see
-    :meth:`.wave.WaveGenerator.gravity_bend`) for the bars ``held`` (..., N+1) bool and the
+    :meth:`.wave.WaveGenerator.reflex`) for the bars ``held`` (..., N+1) bool and the
     shares ``pull`` / ``tip`` (..., N+1) of :func:`pull_and_tip`.
 
     At a free end (a cantilever, convex on its ventral side) the ventral (bottom) cable

@@ -1,4 +1,4 @@
-"""Legs: cubic lift/lower path and the grip state machine of thesis Fig. 7.4."""
+"""Legs: the grip state machine of thesis Fig. 7.4 (the cubic lift/lower paths of every leg are control.legbank)."""
 
 from __future__ import annotations
 
@@ -39,11 +39,3 @@ def next_state(state: Grip, lift_command: bool, contact: bool, path_done: bool) 
         return (Grip.LIFTED, False) if path_done else (state, False)
     # LIFTED
     return (Grip.LOWERING, False) if not lift_command else (state, False)
-
-
-def cubic_path(start: float, end: float, elapsed_s: float, duration_s: float) -> float:
-    """h(t) = h0 + (h1 - h0)(3u^2 - 2u^3), u = t / T clipped to [0, 1]: zero end velocities.
-
-    Plain floats: one leg at a time, at the control period."""
-    u = min(max(elapsed_s / duration_s, 0.0), 1.0)
-    return start + (end - start) * (u * u * (3.0 - 2.0 * u))   # 3u^2 - 2u^3, fewer operations

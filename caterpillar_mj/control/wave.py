@@ -25,7 +25,7 @@ from the cable length sensors). The next stride starts when step N + 2 -
 Gravity sense: the accelerometers ``bar_0_gravity`` / ``bar_N_gravity`` (builder) read,
 at rest, g pointing away from the ground in each bar's frame. Where gravity pulls the
 body off the surface (the tail sensor's z component is negative: past vertical, on a
-ceiling), :meth:`WaveGenerator.gravity_bend` curls the free front end (ahead of the most
+ceiling), the reflex (:meth:`WaveGenerator.reflex`) curls the free front end (ahead of the most
 anterior leg that is down) toward the surface, in proportion to the pulled-off share of g.
 """
 
@@ -157,22 +157,16 @@ class WaveGenerator(StrideBook):
         (:meth:`_hanging`), else ``wave_segments``."""
         return self.hanging_width if self._hanging() else self.width
 
-    def gravity_bend(self, commands: np.ndarray) -> np.ndarray:
-        """Cable commands (2N,) with the gravity reflex: where gravity pulls the body off the
-        surface, every segment not held by a leg that is down at both ends hangs: at a free
-        end (behind the first or ahead of the last leg that is down: a cantilever, convex
-        on its ventral side) it shortens its ventral (bottom) cable and lengthens the dorsal
-        one by ``gravity_bend_command`` x the pulled-off share of g; in a span between two
-        legs that are down (which sags, concave on its ventral side) the reverse. Both
-        bend the hanging part back toward the surface (:func:`.gravity.bend_commands`)."""
-        reflex = self.reflex()
-        if reflex is None:
-            return commands
-        return gravity_sense.bend_many([reflex], np.asarray(commands, dtype=float)[None])[0]
-
     def reflex(self) -> gravity_sense.Reflex | None:
-        """What :meth:`gravity_bend` needs besides the commands, as data (a batch bends every
-        world's commands in one call); None where the reflex leaves them as they are: no
+        """The gravity reflex now, as data for :func:`.gravity.bend_many` (a batch bends every
+        world's commands in one call). Where gravity pulls the body off the surface, every
+        segment not held by a leg that is down at both ends hangs: at a free end (behind the
+        first or ahead of the last leg that is down: a cantilever, convex on its ventral side)
+        it shortens its ventral (bottom) cable and lengthens the dorsal one by
+        ``gravity_bend_command`` x the pulled-off share of g; in a span between two legs that
+        are down (which sags, concave on its ventral side) the reverse. Both bend the hanging
+        part back toward the surface (:func:`.gravity.bend_commands`). None where the reflex
+        leaves the commands as they are: no
         gain, no bar held, nothing sensed, or no bar feeling gravity pull it off or tip it
         over (flat ground and gentle slopes; the bend would be 0)."""
         gain = self.params.gravity_bend_command
