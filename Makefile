@@ -1,6 +1,6 @@
 # Two-command quick start on a fresh Debian machine with Python 3.11:
 #   make crawl   # set up .venv, run the default flat crawl: metrics table, plots, video
-#   make test    # set up .venv, run the test suite
+#   make test    # set up .venv, run the test suite (make test-fast: the fast tier)
 PYTHON ?= python3
 VENV ?= .venv
 BIN := $(VENV)/bin
@@ -8,7 +8,7 @@ OUT ?= out
 DURATION ?= 40
 export MPLBACKEND := Agg
 
-.PHONY: setup system-deps crawl test models bench bench-readme check-wheel clean
+.PHONY: setup system-deps crawl test test-fast models bench bench-readme check-wheel clean
 
 $(BIN)/caterpillar-mj: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,8 +28,12 @@ crawl: system-deps setup
 	$(BIN)/caterpillar-mj crawl --terrain flat --duration $(DURATION) --json $(OUT)/crawl.json \
 	  --plots $(OUT)/plots --video $(OUT)/crawl.mp4 --progress
 
+# The full suite (CI's); test-fast: the fast tier for the edit loop (no test marked slow).
 test: system-deps setup
 	bash scripts/run_tests.sh $(BIN)/python
+
+test-fast: system-deps setup
+	bash scripts/run_tests.sh $(BIN)/python -m "not slow"
 
 models: setup
 	$(BIN)/caterpillar-mj generate

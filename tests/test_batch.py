@@ -14,6 +14,8 @@ import caterpillar_mj as cm
 from caterpillar_mj.batch import BatchSimulation
 from caterpillar_mj.metrics import compute_metrics
 
+from shared_runs import shared
+
 POSITION_BOUND_M = 1e-9
 
 
@@ -22,59 +24,100 @@ def _native(randomize=True):
                                      "sim.randomize.enabled": randomize})
 
 
+SEEDS = (0, 1, 2, 3, 4, 5, 6, 7)
+MANDUCA_SEEDS = (0, 1, 2, 3)
+DURATION_S = 20.0
+
+
+def _thesis_batch(terrain: str):
+    """The 8 randomized native worlds on ``terrain``, 20 s: (trajectories, expanded fields)."""
+    # flat on two C threads, the wall on one (a batch is bit-identical either way)
+    batch = BatchSimulation(_native(), terrain, list(SEEDS), threads=2 if terrain == "flat" else 1)
+    return batch.run(DURATION_S), list(batch.expanded_fields)
+
+
+def _serial(config_name: str, terrain: str, seed: int):
+    """The serial native-backend simulation of one world of a batch (same config and seed)."""
+    config = (_native() if config_name == "caterpillar" else
+              cm.load_config(config_name, overrides={"controller.backend": "native",
+                                                     "sim.randomize.enabled": True}))
+    with cm.Simulation(config, terrain, seed=seed) as sim:
+        return sim.run(DURATION_S)
+
+
+def _manduca_batch(terrain: str):
+    """The 4 randomized Manduca worlds on ``terrain``, 20 s, and the most worlds whose
+    cable commands the gravity reflex bent in one call (``gravity.bend_many``)."""
+    from caterpillar_mj.control import gravity
+    rows, bend_many = [], gravity.bend_many
+    gravity.bend_many = lambda reflexes, commands: rows.append(len(reflexes)) or bend_many(
+        reflexes, commands)
+    try:
+        config = cm.load_config("manduca", overrides={"controller.backend": "native",
+                                                      "sim.randomize.enabled": True})
+        trajs = BatchSimulation(config, terrain, list(MANDUCA_SEEDS), threads=1).run(DURATION_S)
+    finally:
+        gravity.bend_many = bend_many
+    return trajs, max(rows, default=0)
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("terrain", ["flat", "vertical"])
-def test_each_world_matches_the_serial_simulation(terrain):
-    config, seeds, duration_s = _native(), [0, 1, 2, 3, 4, 5, 6, 7], 20.0
-    batch = BatchSimulation(config, terrain, seeds, threads=2)
-    assert batch.expanded_fields, "randomized worlds must differ in their model fields"
-    trajs = batch.run(duration_s)
-    strides = set()
-    for seed, tr in zip(seeds, trajs):
-        with cm.Simulation(config, terrain, seed=seed) as sim:
-            ref = sim.run(duration_s)
-        assert not ref.failed and not tr.failed
-        assert tr.qpos.shape == ref.qpos.shape
-        assert np.abs(tr.qpos - ref.qpos).max() <= POSITION_BOUND_M
-        assert np.abs(tr.cable_tension_n - ref.cable_tension_n).max() <= 1e-6
-        assert tr.events == ref.events
-        # what the controller recorded (the batch logs it per world only when it changes)
-        for key in ("cable_command", "cpg_step", "stride", "grip_state", "leg_lift_command",
-                    "eq_active", "foot_contact"):
-            np.testing.assert_array_equal(getattr(tr, key), getattr(ref, key), err_msg=key)
-        m_ref, seg_ref = compute_metrics(ref)
-        m, seg = compute_metrics(tr)
-        assert m["strides"] == m_ref["strides"] >= 5
-        for key, value in m_ref.items():   # every chapter-8 measure
-            assert m[key] == pytest.approx(value, rel=1e-9, abs=1e-12, nan_ok=True), key
-        assert [s["duty_factor"] for s in seg] == pytest.approx(
-            [s["duty_factor"] for s in seg_ref], rel=1e-9)
-        strides.add(round(m["stride_length_m"], 9))
+def test_randomized_worlds_differ(terrain):
+    trajs, expanded = shared(_thesis_batch, terrain)
+    assert expanded, "randomized worlds must differ in their model fields"
+    strides = {round(compute_metrics(tr)[0]["stride_length_m"], 9) for tr in trajs}
     assert len(strides) > 1, "different seeds (randomized parameters) must crawl differently"
 
 
-@pytest.mark.parametrize("terrain", ["vertical:run_up_m=0.075", "upside_down"])
-def test_manduca_worlds_match_the_serial_simulation(terrain, monkeypatch):
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", SEEDS)
+@pytest.mark.parametrize("terrain", ["flat", "vertical"])
+def test_each_world_matches_the_serial_simulation(terrain, seed):
+    tr = shared(_thesis_batch, terrain)[0][seed]
+    ref = _serial("caterpillar", terrain, seed)
+    assert not ref.failed and not tr.failed
+    assert tr.qpos.shape == ref.qpos.shape
+    assert np.abs(tr.qpos - ref.qpos).max() <= POSITION_BOUND_M
+    assert np.abs(tr.cable_tension_n - ref.cable_tension_n).max() <= 1e-6
+    assert tr.events == ref.events
+    # what the controller recorded (the batch logs it per world only when it changes)
+    for key in ("cable_command", "cpg_step", "stride", "grip_state", "leg_lift_command",
+                "eq_active", "foot_contact"):
+        np.testing.assert_array_equal(getattr(tr, key), getattr(ref, key), err_msg=key)
+    m_ref, seg_ref = compute_metrics(ref)
+    m, seg = compute_metrics(tr)
+    assert m["strides"] == m_ref["strides"] >= 5
+    for key, value in m_ref.items():   # every chapter-8 measure
+        assert m[key] == pytest.approx(value, rel=1e-9, abs=1e-12, nan_ok=True), key
+    assert [s["duty_factor"] for s in seg] == pytest.approx(
+        [s["duty_factor"] for s in seg_ref], rel=1e-9)
+
+
+MANDUCA_TERRAINS = ["vertical", "upside_down"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("terrain", MANDUCA_TERRAINS)
+def test_manduca_batch_bends_several_worlds_in_one_call(terrain):
     """The wave gait's gravity sense and reflex run for all worlds at once in a batch
-    (control.gravity); each world is still its serial simulation, on a wall and a ceiling
-    where the reflex acts."""
-    from caterpillar_mj.control import gravity
-    rows = []
-    bend_many = gravity.bend_many
-    monkeypatch.setattr(gravity, "bend_many", lambda reflexes, commands:
-                        rows.append(len(reflexes)) or bend_many(reflexes, commands))
-    config = cm.load_config("models/manduca.yaml", overrides={
-        "controller.backend": "native", "sim.randomize.enabled": True})
-    seeds, duration_s = [0, 1, 2, 3], 20.0
-    trajs = BatchSimulation(config, terrain, seeds, threads=2).run(duration_s)
-    assert max(rows) > 1, "the batch must bend several worlds in one call"
-    for seed, tr in zip(seeds, trajs):
-        with cm.Simulation(config, terrain, seed=seed) as sim:
-            ref = sim.run(duration_s)
-        assert not ref.failed and not tr.failed
-        assert np.abs(tr.qpos - ref.qpos).max() <= POSITION_BOUND_M
-        assert tr.events == ref.events
-        np.testing.assert_array_equal(tr.cable_command, ref.cable_command)
-        assert compute_metrics(tr)[0]["strides"] == compute_metrics(ref)[0]["strides"] >= 3
+    (control.gravity), on a wall and a ceiling where the reflex acts."""
+    assert shared(_manduca_batch, terrain)[1] > 1, "the batch must bend several worlds in one call"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", MANDUCA_SEEDS)
+@pytest.mark.parametrize("terrain", MANDUCA_TERRAINS)
+def test_manduca_worlds_match_the_serial_simulation(terrain, seed):
+    """Each Manduca world of a batch is still its serial simulation (the default run-up of
+    the 61 mm body on the wall is 75 mm)."""
+    tr = shared(_manduca_batch, terrain)[0][seed]
+    ref = _serial("manduca", terrain, seed)
+    assert not ref.failed and not tr.failed
+    assert np.abs(tr.qpos - ref.qpos).max() <= POSITION_BOUND_M
+    assert tr.events == ref.events
+    np.testing.assert_array_equal(tr.cable_command, ref.cable_command)
+    assert compute_metrics(tr)[0]["strides"] == compute_metrics(ref)[0]["strides"] >= 3
 
 
 def test_a_divergent_world_fails_alone():

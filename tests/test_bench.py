@@ -17,6 +17,7 @@ def res():
                      reference_s=0.05, sweep_repeats=0, memory_crawl_s=0.1)
 
 
+@pytest.mark.slow
 def test_bench_runs_and_reports_ratios(res):
     for key in ("crawl_callback", "bare", "crawl_native", "bare_native", "reference",
                 "suite_hierarchy", "suite_direct"):

@@ -180,6 +180,7 @@ def test_bad_arguments_exit_2_with_one_line(entry, argv, fragment, place, capsys
     assert after == before, f"files left behind: {sorted(set(after) - set(before))}"
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("argv", [
     ["crawl", "--duration", "-1"],
     ["crawl", "--set", "strut.force_n=-1", "--json", "x.json"],

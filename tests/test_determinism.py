@@ -52,6 +52,7 @@ def test_seed_and_noise_change_the_trajectory():
     assert not np.array_equal(a.qpos, c.qpos)
 
 
+@pytest.mark.slow
 def test_cli_matches_the_api_bit_for_bit(api_crawl, tmp_path):
     """A separate process running the CLI writes the same trajectory and the same JSON."""
     npz, js = tmp_path / "t.npz", tmp_path / "m.json"
@@ -100,6 +101,7 @@ def test_suite_matches_the_api_bit_for_bit(api_crawl):
     np.testing.assert_array_equal(_suite_run(a, 0.5)[1], _suite_run(b, 0.5)[1])
 
 
+@pytest.mark.slow
 def test_suite_native_backend_matches_the_api():
     """With ``controller.backend: native`` the suite runs on the same core as the API: the
     zero-action crawl task follows ``caterpillar_mj.crawl`` for 20 s (positions within 1e-9 m;

@@ -178,6 +178,7 @@ def _native():
     return cm.load_config(overrides={"controller.backend": "native"})
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mode", ["hierarchy", "direct"])
 def test_batched_vector_env_matches_sync_vector_env(mode):
     """16 worlds of one batch (mujoco.batch, one leg bank) against SyncVectorEnv of 16
@@ -240,6 +241,7 @@ def _assert_batched_is_sync(env_id, n, kwargs, seed, action_seed, steps):
         sync.close()
 
 
+@pytest.mark.slow
 def test_batched_manduca_on_a_ceiling_is_the_single_worlds(monkeypatch):
     """The Manduca wave gait in the batched env: the gravity sensors of every world read in
     one call and the gravity reflex of all of them bent in one ``bend_many`` (it acts from

@@ -60,6 +60,7 @@ def test_cli_exit_2_on_a_bad_terrain():
 
 # --- geometry ------------------------------------------------------------------------------------
 
+@pytest.mark.slow
 @pytest.mark.parametrize("spec", HARD_TERRAINS)
 def test_surface_is_continuous_and_projects_back(spec):
     """Pieces join with continuous point and tangent; points at a known arc length and normal

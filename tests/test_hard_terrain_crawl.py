@@ -6,7 +6,6 @@ design targets of the hard-ground work: sharp concave corners >= 70 %, the 20 mm
 still >= 90 %, 2 mm steps >= 70 %, rough ground >= 80 %; the ledge and the gap are crossed.
 """
 
-import functools
 import math
 
 import numpy as np
@@ -17,10 +16,11 @@ from caterpillar_mj.control import fitting, lowlevel
 from caterpillar_mj.control.hierarchy import HighLevelController
 from caterpillar_mj.terrain import parse_terrain
 
+from shared_runs import thesis_crawl
 
-@functools.lru_cache(maxsize=None)
+
 def _crawl(terrain: str, duration_s: float = 40.0, overrides: tuple = ()):
-    return cm.crawl(terrain, duration_s, config=cm.load_config(overrides=list(overrides)))
+    return thesis_crawl(terrain, duration_s, overrides)
 
 
 def _fraction_of_flat(terrain: str) -> float:
@@ -76,6 +76,7 @@ def test_fitting_can_be_switched_off():
     assert HighLevelController(cm.load_config()).fitting is not None
 
 
+@pytest.mark.slow
 def test_flat_crawl_is_the_thesis_crawl_bit_for_bit():
     """On flat ground the fitting never engages and no foot misses the ground: the crawl is
     identical with the fitting switched off (the thesis's Mode I only)."""
@@ -86,6 +87,7 @@ def test_flat_crawl_is_the_thesis_crawl_bit_for_bit():
 
 # --- crawling -------------------------------------------------------------------------------
 
+@pytest.mark.slow
 @pytest.mark.parametrize("terrain, least", [
     ("vertical:radius_m=0.002", 0.70), ("incline:angle_deg=60,radius_m=0.002", 0.70),
     ("vertical", 0.90), ("incline:angle_deg=60", 0.90),
@@ -104,6 +106,7 @@ def test_corners_and_steps_keep_the_pace(terrain, least):
         assert s[0] > 0.05 + 0.002
 
 
+@pytest.mark.slow
 def test_step_up_stalls_with_the_feet_pinned_on_the_riser():
     """What climbs the 2 mm step: feet that land on the riser just below its top edge hook
     over the edge (legs.edge_span_m). Pinned on the vertical face instead, the head folds
@@ -132,6 +135,7 @@ def test_edge_grip_normal_tilts_only_near_a_convex_edge():
         assert np.array_equal(lowlevel.edge_grip_normal(wall, s, span), wall.frame_at(s)[2])
 
 
+@pytest.mark.slow
 def test_sharp_corner_stalls_without_the_fitting():
     """The fitting is what climbs the sharp corner: the thesis's Mode I alone stalls there."""
     result = _crawl("incline:angle_deg=60,radius_m=0.002", 40.0, ("fitting.enabled=false",))
@@ -145,6 +149,7 @@ def _feet_s(result):
     return s
 
 
+@pytest.mark.slow
 def test_crosses_the_13_mm_gap_and_keeps_crawling():
     result = _crawl("gap:width_m=0.013", 60.0)
     far_edge = 0.05 + 0.013
@@ -154,17 +159,19 @@ def test_crosses_the_13_mm_gap_and_keeps_crawling():
     assert np.all(np.diff(s) > 0)     # the body lies in order along the surface
 
 
+@pytest.mark.slow
 def test_a_body_that_falls_into_the_gap_is_detached():
     """A randomized draw (seed 2) does not reach the far edge: its front droops into the gap,
     the body swings under the run-up and hangs there by its tail feet, still gripping, its
     centre of mass 8 mm behind the surface. That is detached (more than one bar length
     behind); the crossing body never goes below +1.9 mm, nor a ledge crawl below -1.6 mm."""
-    drawn = cm.load_config(overrides={"sim.randomize.enabled": True})
-    fell = cm.crawl("gap:width_m=0.013", 30.0, config=drawn, seed=2)
+    drawn = ("sim.randomize.enabled=true",)
+    fell = thesis_crawl("gap:width_m=0.013", 30.0, drawn, seed=2)
     assert fell.metrics["detached"] and fell.metrics["velocity_m_s"] < 0.5e-3   # crossing: 1.47
-    assert not cm.crawl("gap:width_m=0.013", 30.0, config=drawn, seed=3).metrics["detached"]
+    assert not thesis_crawl("gap:width_m=0.013", 30.0, drawn, seed=3).metrics["detached"]
 
 
+@pytest.mark.slow
 def test_climbs_the_ledge_and_crawls_over_its_top():
     result = _crawl("ledge:height_m=0.03", 60.0)
     t = parse_terrain(result.terrain)
@@ -174,9 +181,10 @@ def test_climbs_the_ledge_and_crawls_over_its_top():
     assert s[0] > top_edge            # the whole body is on the top
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("seed", [0, 1])
 def test_rough_ground_keeps_the_pace(seed):
-    result = cm.crawl("rough:rms_m=0.0003", 40.0, seed=seed)
+    result = thesis_crawl("rough:rms_m=0.0003", 40.0, seed=seed)
     assert result.terrain.endswith(f"seed={seed}")
     assert result.metrics["velocity_m_s"] >= 0.8 * _crawl("flat").metrics["velocity_m_s"]
 

@@ -33,6 +33,7 @@ def trained(tmp_path_factory):
     return out
 
 
+@pytest.mark.slow
 def test_train_writes_progress_and_policy(trained):
     rows = list(csv.DictReader((trained / "progress.csv").open()))
     assert list(rows[0]) == list(ars.PROGRESS_COLUMNS)
@@ -47,6 +48,7 @@ def test_train_writes_progress_and_policy(trained):
     assert not [p.name for p in trained.iterdir() if p.name.startswith(".")]   # no temp files
 
 
+@pytest.mark.slow
 def test_training_does_not_depend_on_the_worker_count(trained, tmp_path):
     r = run_cli("train", "crawl", "--action-mode", "direct", "--out", str(tmp_path / "one"),
                 "--workers", "1", "--seed", "5", "--objective", "progress", *TINY)
@@ -56,6 +58,7 @@ def test_training_does_not_depend_on_the_worker_count(trained, tmp_path):
     np.testing.assert_array_equal(a.std, b.std)
 
 
+@pytest.mark.slow
 def test_evaluate_is_deterministic(trained, tmp_path):
     outs = []
     for k in range(2):
@@ -69,6 +72,7 @@ def test_evaluate_is_deterministic(trained, tmp_path):
     assert ev["returns"][0] != ev["returns"][1]   # held-out seeds differ
 
 
+@pytest.mark.slow
 def test_evaluate_zero_action_baseline_in_hierarchy_mode(tmp_path):
     out = tmp_path / "h"
     r = run_cli("train", "climb_vertical", "--out", str(out), "--iterations", "1",
@@ -82,6 +86,7 @@ def test_evaluate_zero_action_baseline_in_hierarchy_mode(tmp_path):
     assert result["zero_action"]["ended_early"] == 0
 
 
+@pytest.mark.slow
 def test_evaluate_video(trained, tmp_path, in_process_gl):
     video = tmp_path / "v.mp4"
     r = run_cli("evaluate", str(trained / "policy.npz"), "crawl", "--episodes", "1",
@@ -90,6 +95,7 @@ def test_evaluate_video(trained, tmp_path, in_process_gl):
     assert video.stat().st_size > 1000
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("args, fragment", [
     (["train", "fly", "--iterations", "1", "--out", "o"], "task: unknown task 'fly'"),
     (["train", "crawl", "--iterations", "0", "--out", "o"], "--iterations"),
@@ -120,6 +126,7 @@ def test_bad_arguments_exit_2(tmp_path, args, fragment):
     assert not (tmp_path / "o").exists()
 
 
+@pytest.mark.slow
 def test_policy_must_fit_the_task(trained, tmp_path):
     # a direct-mode policy on a task in that mode fits; a forged shape does not
     policy = ars.Policy.load(trained / "policy.npz")
@@ -131,6 +138,7 @@ def test_policy_must_fit_the_task(trained, tmp_path):
     assert r.returncode == 2 and "--baseline" in r.stderr
 
 
+@pytest.mark.slow
 def test_train_continues_from_a_policy(trained, tmp_path):
     out = tmp_path / "more"
     r = run_cli("train", "crawl", "--action-mode", "direct", "--out", str(out), "--seed", "6",

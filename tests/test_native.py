@@ -35,6 +35,7 @@ def crawls():
     return _pair(12.0, {"sim.settle_time_s": 2.0})
 
 
+@pytest.mark.slow
 def test_trajectories_agree_after_10_s(crawls):
     a, b = crawls[0].trajectory, crawls[1].trajectory
     assert not a.failed and not b.failed
@@ -49,6 +50,7 @@ def test_trajectories_agree_after_10_s(crawls):
     assert max(abs(x[0] - y[0]) for x, y in zip(ev_a, ev_b)) <= TIME_BOUND_S
 
 
+@pytest.mark.slow
 def test_same_strides_and_stride_length(crawls):
     ma, mb = crawls[0].metrics, crawls[1].metrics
     assert ma["strides"] == mb["strides"] >= 3
@@ -106,6 +108,7 @@ def test_native_model_layout():
 
 
 
+@pytest.mark.slow
 def test_tempo_changes_match_the_callback_backend():
     """Stride-frequency control on the native backend: the filter time constants become
     tau / tempo in the model (actuator_dynprm) at each change; 15 s of the suite's crawl

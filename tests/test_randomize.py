@@ -65,6 +65,7 @@ def test_bad_values_name_the_field(override, field):
     assert err.value.field == field
 
 
+@pytest.mark.slow
 def test_sweep_over_seeds_gives_distinct_rows_and_the_spread(tmp_path):
     """Randomization on, 10 seeds, two terrains: 10 distinct rows per terrain, and the
     spread table's mean and std are those of the rows."""

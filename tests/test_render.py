@@ -83,6 +83,7 @@ def video(trajectory, tmp_path_factory):
 
 # --- the video -------------------------------------------------------------------------
 
+@pytest.mark.slow
 def test_video_decodes_to_60_frames(video):
     frames = mediapy.read_video(video)
     assert abs(len(frames) - DURATION_S * FPS) <= 1          # 2 s x 30 fps
@@ -122,6 +123,7 @@ def test_caterpillar_is_large_and_central(trajectory):
     assert abs(cols.mean() / WIDTH - 0.5) < 0.2 and abs(rows.mean() / HEIGHT - 0.5) < 0.25
 
 
+@pytest.mark.slow
 @in_process
 def test_same_trajectory_renders_identical_frames(trajectory):
     a = render.render_frames(trajectory, WIDTH, HEIGHT, FPS)
@@ -172,6 +174,7 @@ def test_interrupted_write_leaves_no_file(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_cli_renders_saved_trajectory(saved_trajectory, tmp_path, capsys):
     out = tmp_path / "replay.mp4"
     rc = cli.main(["render", "--trajectory", str(saved_trajectory), "--out", str(out),
@@ -182,6 +185,7 @@ def test_cli_renders_saved_trajectory(saved_trajectory, tmp_path, capsys):
     assert "wrote" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_cli_simulates_and_renders(tmp_path):
     pytest.importorskip("caterpillar_mj.control.hierarchy")
     out = tmp_path / "crawl.mp4"
@@ -229,6 +233,7 @@ def _run_cli(args, env):
                           capture_output=True, text=True, timeout=120)
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(ctypes.util.find_library("OSMesa") is None, reason="libosmesa6 not installed")
 def test_falls_back_to_osmesa_when_egl_fails(saved_trajectory, tmp_path):
     env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}

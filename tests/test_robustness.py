@@ -26,6 +26,8 @@ from caterpillar_mj.config import ConfigError
 from caterpillar_mj.simulation import SimulationError, Trajectory
 from caterpillar_mj.terrain import TerrainError, parse_terrain
 
+from shared_runs import thesis_crawl
+
 CONFIG = cm.load_config()
 PERIOD_S = CONFIG.sim.control_period_s
 DT = CONFIG.sim.timestep_s
@@ -318,6 +320,7 @@ def _simulate(config, terrain="flat", duration_s=0.5):
     return traj, counts, [str(w.message) for w in caught]
 
 
+@pytest.mark.slow
 @settings(max_examples=300, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(any_overrides())
@@ -346,6 +349,7 @@ def test_any_config_value_is_refused_by_name_or_runs_cleanly(overrides):
         assert not any(counts), (overrides, counts)
 
 
+@pytest.mark.slow
 @settings(max_examples=60, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(plausible_overrides())
@@ -407,6 +411,7 @@ def terrain_strings(draw):
     return name + (sep + body if items or draw(st.booleans()) else "")
 
 
+@pytest.mark.slow
 @settings(max_examples=250, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(terrain_strings())
@@ -440,6 +445,7 @@ def in_range_terrains(draw):
     return {"name": name, "params": params}
 
 
+@pytest.mark.slow
 @settings(max_examples=40, deadline=None, derandomize=True, database=None,
           suppress_health_check=list(HealthCheck))
 @given(in_range_terrains())
@@ -547,6 +553,7 @@ def test_broken_terrain_files_raise_terrain_error(tmp_path):
 
 # --- long runs: the criteria of scripts/long_run.py on a short run --------------------------------
 
+@pytest.mark.slow
 def test_steady_crawl_keeps_stride_and_stance_lengths():
     """scripts/long_run.py checks 600 s; here the same criteria over 40 s (about 16 strides):
     every stride within 10 % of the first steady stride, every segment's stance length
@@ -559,8 +566,7 @@ def test_steady_crawl_keeps_stride_and_stance_lengths():
     long_run = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(long_run)
     terrain = parse_terrain("flat")
-    with cm.Simulation(CONFIG, terrain) as sim:
-        traj = sim.run(40.0)
+    traj = thesis_crawl("flat", 40.0).trajectory   # Simulation(CONFIG, "flat").run(40), shared
     assert not traj.failed, traj.error
     numbers = long_run.stride_stability(traj, terrain, CONFIG.sim.settle_time_s)
     assert numbers["strides"] >= 12

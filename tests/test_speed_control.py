@@ -14,24 +14,27 @@ from caterpillar_mj.studies import speed_control
 from caterpillar_mj.control.lowlevel import LowLevelController
 from caterpillar_mj.simulation import Simulation
 
+from shared_runs import shared
+
 
 
 def measure(task, frequency, amplitude=0.0):
-    """(velocity m/s, stride m) of a 35 s episode, measured over the 30 s after 5 s."""
-    r = speed_control.measure(task, frequency, amplitude)
+    """(velocity m/s, stride m) of a 35 s episode, measured over the 30 s after 5 s (each
+    episode run once for every test: tests/shared_runs.py)."""
+    r = shared(speed_control.measure, task, float(frequency), float(amplitude))
     assert r["reason"] == ""
     return r["velocity_m_s"], r["stride_m"]
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("f", [0.5, 1.5])
 @pytest.mark.parametrize("task", ["crawl", "climb_vertical"])
-def test_frequency_scales_velocity_with_stride_held(task):
+def test_frequency_scales_velocity_with_stride_held(task, f):
     v1, stride1 = measure(task, 1.0)
     assert v1 > 1.0e-3
-    for f in (0.5, 1.5):
-        v, stride = measure(task, f)
-        assert (v / v1) / f == pytest.approx(1.0, abs=0.15), (f, v / v1)
-        assert stride / stride1 == pytest.approx(1.0, abs=0.15), (f, stride / stride1)
+    v, stride = measure(task, f)
+    assert (v / v1) / f == pytest.approx(1.0, abs=0.15), (f, v / v1)
+    assert stride / stride1 == pytest.approx(1.0, abs=0.15), (f, stride / stride1)
 
 
 @pytest.mark.slow

@@ -2,7 +2,7 @@
 (constant-force cables, critical K, grounded chain), Table 8.2, 8.5.2 (strut-force
 threshold), 9.2 (contact-feedback ablation, size scaling), the 7.3 / 9.2 schedule.
 
-Each study is run once (module fixtures); every check it reports is a test of its own.
+Each study is run once (a shared run); every check it reports is a test of its own.
 """
 
 import json
@@ -13,20 +13,25 @@ import caterpillar_mj as cm
 from caterpillar_mj.cli import main
 from caterpillar_mj.studies import run_study
 
+from shared_runs import shared
+
 CFG = cm.load_config()
-_CACHE = {}
+
+
+def _run_study(name: str):
+    return run_study(name, cm.load_config())
 
 
 def study(name):
-    if name not in _CACHE:
-        _CACHE[name] = run_study(name, CFG)
-    return _CACHE[name]
+    """The study ``name`` of the defaults, run once for every test (tests/shared_runs.py)."""
+    return shared(_run_study, name)
 
 
 def _checks(name, count):
     return [pytest.param(name, i, id=f"{name}-{i}") for i in range(count)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name, index", _checks("constant-force", 4) + _checks("tetanic-table", 4)
                          + _checks("grounded-chain", 5) + _checks("strut-threshold", 3)
                          + _checks("ablation", 3) + _checks("scaling", 5)
@@ -38,6 +43,7 @@ def test_study_check(name, index):
     assert c.passed, f"{c.claim}: expected {c.expected}, measured {c.measured}"
 
 
+@pytest.mark.slow
 def test_constant_force_critical_k_is_eq_6_16():
     """6.1.4: folds below K_crit = 2M/b^2, settles at asin(2M/(K b^2)) above it."""
     s = study("constant-force")
@@ -48,6 +54,7 @@ def test_constant_force_critical_k_is_eq_6_16():
     assert rows[2.0]["theta_deg"] == pytest.approx(30.0, abs=1.0)   # asin(1/2)
 
 
+@pytest.mark.slow
 def test_strut_threshold_independence_above():
     """8.5.2: x0.2 .. x3 give the x1 stride within 1 % (the prestress cancels in the law)."""
     s = study("strut-threshold")
@@ -57,6 +64,7 @@ def test_strut_threshold_independence_above():
     assert 0.1 <= s.notes["threshold_factor"] <= 0.2
 
 
+@pytest.mark.slow
 def test_scaling_same_strut_force_fails_only_past_threshold():
     """9.2: with 80 mN at k = 2 (threshold ~96 mN) a cable goes slack and the stride drops."""
     s = study("scaling")
@@ -80,6 +88,7 @@ def test_cli_study_bad_input_exits_2(tmp_path, capsys):
     assert main(["study", "tetanic-table", "--json", str(tmp_path / "no" / "s.json")]) == 2
 
 
+@pytest.mark.slow
 def test_grounded_chain_figure(tmp_path):
     """The Fig. 6.17 figure of the grounded-chain study is a PNG (the cached study)."""
     from caterpillar_mj.studies.plots import plot_study

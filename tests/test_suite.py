@@ -178,6 +178,7 @@ def test_observation_arrays_are_fresh():
 
 # --- coexistence with the physics callback ------------------------------------------------------
 
+@pytest.mark.slow
 def test_environments_share_no_state():
     """A run alone equals the same run interleaved with another environment's steps."""
     policy = random_policy(make(mode="direct"), 5)
@@ -355,6 +356,7 @@ def test_lifting_every_leg_on_the_ceiling_detaches():
     assert step * PERIOD_S < 0.2
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("task", TASKS)
 def test_random_direct_actions_1000_steps(task):
     """No exception, no NaN; an early end is a clean LAST with discount 0 and a reason."""

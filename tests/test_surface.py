@@ -29,6 +29,7 @@ def test_projector_matches_terrain_project(terrain):
     assert bool(np.any(curvature != 0)) == bool(curved)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("terrain", ["rough:rms_m=0.0003", "rough:rms_m=0.0003,wavelength_m=0.003",
                                      "gap:width_m=0.013"])
 def test_pruned_projection_is_the_full_projection(terrain, monkeypatch):

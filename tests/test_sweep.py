@@ -162,6 +162,7 @@ def local_sweep(small_spec, tmp_path_factory):
     return out / "sweep", result
 
 
+@pytest.mark.slow
 def test_local_sweep_writes_runs_table_and_plot(local_sweep):
     out, result = local_sweep
     assert (result.executed, result.skipped, result.failed) == (4, 0, 2)
@@ -205,6 +206,7 @@ def test_second_run_does_no_work(local_sweep, small_spec, capsys):
     assert "0 executed, 4 already done" in capsys.readouterr().out
 
 
+@pytest.mark.slow
 def test_resumes_after_losing_a_run(local_sweep, small_spec, tmp_path):
     """A sweep killed mid-way has the finished runs' files only: the rerun does the rest."""
     out, first = local_sweep
@@ -219,6 +221,7 @@ def test_resumes_after_losing_a_run(local_sweep, small_spec, tmp_path):
     assert resumed.table_path.read_bytes() == first.table_path.read_bytes()
 
 
+@pytest.mark.slow
 def test_dask_backend_gives_the_same_table(local_sweep, small_spec, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)   # MUJOCO_LOG.TXT of the diverging runs goes here
     out, first = local_sweep
@@ -227,6 +230,7 @@ def test_dask_backend_gives_the_same_table(local_sweep, small_spec, tmp_path, mo
     assert result.table_path.read_bytes() == first.table_path.read_bytes()
 
 
+@pytest.mark.slow
 def test_threads_backend_gives_the_same_table(local_sweep, small_spec, tmp_path, monkeypatch):
     """In-process threads: callback-backend runs take turns on MuJoCo's one control-callback
     slot, diverging runs included, and give the process backend's table byte for byte."""
@@ -238,6 +242,7 @@ def test_threads_backend_gives_the_same_table(local_sweep, small_spec, tmp_path,
     assert result.table_path.read_bytes() == first.table_path.read_bytes()
 
 
+@pytest.mark.slow
 def test_threads_backend_runs_native_crawls_like_processes(tmp_path):
     """Native-backend runs (the case threads are for) give the process backend's table."""
     spec = sweep.parse_spec({"duration_s": 2.0, "seeds": [0, 1], "terrains": ["flat"],
@@ -250,6 +255,7 @@ def test_threads_backend_runs_native_crawls_like_processes(tmp_path):
     assert b",ok," in tables[0]
 
 
+@pytest.mark.slow
 def test_batch_backend_runs_native_crawls_like_processes(tmp_path):
     """Runs of one model as the worlds of one BatchSimulation (randomized: every seed its
     own parameters) give the process backend's table; callback runs are refused."""
@@ -273,6 +279,7 @@ def test_worker_exception_is_recorded():
     assert record["status"] == "error" and "TerrainError" in record["error"]
 
 
+@pytest.mark.slow
 def test_a_script_without_a_main_guard_is_told_why_its_workers_die(tmp_path):
     """Local workers are spawned and import the main module: a script that starts a sweep at
     module level makes every worker start one too, and each dies. The error says so."""

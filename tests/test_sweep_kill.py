@@ -74,6 +74,7 @@ def _run_files(out: pathlib.Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in runs.iterdir()} if runs.is_dir() else {}
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGKILL], ids=["SIGTERM", "SIGKILL"])
 def test_killed_sweep_resumes_to_the_same_table(sig, spec_path, uninterrupted, tmp_path):
     out = tmp_path / "sweep"
@@ -128,6 +129,7 @@ def test_killed_sweep_resumes_to_the_same_table(sig, spec_path, uninterrupted, t
         assert mine["metrics"] == ref["metrics"] and mine["status"] == ref["status"]
 
 
+@pytest.mark.slow
 def test_sigterm_between_runs_in_process_stops_the_pool(spec_path, tmp_path):
     """The SIGTERM handler of ``cli_sweep`` is restored afterwards."""
     before = signal.getsignal(signal.SIGTERM)
