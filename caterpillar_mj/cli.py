@@ -77,6 +77,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plots", type=pathlib.Path, help="write figures (PNG) to this folder")
     p.add_argument("--trajectory", type=pathlib.Path, help="save the recorded trajectory (.npz)")
     p.add_argument("--progress", action="store_true", help="show a progress bar")
+    p.add_argument("--compare", metavar="CONFIG",
+                   help="also crawl this config (a name such as manduca, or a YAML file) on the "
+                        "same terrain, duration and seed: a measured column in the table")
 
     p = sub.add_parser("segment", help="one-segment experiments of thesis chapter 6 / section 8.3")
     _config_args(p)
@@ -181,8 +184,23 @@ def cmd_crawl(args) -> int:
 
         validate_video_path(args.video)
         announced_backend()
+    other = None
+    if args.compare:
+        from .config import load_config
+
+        try:
+            other_config = load_config(args.compare)
+        except ValueError as exc:
+            raise UsageError(f"--compare {args.compare}: {exc}") from None
+        if args.duration < min_duration_s(other_config):
+            raise UsageError(f"--duration {args.duration:g} is shorter than --compare "
+                             f"{args.compare}'s metrics need: at least "
+                             f"{min_duration_s(other_config):g} s")
     result = crawl(args.terrain, args.duration, config=config, seed=args.seed, progress=args.progress)
-    print(format_table(result))
+    if args.compare:
+        other = (args.compare, crawl(args.terrain, args.duration, config=other_config,
+                                     seed=args.seed, progress=args.progress))
+    print(format_table(result, other))
     if args.json:
         write_json(result, args.json)
     if args.trajectory:

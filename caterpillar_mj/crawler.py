@@ -11,7 +11,7 @@ import numpy as np
 from . import fileio
 from .config import Config, default_config
 from .errors import FieldError
-from .metrics import (BIOLOGICAL, MANDUCA, THESIS, THESIS_RECONSTRUCTED, compute_metrics,
+from .metrics import (BIOLOGICAL, THESIS, THESIS_RECONSTRUCTED, THESIS_SEGMENTS, compute_metrics,
                       min_duration_s)
 from .simulation import Simulation, Trajectory
 from .terrain import parse_terrain
@@ -111,14 +111,21 @@ def _fmt(value, scale) -> str:
 RECONSTRUCTED_MARK = "*"
 
 
-def format_table(result: CrawlResult) -> str:
-    """The metrics table: measure | this model | thesis model | Manduca model (this project's,
-    models/manduca.yaml on flat ground) | biological caterpillar.
+def format_table(result: CrawlResult, compare: "tuple[str, CrawlResult] | None" = None) -> str:
+    """The metrics table: measure | this model | [compare] | thesis model | biological
+    caterpillar, then the per-segment table (stance and min swing length of H1..HN beside
+    Table 8.1's, for the segments the thesis has).
+
+    Args:
+        result: the crawl to report.
+        compare: ``(label, other)``: a column with another crawl measured now (``crawl
+            --compare CONFIG``: the same terrain, duration and seed with another config).
 
     Thesis-model values that the thesis does not print (:data:`metrics.THESIS_RECONSTRUCTED`)
     carry :data:`RECONSTRUCTED_MARK`, explained in a line under the table.
     """
-    head = ("measure", "this model", "thesis model", "Manduca model", "caterpillar")
+    head = ["measure", "this model"] + ([compare[0]] if compare else []) + ["thesis model",
+                                                                           "caterpillar"]
     rows = [head]
     marked = []
     for key, label, scale, unit in _ROWS:
@@ -127,20 +134,38 @@ def format_table(result: CrawlResult) -> str:
         if key in THESIS_RECONSTRUCTED:
             thesis += RECONSTRUCTED_MARK
             marked.append((key, label))
-        rows.append((name, _fmt(result.metrics.get(key), scale), thesis,
-                     _fmt(MANDUCA.get(key), scale), _fmt(BIOLOGICAL.get(key), scale)))
-    cols = len(head)
-    widths = [max(len(r[c]) for r in rows) for c in range(cols)]
+        other = [_fmt(compare[1].metrics.get(key), scale)] if compare else []
+        rows.append([name, _fmt(result.metrics.get(key), scale), *other, thesis,
+                     _fmt(BIOLOGICAL.get(key), scale)])
     lines = [f"crawl on {result.terrain}, {result.duration_s:g} s (metrics after "
-             f"{result.config.sim.settle_time_s:g} s of settling)"]
-    for k, r in enumerate(rows):
-        lines.append("  ".join(r[c].ljust(widths[c]) if c == 0 else r[c].rjust(widths[c]) for c in range(cols)))
-        if k == 0:
-            lines.append("  ".join("-" * w for w in widths))
+             f"{result.config.sim.settle_time_s:g} s of settling)", *_columns(rows)]
     if marked:
         lines.append(f"{RECONSTRUCTED_MARK} thesis value reconstructed (not printed in the thesis):")
         lines.extend(f"  {label} = {THESIS_RECONSTRUCTED[key]}" for key, label in marked)
+    seg = [["segment", "stance length (mm)", "thesis", "min swing length (mm)", "thesis",
+            "contracted below (mm)"]]
+    for row in result.per_segment:
+        i = row["segment"] - 1
+        table = [_fmt(THESIS_SEGMENTS[k][i], 1e3) if i < len(THESIS_SEGMENTS[k]) else "-"
+                 for k in ("stance_length_m", "min_swing_length_m")]
+        seg.append([f"H{i + 1}", _fmt(row["stance_length_m"], 1e3), table[0],
+                    _fmt(row["min_swing_length_m"], 1e3), table[1],
+                    _fmt(row["contracted_below_m"], 1e3)])
+    lines += ["", "per segment (thesis: Table 8.1)", *_columns(seg)]
     return "\n".join(lines)
+
+
+def _columns(rows: list[list[str]]) -> list[str]:
+    """Rows of cells as aligned text lines: the first column left, the others right, a rule
+    under the header."""
+    widths = [max(len(r[c]) for r in rows) for c in range(len(rows[0]))]
+    lines = []
+    for k, r in enumerate(rows):
+        lines.append("  ".join(cell.ljust(w) if c == 0 else cell.rjust(w)
+                               for c, (cell, w) in enumerate(zip(r, widths))))
+        if k == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    return lines
 
 
 def write_json(result: CrawlResult, path: str | os.PathLike) -> None:

@@ -33,8 +33,12 @@ Definitions:
     time; ``com_height_range_m`` is the max - min after settling;
   * max legs lifted: most legs commanded up at once (strides overlap, so up to 5; bars
     without a leg do not count);
-  * max segments contracting: most segments at once whose mean cable command is >= 0.5
-    (shrink 1.0 / hold 0.7, against ~0.2 in stance and 0 when relaxing);
+  * max segments contracting: most segments at once, from the first stride that starts
+    after settling, whose strut is shorter than halfway between that segment's stance length
+    and its min swing length (``contracted_below_m`` of its per-segment row; a segment that
+    has not swung after settling never counts). The count depends on the threshold: one a
+    quarter of the range below the stance length counts one segment more for part of the
+    crawl (thesis body: 4 for 28 % of the time);
   * detached: at some sample no foot was locked, or the centre of mass was more than
     3 bar lengths from the surface, or more than 1 bar length behind it (fell through a gap
     or swung under an edge; the most a crawl that stays on its side reaches is -1.6 mm,
@@ -262,6 +266,7 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
         min_len = _mean(mins)
         per_segment.append({
             "segment": i, "stance_length_m": stance_len, "min_swing_length_m": min_len,
+            "contracted_below_m": 0.5 * (stance_len + min_len),
             "length_change": (stance_len - min_len) / stance_len if stance_len == stance_len else float("nan"),
             "stance_time_s": step_t - swing_t, "swing_time_s": swing_t, "step_time_s": step_t,
             "duty_factor": swing_t / step_t if step_t == step_t and step_t > 0 else float("nan"),
@@ -275,7 +280,9 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
     high, low = tension_extremes(traj, after)
     h3_extremes = np.concatenate([high[:, 2 * h3 - 2: 2 * h3], low[:, 2 * h3 - 2: 2 * h3]])
     lifted = traj.leg_lift_command[:, legged].sum(1)
-    contracting = (traj.cable_command.reshape(len(t), n, 2).mean(2) >= 0.5).sum(1)
+    below = np.array([row["contracted_below_m"] for row in per_segment])
+    counted = t >= (starts[0] if starts.size else settle_s)
+    contracting = (traj.strut_length_m[counted] < below).sum(1) if counted.any() else np.zeros(1, int)
     locked_any = (traj.grip_state == int(Grip.LOCKED)).any(1)
     _, _, height = terrain.project(traj.com_xz_m)
     bar = float(traj.config["geometry"]["bar_length_m"])
@@ -328,14 +335,10 @@ THESIS = {
     "cable_force_change_standing": 0.138,
     "max_segments_contracting": 3,
 }
-# This project's Manduca model (models/manduca.yaml: 11 segments, the animal's legs, the
-# wave gait of control.wave), 60 s on flat ground (docs/manduca.md).
-MANDUCA = {
-    "stride_length_m": 8.71e-3, "stride_duration_s": 2.77, "stride_period_s": 2.78,
-    "velocity_m_s": 3.13e-3, "stance_length_m": 5.61e-3, "min_swing_length_m": 3.72e-3,
-    "length_change": 0.336, "stance_time_s": 1.56, "swing_time_s": 1.22, "step_time_s": 2.78,
-    "duty_factor": 0.44, "area_change": 0.128, "cable_force_change": 0.190,
-    "max_segments_contracting": 5,
+#: Table 8.1 per segment H1..H8 of the thesis model: stance length and min swing length (m).
+THESIS_SEGMENTS = {
+    "stance_length_m": tuple(x * 1e-3 for x in (4.55, 4.64, 4.38, 4.42, 4.65, 4.24, 4.36, 4.35)),
+    "min_swing_length_m": tuple(x * 1e-3 for x in (3.07, 3.08, 3.06, 3.06, 3.05, 3.05, 3.06, 3.07)),
 }
 BIOLOGICAL = {
     "stride_length_m": 8.52e-3, "stride_duration_s": 2.78, "stride_period_s": 2.81,

@@ -20,8 +20,8 @@ cable:
   rest_length_relaxed_m: 5.8e-3 # [T] L0 at c = 0: relaxing segments reach the 4.45 mm stance within
                                 #     the ~0.25 s steps of Table 8.1 (5.5 mm: stride 3.5 mm at these steps)
   rest_length_shrunk_m: 2.0e-3  # [T] L0 at c = 1 (docs/model_notes.md: timing calibration)
-  damping_n_s_m: 0.35           # [T] C (E10: 0.5); 3C/2K ~ 12 ms << tau. 0.5 gave a 17.2 % H3 cable
-                                #     change with the Table 8.1 timing, 0.35 gives 16.0 % (thesis 13.8)
+  damping_n_s_m: 0.35           # [T] C (E10: 0.5); 3C/2K ~ 12 ms << tau. H3 cable force change with
+                                #     the Table 8.1 timing: 14.9 % (thesis 13.8; docs/model_notes.md)
   filter_tau_s: 0.305           # [R E2] fits Table 8.2: 50 % at 0.26 s, 80 % at 0.56 s
   max_tension_n: 0.5            # [P] safety clamp, ~6 x the resting tension
 strut:

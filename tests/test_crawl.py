@@ -10,6 +10,7 @@ area and cable-force numbers were not fitted (the cable damping C was lowered on
 """
 
 import json
+import pathlib
 
 import numpy as np
 import pytest
@@ -19,14 +20,25 @@ from caterpillar_mj.cli import main
 from caterpillar_mj.errors import FieldError
 from caterpillar_mj.metrics import METRIC_KEYS
 
+from shared_runs import shared
+
 TABLE_8_1_DUTY = {1: 0.35, 2: 0.41, 3: 0.46, 4: 0.47, 5: 0.44, 6: 0.49, 7: 0.47, 8: 0.55}
 
 
+def _cli_crawl_json(terrain: str, duration_s: float) -> dict:
+    """``caterpillar-mj crawl --terrain T --duration S --json F`` (in process): the JSON."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        out = pathlib.Path(folder) / "out.json"
+        assert main(["crawl", "--terrain", terrain, "--duration", f"{duration_s:g}",
+                     "--json", str(out)]) == 0
+        return json.loads(out.read_text())
+
+
 @pytest.fixture(scope="module")
-def flat40(tmp_path_factory):
-    out = tmp_path_factory.mktemp("crawl") / "out.json"
-    assert main(["crawl", "--terrain", "flat", "--duration", "40", "--json", str(out)]) == 0
-    return json.loads(out.read_text())
+def flat40():
+    return shared(_cli_crawl_json, "flat", 40.0)
 
 
 def test_json_contract(flat40):
@@ -47,14 +59,14 @@ def test_crawls_forward_steadily(flat40):
 
 
 @pytest.mark.parametrize("key, thesis, tol", [
-    ("stride_period_s", 2.16, 0.05),        # 8.2.3: a new stride every 2.16 s
-    ("stride_duration_s", 2.71, 0.05),      # 8.2.3
+    ("stride_period_s", 2.16, 0.05),        # 8.2.3: a new stride every 2.16 s (calibration)
+    ("stride_duration_s", 2.71, 0.05),      # 8.2.3 (calibration)
     ("velocity_m_s", 1.94e-3, 0.05),        # 8.2.3
     ("stride_length_m", 4.19e-3, 0.05),     # 8.2.3
-    ("swing_time_s", 0.99, 0.10),           # Table 8.1, average
-    ("stance_time_s", 1.17, 0.10),          # Table 8.1, average
-    ("stance_length_m", 4.45e-3, 0.05),     # Table 8.1 / 8.2.2
-    ("min_swing_length_m", 3.06e-3, 0.05),  # Table 8.1
+    ("swing_time_s", 0.99, 0.10),           # Table 8.1, average (calibration)
+    ("stance_time_s", 1.17, 0.10),          # Table 8.1, average (calibration)
+    ("stance_length_m", 4.45e-3, 0.05),     # Table 8.1 / 8.2.2 (calibration)
+    ("min_swing_length_m", 3.06e-3, 0.05),  # Table 8.1 (calibration)
 ])
 def test_relative_to_thesis(flat40, key, thesis, tol):
     value = flat40["metrics"][key]
@@ -63,10 +75,58 @@ def test_relative_to_thesis(flat40, key, thesis, tol):
 
 @pytest.mark.parametrize("segment", range(1, 9))
 def test_duty_factor_per_segment(flat40, segment):
-    """Table 8.1: duty factor (swing / step) of every segment within 5 points."""
+    """Table 8.1: duty factor (swing / step) of every segment within 5 points. Calibration:
+    the lowering delays were solved from these swing times (docs/model_notes.md)."""
     row = flat40["per_segment"][segment - 1]
     assert row["segment"] == segment
     assert abs(row["duty_factor"] - TABLE_8_1_DUTY[segment]) <= 0.05, row
+
+
+# Table 8.1 per segment H1..H8 (mm): stance length, min swing length.
+TABLE_8_1_STANCE_MM = (4.55, 4.64, 4.38, 4.42, 4.65, 4.24, 4.36, 4.35)
+TABLE_8_1_MIN_MM = (3.07, 3.08, 3.06, 3.06, 3.05, 3.05, 3.06, 3.07)
+# Segments outside +-5 % of Table 8.1, with the value measured (the dynamics stay as they are).
+OUTSIDE = {("stance_length_m", 6): "H6 stance 4.53 mm, +6.8 % of 4.24 mm",
+           ("stance_length_m", 8): "H8 stance 4.61 mm, +6.0 % of 4.35 mm"}
+
+
+def _segment_cases():
+    for key, table in (("stance_length_m", TABLE_8_1_STANCE_MM),
+                       ("min_swing_length_m", TABLE_8_1_MIN_MM)):
+        for segment, mm in enumerate(table, start=1):
+            marks = ([pytest.mark.xfail(strict=True, reason=OUTSIDE[key, segment])]
+                     if (key, segment) in OUTSIDE else [])
+            yield pytest.param(key, segment, mm * 1e-3, marks=marks, id=f"{key}-H{segment}")
+
+
+@pytest.mark.parametrize("key, segment, thesis", list(_segment_cases()))
+def test_segment_lengths_per_segment(flat40, key, segment, thesis):
+    """Table 8.1, every segment: stance length and min swing length within 5 %. Their means
+    are calibration (the cable rest length and ``cpg.stance_command`` from the 4.45 mm stance,
+    ``cpg.hold_command`` from the 3.06 mm minimum); the spread over segments is not fitted."""
+    row = flat40["per_segment"][segment - 1]
+    assert row["segment"] == segment
+    assert abs(row[key] / thesis - 1) <= 0.05, f"H{segment} {key} = {row[key] * 1e3:.3f} mm"
+
+
+def test_table_prints_every_segment_beside_table_8_1():
+    """The crawl's table has a per-segment part: H1..H8 with their stance and min swing
+    lengths and Table 8.1's beside them, and the contraction threshold of each."""
+    from caterpillar_mj.crawler import format_table
+
+    cfg = cm.load_config(overrides={"sim.settle_time_s": 0.5})
+    result = cm.crawl("flat", 6.0, config=cfg)     # every segment swings after settling
+    lines = format_table(result).splitlines()
+    rows = {line.split()[0]: line.split() for line in lines[lines.index("per segment (thesis: "
+                                                                        "Table 8.1)") + 3:]}
+    assert sorted(rows) == [f"H{i}" for i in range(1, 9)]
+    for i, (stance, low) in enumerate(zip(TABLE_8_1_STANCE_MM, TABLE_8_1_MIN_MM), start=1):
+        seg = result.per_segment[i - 1]
+        assert rows[f"H{i}"][2] == f"{stance:.3g}" and rows[f"H{i}"][4] == f"{low:.3g}"
+        assert rows[f"H{i}"][1] == f"{seg['stance_length_m'] * 1e3:.3g}"
+        assert 0 < seg["min_swing_length_m"] < seg["contracted_below_m"] < seg["stance_length_m"]
+        assert seg["contracted_below_m"] == pytest.approx(
+            0.5 * (seg["stance_length_m"] + seg["min_swing_length_m"]))
 
 
 @pytest.mark.parametrize("key, thesis, points", [
@@ -81,10 +141,12 @@ def test_changes_two_sided(flat40, key, thesis, points):
 
 
 def test_segments_contracted_at_a_time(flat40):
-    """9.2: "only three segments are contracted at a time". The thesis's own timing allows it
-    only if step 8 (H8 held) ends before the new stride's H3 shrinks (2 x lift_delay into its
-    step 1): here step 8 lasts ~0.25 s and 2 x lift_delay = 0.25 s, so the count is 3
-    (the studies' schedule table derives the implied count from the measured step)."""
+    """9.2: "only three segments are contracted at a time", counted from the struts: a
+    segment is contracted while its strut is below halfway between its stance length and
+    its min swing length. The thesis's own timing allows 3 only if step 8 (H8 held) ends
+    before the new stride's H3 shrinks (2 x lift_delay into its step 1): here step 8 lasts
+    ~0.25 s and 2 x lift_delay = 0.25 s, so the count is 3 (the studies' schedule table
+    derives the implied count from the measured step)."""
     assert flat40["metrics"]["max_segments_contracting"] == 3
 
 

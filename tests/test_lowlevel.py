@@ -223,10 +223,13 @@ def test_impulse_perturbation_returns_to_equilibrium(config):
 
 # --- force development (thesis 8.3) ---------------------------------------------------------------
 
-def test_tetanic_force_development_at_resting_length(config):
-    """Table 8.2 / Fig. 8.4a (model cable): under a 2 s tetanic stimulus at resting length the
-    tension reaches 50 % of its peak at 0.26 +- 0.04 s and 80 % at 0.56 +- 0.08 s; it follows
-    the law's f = (r cf + cf^2)/(1 + r) within 5 ms and the test is isometric (0.2 % of L0r)."""
+def test_calibration_tetanic_force_development_at_resting_length(config):
+    """Calibration, not a prediction: ``cable.filter_tau_s`` (0.305 s) was solved from these
+    very numbers (Table 8.2 / Fig. 8.4a, model cable: 50 % of the peak tension at 0.26 s, 80 %
+    at 0.56 s; docs/equations.md), so this checks the solve and the simulated experiment, not
+    the model. Under a 2 s tetanic stimulus at resting length the tension reaches 50 % of its
+    peak at 0.26 +- 0.04 s and 80 % at 0.56 +- 0.08 s; it follows the law's
+    f = (r cf + cf^2)/(1 + r) within 5 ms and the test is isometric (0.2 % of L0r)."""
     r = ex.tetanic(config)
     m = r.measured
     assert m["t50_s"] == pytest.approx(0.26, abs=0.04)

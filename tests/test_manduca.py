@@ -20,15 +20,37 @@ from caterpillar_mj.config import ConfigError, default_config
 from caterpillar_mj.control import gravity
 from caterpillar_mj.control.cpg import step_table
 from caterpillar_mj.control.wave import WaveGenerator, wave_table
-from caterpillar_mj.metrics import BIOLOGICAL
+
+from shared_runs import shared
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 MANDUCA = ROOT / "models" / "manduca.yaml"
 LEGS = (0, 2, 3, 4, 5, 8, 9, 10)   # terminal prolegs, A6-A3 prolegs, T3-T1 legs
-# The default run-up (50 mm) is shorter than the 61 mm body: the terrains get 75 mm.
-RUN_UP = "run_up_m=0.075"
-TERRAINS = (f"incline:angle_deg=30,{RUN_UP}", f"incline:angle_deg=60,{RUN_UP}",
-            f"vertical:{RUN_UP}", f"curved:{RUN_UP}", "upside_down")
+# Each with the run-up that follows the 61 mm body (75 mm; terrain.default_run_up_m).
+TERRAINS = ("incline:angle_deg=30", "incline:angle_deg=60", "vertical", "curved", "upside_down")
+
+
+def _cli_crawl(terrain: str, duration_s: float) -> dict:
+    """``caterpillar-mj crawl --config manduca --terrain T --duration S --json F`` in its own
+    process, as a user runs it: the exit status, stdout, stderr and the JSON."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        out = pathlib.Path(folder) / "crawl.json"
+        proc = subprocess.run([sys.executable, "-m", "caterpillar_mj", "crawl", "--config",
+                               "manduca", "--terrain", terrain, "--duration", f"{duration_s:g}",
+                               "--json", str(out)],
+                              capture_output=True, text=True, cwd=ROOT, timeout=600)
+        data = json.loads(out.read_text()) if out.exists() else None
+    return {"returncode": proc.returncode, "stdout": proc.stdout, "stderr": proc.stderr,
+            "json": data}
+
+
+def _terrain_run(terrain: str) -> dict:
+    """The 60 s CLI crawl on ``terrain``, which must succeed: its JSON."""
+    run = shared(_cli_crawl, terrain, 60.0)
+    assert run["returncode"] == 0, run["stderr"]
+    return run["json"]
 
 
 @pytest.fixture(scope="module")
@@ -37,20 +59,24 @@ def config():
 
 
 @pytest.fixture(scope="module")
-def flat(tmp_path_factory):
+def flat():
     """The must-show run through the CLI: 60 s on flat ground, its JSON."""
-    out = tmp_path_factory.mktemp("manduca") / "flat.json"
-    proc = subprocess.run([sys.executable, "-m", "caterpillar_mj", "crawl", "--config", str(MANDUCA),
-                           "--duration", "60", "--json", str(out)],
-                          capture_output=True, text=True, cwd=ROOT, timeout=600)
-    assert proc.returncode == 0, proc.stderr
-    assert "Manduca model" in proc.stdout   # the table's column beside thesis and animal
-    return json.loads(out.read_text())
+    run = shared(_cli_crawl, "flat", 60.0)
+    assert run["returncode"] == 0, run["stderr"]
+    data = run["json"]
+    rows = {line.split("  ")[0]: line.split() for line in run["stdout"].splitlines()}
+    # the printed table is the JSON's: this model's stance length beside the animal's 5.54 mm
+    stance = rows["stance strut length (mm)"]
+    assert stance[-3:] == [f"{data['metrics']['stance_length_m'] * 1e3:.3g}", "4.45", "5.54"]
+    return data
 
 
-@pytest.fixture(scope="module")
-def terrain_runs(config):
-    return {t: crawl(t, 60.0, config=config).metrics for t in TERRAINS}
+def _crawl_metrics(terrain: str, duration_s: float, overrides: tuple = (), seed: int = 0) -> dict:
+    """Metrics of a crawl of the Manduca config with dotted ``overrides`` ((key, value), ...)."""
+    config = load_config(MANDUCA)
+    if overrides:
+        config = config.replace(**dict(overrides))
+    return crawl(terrain, duration_s, config=config, seed=seed).metrics
 
 
 # --- body and layout ------------------------------------------------------------------------
@@ -182,16 +208,19 @@ def test_gravity_reflex_moments():
 
 # --- the crawl on flat ground (thesis Table 8.1, the animal) ------------------------------------
 
+@pytest.mark.slow
 @pytest.mark.parametrize("key, target, rel", [
     ("stride_length_m", 8.52e-3, 0.05), ("stride_period_s", 2.81, 0.05),
     ("stride_duration_s", 2.78, 0.05), ("velocity_m_s", 8.52e-3 / 2.81, 0.05),
     ("stance_length_m", 5.54e-3, 0.05),
 ])
 def test_flat_crawl_matches_the_animal(flat, key, target, rel):
+    """Calibration, not a prediction: the wave gait's delays, hold command and rest length
+    were tuned to these numbers of the animal (docs/manduca.md, its parameter table)."""
     assert flat["metrics"][key] == pytest.approx(target, rel=rel)
-    assert BIOLOGICAL[key] == pytest.approx(target, rel=1e-3)
 
 
+@pytest.mark.slow
 def test_flat_duty_factor_and_contraction(flat):
     m = flat["metrics"]
     assert abs(m["duty_factor"] - 0.41) <= 0.05                     # 41 +- 5 points
@@ -200,59 +229,91 @@ def test_flat_duty_factor_and_contraction(flat):
     assert m["strides"] >= 15 and not m["detached"] and not flat["failed"]
 
 
+@pytest.mark.slow
 @pytest.mark.xfail(strict=True, reason="one contraction wave at a time (stride duration ~ period, "
                    "as the animal): the body shortens by ~1 stride per cycle (docs/manduca.md)")
 def test_flat_area_change_at_most_8_percent(flat):
     assert flat["metrics"]["area_change"] <= 0.08
 
 
-def test_flat_cable_force_change_at_most_20_percent(flat, config):
-    """<= 20 % (measured 19.0 %) at the biological stride. The strut's damping is what the
-    fast 33 % shrink had to pull against: with the cables' 0.5 N s/m it was 22.3 %."""
-    assert flat["metrics"]["cable_force_change"] <= 0.20
+@pytest.mark.slow
+def test_flat_cable_force_change_between_the_thesis_and_20_percent(flat, config):
+    """At the biological stride the H3 cable force change (at every physics step) is at
+    least the thesis model's 13.8 % (a faster, larger shrink than the thesis's 31 % in
+    0.25 s cannot pull less) and at most 20 %. The strut's damping is what the shrink has
+    to pull against: with the cables' 0.5 N s/m it is above 21 %."""
+    assert 0.138 <= flat["metrics"]["cable_force_change"] <= 0.20
     damped = crawl("flat", 30.0, config=config.replace(**{"strut.damping_n_s_m": 0.5})).metrics
     assert damped["cable_force_change"] > 0.21
 
 
 # --- every terrain, same config and controller -------------------------------------------------
 
+@pytest.mark.slow
 @pytest.mark.parametrize("terrain", TERRAINS)
-def test_terrain_stays_attached(terrain_runs, terrain):
-    m = terrain_runs[terrain]
+def test_terrain_stays_attached(terrain):
+    m = _terrain_run(terrain)["metrics"]
     assert not m["detached"]
     assert m["distance_m"] > 0.02          # it crawled (60 s at >= 1 mm/s)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("terrain", TERRAINS)
-def test_terrain_velocity_within_80_percent_of_flat(terrain_runs, flat, terrain):
+def test_terrain_velocity_within_80_percent_of_flat(flat, terrain):
     """At least 80 % of the flat velocity, and not above it (+5 %, the flat tolerance): no
     terrain helps a crawl that gravity only loads."""
-    ratio = terrain_runs[terrain]["velocity_m_s"] / flat["metrics"]["velocity_m_s"]
+    m = _terrain_run(terrain)["metrics"]
+    ratio = m["velocity_m_s"] / flat["metrics"]["velocity_m_s"]
     assert 0.80 <= ratio <= 1.05
-    assert terrain_runs[terrain]["strides"] >= 15
+    assert m["strides"] >= 15
 
 
-def test_wall_crawls_without_stalling(terrain_runs, flat, config):
+@pytest.mark.slow
+def test_cli_climbs_the_wall_with_the_default_run_up():
+    """``crawl --config manduca --terrain vertical --duration 60`` exits 0 and climbs: the
+    default run-up follows the body (75 mm); an explicit one too short still exits 2 with
+    one line naming it."""
+    run = shared(_cli_crawl, "vertical", 60.0)
+    assert run["returncode"] == 0, run["stderr"]
+    assert run["json"]["terrain"] == "vertical:radius_m=0.02,run_up_m=0.075"
+    m = run["json"]["metrics"]
+    assert m["strides"] >= 15 and not m["detached"] and m["distance_m"] > 0.1
+    proc = subprocess.run([sys.executable, "-m", "caterpillar_mj", "crawl", "--config", "manduca",
+                           "--terrain", "vertical:run_up_m=0.05", "--duration", "60"],
+                          capture_output=True, text=True, cwd=ROOT, timeout=120)
+    lines = [line for line in proc.stderr.splitlines() if line.strip()]
+    assert proc.returncode == 2 and len(lines) == 1 and "vertical.run_up_m" in lines[0], proc.stderr
+
+
+@pytest.mark.slow
+def test_wall_crawls_without_stalling(flat):
     """Without the legless stance reset the wall is slow (65 % of flat; 39 % before a
-    searching leg stopped counting as holding): with it 86 %. And so it does from slightly different starts: with
-    0.01 mm of initial strut noise, before the next stride's start was made once-only
-    (test_next_stride_starts_once_when_the_overlap_changes), seeds 1 and 3 stopped after 7
-    strides (29 % of flat); now 84-86 % for seeds 1-5."""
-    m = terrain_runs[f"vertical:{RUN_UP}"]
+    searching leg stopped counting as holding): with it 86 %."""
+    m = _terrain_run("vertical")["metrics"]
     assert m["strides"] >= 15
     assert m["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
-    off = crawl(f"vertical:{RUN_UP}", 60.0, config=config.replace(
-        **{"cpg.wall_legless_stance": False})).metrics
+    off = _crawl_metrics("vertical", 60.0, (("cpg.wall_legless_stance", False),))
     assert off["velocity_m_s"] < 0.75 * flat["metrics"]["velocity_m_s"]
-    noise = {"sim.randomize.enabled": True, "sim.randomize.initial_noise_m": 1e-5,
-             **{f"sim.randomize.{k}_frac": 0.0 for k in ("friction", "bar_mass", "strut_force",
-                                                         "cable_stiffness")}}
-    for seed in (1, 3):
-        m = crawl(f"vertical:{RUN_UP}", 60.0, config=config.replace(**noise), seed=seed).metrics
-        assert m["strides"] >= 15, seed
-        assert m["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"], seed
 
 
+NOISE = (("sim.randomize.enabled", True), ("sim.randomize.initial_noise_m", 1e-5),
+         *((f"sim.randomize.{k}_frac", 0.0) for k in ("friction", "bar_mass", "strut_force",
+                                                     "cable_stiffness")))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", [1, 3])
+def test_wall_crawls_without_stalling_from_noisy_starts(flat, seed):
+    """And so it does from slightly different starts: with 0.01 mm of initial strut noise,
+    before the next stride's start was made once-only
+    (test_next_stride_starts_once_when_the_overlap_changes), seeds 1 and 3 stopped after 7
+    strides (29 % of flat); now 84-86 % for seeds 1-5."""
+    m = _crawl_metrics("vertical", 60.0, NOISE, seed)
+    assert m["strides"] >= 15, seed
+    assert m["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"], seed
+
+
+@pytest.mark.slow
 def test_gravity_sense_keeps_it_on_the_ceiling(config):
     """Without the gravity reflex and the narrower wave the body hangs and stalls at once;
     without lowering the hanging legs early it stalls within a few strides."""
@@ -335,6 +396,7 @@ def test_next_stride_starts_once_when_the_overlap_changes(config, before, after)
     assert [s.number for s in gen.strides] == [1, 2]    # one next stride, whenever it started
 
 
+@pytest.mark.slow
 def test_a_leg_that_finds_no_ceiling_stops_holding_and_the_front_is_curled_back(config):
     """Randomized draw 2 (friction x 0.978, mass x 1.076, strut force x 1.037, cable
     stiffness x 0.960, 0.1 mm initial noise) lost its front on the ceiling: in step 9 of the

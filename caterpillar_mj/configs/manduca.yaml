@@ -17,9 +17,9 @@ cable:
                                   #     (2.2 mm: 9.0 mm; 2.6 mm: 8.2 mm)
   damping_n_s_m: 0.5              # [S] the former thesis-model default (that one is now 0.35)
 strut:
-  damping_n_s_m: 0.1              # [T] H3 cable force change 19.0 % (0.2: 20.3, 0.35: 20.8, 0.5, the
-                                  #     cables' C: 22.3): the strut's damping resists the fast 33 %
-                                  #     shrink, and the shrinking cables carry it (stride 8.71 mm)
+  damping_n_s_m: 0.1              # [T] H3 cable force change 19.5 % (docs/manduca.md; 0.5, the
+                                  #     cables' C, gives > 21 %): the strut's damping resists the fast
+                                  #     33 % shrink, and the shrinking cables carry it (stride 8.71 mm)
 legs:
   # [B 2.1] legs only where the animal has them. Bar j is the posterior bar of segment
   # j+1, tail to head A8 (terminal), A7, A6, A5, A4, A3, A2, A1, T3, T2, T1: terminal
