@@ -97,6 +97,24 @@ def crawl_result(config_name: str, terrain: str, duration_s: float, overrides: t
     return cm.crawl(terrain, duration_s, config=config, seed=seed)
 
 
+def cli_crawl(terrain: str, duration_s: float) -> dict:
+    """``caterpillar-mj crawl --terrain T --duration S --json F --trajectory F.npz`` of the
+    defaults, in process: ``{"json": the JSON document, "trajectory": the saved Trajectory}``."""
+    import json
+    import tempfile
+
+    from caterpillar_mj.cli import main
+    from caterpillar_mj.simulation import Trajectory
+
+    with tempfile.TemporaryDirectory() as folder:
+        out, npz = pathlib.Path(folder) / "out.json", pathlib.Path(folder) / "traj.npz"
+        code = main(["crawl", "--terrain", terrain, "--duration", f"{duration_s:g}",
+                     "--json", str(out), "--trajectory", str(npz)])
+        if code != 0:
+            raise RuntimeError(f"crawl --terrain {terrain} exited {code}")
+        return {"json": json.loads(out.read_text()), "trajectory": Trajectory.load(npz)}
+
+
 def thesis_crawl(terrain: str, duration_s: float = 40.0, overrides: tuple = (), seed: int = 0):
     """The default (thesis) config's crawl: :func:`crawl_result`, shared."""
     return shared(crawl_result, "caterpillar", terrain, float(duration_s), tuple(overrides), seed)

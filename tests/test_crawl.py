@@ -9,36 +9,23 @@ area and cable-force numbers were not fitted (the cable damping C was lowered on
 0.35 N s/m, after the calibrated timing raised the H3 cable change to 17.2 %).
 """
 
-import json
-import pathlib
 
 import numpy as np
 import pytest
 
 import caterpillar_mj as cm
-from caterpillar_mj.cli import main
 from caterpillar_mj.errors import FieldError
 from caterpillar_mj.metrics import METRIC_KEYS
 
-from shared_runs import shared
+from shared_runs import cli_crawl, shared
 
 TABLE_8_1_DUTY = {1: 0.35, 2: 0.41, 3: 0.46, 4: 0.47, 5: 0.44, 6: 0.49, 7: 0.47, 8: 0.55}
 
 
-def _cli_crawl_json(terrain: str, duration_s: float) -> dict:
-    """``caterpillar-mj crawl --terrain T --duration S --json F`` (in process): the JSON."""
-    import tempfile
-
-    with tempfile.TemporaryDirectory() as folder:
-        out = pathlib.Path(folder) / "out.json"
-        assert main(["crawl", "--terrain", terrain, "--duration", f"{duration_s:g}",
-                     "--json", str(out)]) == 0
-        return json.loads(out.read_text())
-
-
 @pytest.fixture(scope="module")
 def flat40():
-    return shared(_cli_crawl_json, "flat", 40.0)
+    """``caterpillar-mj crawl --terrain flat --duration 40 --json F``: the JSON (shared)."""
+    return shared(cli_crawl, "flat", 40.0)["json"]
 
 
 def test_json_contract(flat40):

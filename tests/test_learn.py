@@ -12,7 +12,7 @@ import sys
 import numpy as np
 import pytest
 
-from caterpillar_mj import ars, cli
+from caterpillar_mj import ars
 
 
 def run_cli(*args, cwd=None):

@@ -1,6 +1,5 @@
 """sim.randomize: per-run parameters drawn from the seed; off by default (seed-independent)."""
 
-import math
 
 import numpy as np
 import pytest

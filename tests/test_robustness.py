@@ -26,7 +26,7 @@ from caterpillar_mj.config import ConfigError
 from caterpillar_mj.simulation import SimulationError, Trajectory
 from caterpillar_mj.terrain import TerrainError, parse_terrain
 
-from shared_runs import thesis_crawl
+from shared_runs import cli_crawl, shared
 
 CONFIG = cm.load_config()
 PERIOD_S = CONFIG.sim.control_period_s
@@ -566,7 +566,7 @@ def test_steady_crawl_keeps_stride_and_stance_lengths():
     long_run = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(long_run)
     terrain = parse_terrain("flat")
-    traj = thesis_crawl("flat", 40.0).trajectory   # Simulation(CONFIG, "flat").run(40), shared
+    traj = shared(cli_crawl, "flat", 40.0)["trajectory"]   # crawl --duration 40 (test_crawl's)
     assert not traj.failed, traj.error
     numbers = long_run.stride_stability(traj, terrain, CONFIG.sim.settle_time_s)
     assert numbers["strides"] >= 12

@@ -114,3 +114,22 @@ def test_linear_chain_one_dof_limit():
     assert np.all(np.sign(stiff[1:]) == -np.sign(stiff[:-1]))
     free = linear_chain_rad(CFG, 0.0, before, after)
     assert np.allclose(free[:-1], 0.0, atol=1e-12) and free[-1] < 0
+
+
+def test_a_study_simulates_a_repeated_crawl_once(monkeypatch):
+    """The same (config, terrain, duration, seed) within a study's last few runs is one
+    simulation: the ablation's calibration run is its closed-loop flat crawl."""
+    from caterpillar_mj.studies import runs
+
+    monkeypatch.setattr(runs, "_RECENT", type(runs._RECENT)())
+    calls = []
+    simulate = runs._simulate
+    monkeypatch.setattr(runs, "_simulate", lambda *a: calls.append(a) or simulate(*a))
+    cfg = cm.load_config(overrides={"sim.settle_time_s": 0.3})
+    first = runs.crawl(cfg, "flat", 0.4)
+    assert runs.crawl(cm.load_config(overrides={"sim.settle_time_s": 0.3}), "flat", 0.4) is first
+    other = runs.crawl(cfg, "flat", 0.4, seed=1)
+    assert other is not first and len(calls) == 2
+    for k in range(runs._RECENT_SIZE):        # older runs leave the memory
+        runs.crawl(cfg.replace(**{"strut.force_n": 0.08 + 0.001 * (k + 1)}), "flat", 0.4)
+    assert runs.crawl(cfg, "flat", 0.4) is not first and len(calls) == 3 + runs._RECENT_SIZE

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import collections
 import dataclasses
 
 import numpy as np
@@ -43,8 +44,29 @@ class Run:
         return {k: float(np.mean(v)) for k, v in sorted(out.items())}
 
 
+#: The last few runs, by (config, terrain, duration, seed): a study that needs the same crawl
+#: twice (the ablation's closed-loop flat crawl is also its calibration run; the scaling
+#: study's two runs at size 1 are one config) simulates it once. Runs are deterministic.
+_RECENT: "collections.OrderedDict[tuple, Run]" = collections.OrderedDict()
+_RECENT_SIZE = 4
+
+
 def crawl(config: Config, terrain: str = "flat", duration_s: float = 30.0, seed: int = 0) -> Run:
-    """Simulate and measure; a diverged run comes back with ``failed`` set, not raised."""
+    """Simulate and measure; a diverged run comes back with ``failed`` set, not raised. The
+    same arguments as one of the last few calls return that call's :class:`Run` (read it,
+    do not change it)."""
+    key = (config, str(terrain), float(duration_s), int(seed))
+    if key in _RECENT:
+        _RECENT.move_to_end(key)
+        return _RECENT[key]
+    run = _simulate(config, terrain, duration_s, seed)
+    _RECENT[key] = run
+    while len(_RECENT) > _RECENT_SIZE:
+        _RECENT.popitem(last=False)
+    return run
+
+
+def _simulate(config: Config, terrain: str, duration_s: float, seed: int) -> Run:
     with Simulation(config, terrain, seed=seed) as sim:
         traj = sim.run(duration_s)
         starts = list(getattr(sim.high, "cpg").step_starts)
