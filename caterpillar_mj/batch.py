@@ -485,7 +485,7 @@ class _Recorder:
             "grip_state": s.legs.grip,
             "leg_lift_command": s.legs.lift,
             # the tension sensors (a world at its reset state: see record)
-            "cable_tension_n": -e.field("sensordata")[:, ix.tension_adr],
+            "cable_tension_n": views.applied_cable_tensions_n(ix, e.field("sensordata")),
             **dict(zip(("cable_tension_max_n", "cable_tension_min_n"),
                        views.tension_extremes_n(ix, e.field("history")))),
         }

@@ -168,23 +168,28 @@ def cmd_generate(args) -> int:
     return 0
 
 
+def _check_crawl_duration(duration_s: float, config, need: str) -> None:
+    """Raise :class:`UsageError` on a ``--duration`` shorter than ``config``'s metrics need."""
+    from .metrics import min_duration_s
+
+    shortest = min_duration_s(config)
+    if duration_s < shortest:
+        raise UsageError(f"--duration {duration_s:g} is shorter than {need}: at least "
+                         f"{shortest:g} s (sim.settle_time_s + 2 x sim.record_period_s; lower "
+                         "sim.settle_time_s for a shorter crawl)")
+
+
 def cmd_crawl(args) -> int:
     from .crawler import crawl, format_table, write_json
 
     config = _load_config(args)
-    from .metrics import min_duration_s
-
-    if args.duration < min_duration_s(config):
-        raise UsageError(f"--duration {args.duration:g} is shorter than the metrics need: at least "
-                         f"{min_duration_s(config):g} s (sim.settle_time_s + 2 x "
-                         "sim.record_period_s; lower sim.settle_time_s for a shorter crawl)")
+    _check_crawl_duration(args.duration, config, "the metrics need")
     # (this minimum also gives --plots the two recorded samples it needs)
     if args.video:  # refuse a bad video path or a missing GL backend before simulating
         from .render import announced_backend, validate_video_path
 
         validate_video_path(args.video)
         announced_backend()
-    other = None
     if args.compare:
         from .config import load_config
 
@@ -192,14 +197,10 @@ def cmd_crawl(args) -> int:
             other_config = load_config(args.compare)
         except ValueError as exc:
             raise UsageError(f"--compare {args.compare}: {exc}") from None
-        if args.duration < min_duration_s(other_config):
-            raise UsageError(f"--duration {args.duration:g} is shorter than --compare "
-                             f"{args.compare}'s metrics need: at least "
-                             f"{min_duration_s(other_config):g} s")
+        _check_crawl_duration(args.duration, other_config, f"--compare {args.compare}'s metrics need")
     result = crawl(args.terrain, args.duration, config=config, seed=args.seed, progress=args.progress)
-    if args.compare:
-        other = (args.compare, crawl(args.terrain, args.duration, config=other_config,
-                                     seed=args.seed, progress=args.progress))
+    other = (args.compare, crawl(args.terrain, args.duration, config=other_config,
+                                 seed=args.seed, progress=args.progress)) if args.compare else None
     print(format_table(result, other))
     if args.json:
         write_json(result, args.json)

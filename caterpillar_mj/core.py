@@ -110,7 +110,7 @@ def cable_tensions_n(index: views.ModelIndex, sensordata: np.ndarray, stepped,
     ``cf``), which is what the first step applies: the callback backend's reset runs
     ``mj_forward`` without the law, so its sensors hold nothing yet.
     """
-    sensed = -sensordata[..., index.tension_adr]
+    sensed = views.applied_cable_tensions_n(index, sensordata)
     stepped = np.asarray(stepped)
     if stepped.all():
         return sensed
@@ -302,7 +302,9 @@ class Core:
     def cable_tensions_n(self) -> np.ndarray:
         """(2N,) tension (N) each cable applied in the last physics step (:func:`cable_tensions_n`)."""
         ix, d, low = self.index, self.data, self.low
-        return cable_tensions_n(ix, d.sensordata, self.step_count > 0, views.cable_lengths_m(ix, d),
+        if self.step_count > 0:   # the common case (every recorded sample): the sensors alone
+            return views.applied_cable_tensions_n(ix, d.sensordata)
+        return cable_tensions_n(ix, d.sensordata, False, views.cable_lengths_m(ix, d),
                                 views.cable_velocities_m_s(ix, d), low.filtered_commands(d.time),
                                 low.law)
 

@@ -131,15 +131,16 @@ def _history_values(model: mujoco.MjModel, sensors: list[int]) -> np.ndarray:
 
 # --- reads (all return fresh arrays) ------------------------------------------------------
 
-def applied_cable_tensions_n(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
-    """(2N,) tension (N) each cable applied in the last physics step (its tension sensor).
+def applied_cable_tensions_n(ix: ModelIndex, sensordata: np.ndarray) -> np.ndarray:
+    """(..., 2N) tension (N) each cable applied in the last physics step, from its tension
+    sensor in ``data.sensordata`` (or a batch's rows of it, (..., nsensordata)).
 
     After ``mj_step`` this is the force of the step just taken (computed from the state
     before it, as every derived quantity of ``MjData`` after a step); after ``mj_forward``,
     of the current state. In the callback backend a reset's ``mj_forward`` runs without the
-    law, so there it reads 0 (:meth:`caterpillar_mj.core.Core.cable_tensions_n` knows).
+    law, so there it reads 0 (:func:`caterpillar_mj.core.cable_tensions_n` knows).
     """
-    return -data.sensordata[ix.tension_adr]
+    return -sensordata[..., ix.tension_adr]
 
 
 def tension_extremes_n(ix: ModelIndex, history: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -147,7 +148,6 @@ def tension_extremes_n(ix: ModelIndex, history: np.ndarray) -> tuple[np.ndarray,
     tension (N), from ``data.history`` (or a batch's rows of it, (..., nhistory)): (..., 2N) each."""
     values = -history[..., ix.tension_history]
     return values.max(-1), values.min(-1)
-
 
 
 def cable_lengths_m(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:

@@ -218,3 +218,29 @@ def test_table_marks_the_reconstructed_thesis_values(capsys):
     assert sum(RECONSTRUCTED_MARK in line for line in table[3:21]) == 2
     footnote = [line for line in table if line.startswith(RECONSTRUCTED_MARK)]
     assert len(footnote) == 1 and "reconstructed" in footnote[0]
+
+
+def test_compare_adds_a_measured_column(capsys, tmp_path):
+    """``crawl --compare CONFIG`` crawls that config now on the same terrain and duration: a
+    column of its own numbers (Manduca's stride is about twice the thesis body's), named by
+    the argument; a bad config or one whose metrics need longer is exit 2 with one line."""
+    from caterpillar_mj.cli import main
+
+    short = tmp_path / "short.yaml"
+    short.write_text("sim:\n  settle_time_s: 1.0\n")
+    assert main(["crawl", "--duration", "6", "--set", "sim.settle_time_s=1",
+                 "--compare", str(short)]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[1].split()[:4] == ["measure", "this", "model", str(short)]
+    stride = next(line for line in lines if line.startswith("stride length (mm)")).split()
+    assert stride[3] == stride[4] != "nan"         # the same config: the same numbers
+    assert main(["crawl", "--duration", "12", "--compare", "manduca"]) == 0
+    stride = next(line for line in capsys.readouterr().out.splitlines()
+                  if line.startswith("stride length (mm)")).split()
+    assert 1.6 <= float(stride[4]) / float(stride[3]) <= 2.4   # 8.7 mm against 4.2 mm
+    for args, words in ((["--duration", "6", "--compare", "nope"], "--compare nope"),
+                        (["--duration", "3", "--set", "sim.settle_time_s=0.5", "--compare",
+                          "caterpillar"], "--compare caterpillar's metrics need")):
+        assert main(["crawl", *args]) == 2
+        err = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+        assert len(err) == 1 and words in err[0], err

@@ -37,7 +37,7 @@ def reference_body(physics):
     length, velocity = views.cable_lengths_m(ix, d), views.cable_velocities_m_s(ix, d)
     cf = low.filtered_commands(d.time)
     return {"cable_length": length, "cable_velocity": velocity,
-            "cable_tension": views.applied_cable_tensions_n(ix, d),   # (after a step)
+            "cable_tension": views.applied_cable_tensions_n(ix, d.sensordata),   # (after a step)
             "cable_command": cf, "strut_length": views.strut_lengths_m(ix, d),
             "bending": views.bending_angles_rad(ix, d), "shear": views.shear_angles_rad(ix, d),
             "foot_contact": views.foot_contacts(ix, d).astype(np.float64),
