@@ -220,6 +220,7 @@ def test_table_marks_the_reconstructed_thesis_values(capsys):
     assert len(footnote) == 1 and "reconstructed" in footnote[0]
 
 
+@pytest.mark.slow
 def test_compare_adds_a_measured_column(capsys, tmp_path):
     """``crawl --compare CONFIG`` crawls that config now on the same terrain and duration: a
     column of its own numbers (Manduca's stride is about twice the thesis body's), named by
