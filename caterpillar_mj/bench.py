@@ -30,7 +30,7 @@ Measured, per repeat, in this order:
    seconds per wall second as a ratio to the serial bare native ``mj_step`` rate (3) measured
    just before it in the same repeat (target >= 1.7); the controller's share of the batch's
    wall time: the part not spent in the engine's ``step`` during that very run
-   (``BatchCore.engine_wall_s``; target <= 15 %); and, for comparison, the engine alone
+   (``Core.engine_wall_s``; target <= 15 %); and, for comparison, the engine alone
    stepping the same worlds as long again with the controls held (1 - batch / that: it runs
    other physics, no grip switching, and is 5-8 % faster than the run's own steps); the
    same batch of the Manduca config (``manduca``, wave gait: its gravity sense and reflex
@@ -141,12 +141,12 @@ def _batch_rtf(config: Config, nworld: int, threads: int, duration_s: float,
     from .batch import BatchSimulation
 
     sim = BatchSimulation(config, "flat", list(range(nworld)), threads=threads)
-    engine_before = sim.batch.engine_wall_s
+    engine_before = sim.core.engine_wall_s
     t0 = time.perf_counter()
     sim.run(duration_s)
     wall = time.perf_counter() - t0
     batch = nworld * duration_s / wall
-    share = 1.0 - (sim.batch.engine_wall_s - engine_before) / wall
+    share = 1.0 - (sim.core.engine_wall_s - engine_before) / wall
     if not held:
         return batch, share, math.nan
     steps = int(round(duration_s / config.sim.timestep_s))
@@ -184,7 +184,7 @@ def _vector_env_times(config: Config, steps: int) -> dict[str, float]:
                 env.step(action)
             out[key] = (time.perf_counter() - t0) / (steps * n)
             if key == "batched":
-                batch = env.unwrapped.batched_env.batch
+                batch = env.unwrapped.batched_env.core
                 ids, k = np.arange(n), batch.steps_per_control
                 t0 = time.perf_counter()
                 for _ in range(steps):

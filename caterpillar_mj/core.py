@@ -1,21 +1,25 @@
-"""The simulation core: one caterpillar's model, data and low level, shared by every entry point.
+"""The simulation core: W worlds of one model over an engine, shared by every entry point.
 
-:class:`Core` owns what :class:`caterpillar_mj.Simulation` (run loop and recorder) and the
-dm-control suite's :class:`caterpillar_mj.suite.Physics` both need:
+:class:`Core` holds W caterpillars (W = 1 for :class:`caterpillar_mj.Simulation` and the
+dm-control suite's :class:`caterpillar_mj.suite.Physics`) of one compiled model on an engine
+(:mod:`caterpillar_mj.engines`: one ``MjData``, ``mujoco.batch`` or MJWarp). Whatever is the
+same for every world is one array operation over all of them:
 
-* compiling the model (:meth:`Core.compile`) and binding the low-level controller of the
-  configured backend (``controller.backend``: ``callback`` registers the Python element law
-  with :mod:`caterpillar_mj.mjcb`; ``native`` writes commands into MuJoCo's actuators);
-* the reset sequence (:meth:`perturb_struts`, :meth:`reset_controller`, :meth:`start`):
-  initial-pose noise, the low level at rest, ``mj_forward`` with no Python callback, every
-  foot locked where it stands, then the high level's first commands;
-* the control tick (:meth:`tick`): leg and grip state machines, touchdown / lift-off events,
-  then the high level's commands;
-* stepping (:meth:`step`) with the callback slot handled for the backend, and the
-  divergence guard (:meth:`screen`, :meth:`check`) with its limits (module constants).
+* the legs and grips of every world in one :class:`~caterpillar_mj.control.legbank.LegBank`;
+* the control tick (:meth:`Core.tick`): legs and grips, touchdown / lift-off events, the
+  high level of each world that is not idle (:func:`is_idle`), their cable commands in one
+  call and their leg commands at once;
+* the reset (:meth:`Core.reset_controllers`): the low level at rest, one ``mj_forward``
+  with no Python callback, every foot locked where it stands;
+* stepping (:meth:`Core.step`) and the divergence guard (:meth:`Core._screen`, with its
+  limits as module constants), optionally rolling a failed world back.
 
-The core steps only physics; *when* the control tick runs is the caller's loop (the
-simulation's fixed control period, or dm-control's ``before_step``).
+What is one world's own (its config, controller state, events and checks) is a
+:class:`World`. The core steps only physics; *when* the control tick runs is the caller's
+loop (the simulation's fixed control period, or dm-control's ``before_step``). The low
+level is the configured backend's (``controller.backend``: ``callback``, the Python element
+law in MuJoCo's control callback, which only the single engine can run; ``native``, MuJoCo's
+actuators).
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ from __future__ import annotations
 import contextlib
 import copy
 import dataclasses
-import math
+import time as _time
 from typing import Iterator, Protocol, Sequence
 
 import mujoco
@@ -34,8 +38,14 @@ from . import views
 from .builder import build_model
 from .config import Config
 from .control import gravity
-from .control.lowlevel import LowLevelController
+from .control.legbank import LegBank
+from .control.lowlevel import LowLevelController, lock_feet
+from .engines import (DERIVED_FIELDS, STATE_FIELDS, EngineError, MujocoBatchEngine,
+                      SingleEngine)
 from .terrain import Terrain
+
+#: The engines a core can step its worlds on.
+ENGINES = ("single", "mujoco", "warp")
 
 #: A cable longer than this multiple of its relaxed rest length means the simulation failed.
 CABLE_OVERSTRETCH = 3.0
@@ -183,73 +193,40 @@ def make_low_level(config: Config, index: views.ModelIndex, terrain: Terrain,
     return LowLevelController(config, index, terrain, legs)
 
 
-class Core:
-    """One caterpillar in one ``MjModel`` / ``MjData`` pair (see the module docstring).
+class World:
+    """One caterpillar's controller state in a :class:`Core`: its config, model, the rows of
+    its data, the low level, events and the divergence limits (the core holds the arrays
+    of every world; this is what is one world's own).
 
     Args:
-        config: model parameters.
-        terrain: the surface the model was built on.
-        model, data: the compiled model (:meth:`compile`) and its data; the core does not
-            own them (a dm-control ``Physics`` may).
-        forward: what runs ``mj_forward`` on ``data`` at a reset (None: ``mj_forward``; a
-            batch world: its engine's forward of that world).
+        config: the world's parameters. terrain: the surface. model: the world's compiled
+        model (its config's). data: the world's data (an ``MjData``, or its rows of a batch
+        engine, :class:`WorldData`). index: element ids. low: its low-level controller.
 
     Attributes:
-        index: element ids of the model. low: the low-level controller. events: list of
-        (time_s, ``touchdown`` | ``liftoff``, leg) since the last :meth:`reset_controller`.
+        events: (time_s, ``touchdown`` | ``liftoff``, leg) since the last reset.
         step_count: physics steps since then.
     """
 
-    def __init__(self, config: Config, terrain: Terrain, model: mujoco.MjModel,
-                 data: mujoco.MjData, index: views.ModelIndex | None = None,
-                 low: LowLevelController | None = None, forward=None):
+    def __init__(self, config: Config, terrain: Terrain, model: mujoco.MjModel, data,
+                 index: views.ModelIndex, low: LowLevelController):
         self.config, self.terrain, self.model, self.data = config, terrain, model, data
-        # mj_forward of this core's data (a batch world: its engine's forward of that world)
-        self._forward = forward
-        self.index = index if index is not None else views.ModelIndex.from_model(model)
-        self.native = config.controller.backend == "native"
-        self.low = low if low is not None else make_low_level(config, self.index, terrain,
-                                                              model, data)
-        if not self.native:
-            mjcb.register(data, self.low)
-        self._registered = not self.native
+        self.index, self.low = index, low
+        self._registered = config.controller.backend == "callback"
+        if self._registered:
+            mjcb.register(data, low)
         dt = config.sim.timestep_s
         g = config.geometry
         self.steps_per_control = max(1, int(round(config.sim.control_period_s / dt)))
         self.max_height_m = LEFT_TERRAIN_BODY_HEIGHTS * (g.bar_length_m + g.leg_length_m)
         self.overstretch_m = CABLE_OVERSTRETCH * config.cable.rest_length_relaxed_m
-        self._screen_length_m = SCREEN_FRACTION * self.overstretch_m
-        self._terrain_check_steps = max(1, int(round(TERRAIN_CHECK_S / dt)))
-        # Views into MjData (its arrays never move): warning counts, qpos, qvel, tendon lengths
-        # (a world of a batch engine has no warning counters: its engine screens it)
-        warning = getattr(data, "warning", None)
-        self._screen_views = (warning.number if warning is not None else np.zeros(1),
-                              data.qpos, data.qvel, data.ten_length)
-        self._dispatching = False
-        self._last_out = None
+        self.screen_length_m = SCREEN_FRACTION * self.overstretch_m
+        self.terrain_check_steps = max(1, int(round(TERRAIN_CHECK_S / dt)))
         self.events: list[tuple[float, str, int]] = []
         self.step_count = 0
-        self._next_terrain_check = 0
-
-    @staticmethod
-    def compile(config: Config, terrain: Terrain, spec_hook=None) -> mujoco.MjModel:
-        """``build_model(config, terrain)`` after checking that the body fits the terrain."""
-        g = config.geometry
-        terrain.check_fits(g.n_segments * g.strut_length_m)
-        return build_model(config, terrain, spec_hook)
-
-    def copy_to(self, model: mujoco.MjModel, data: mujoco.MjData) -> "Core":
-        """A core on another ``MjData`` (a copy of this one's) with a copy of the controller
-        state; the config, terrain and index are shared (immutable)."""
-        memo = {id(self.config): self.config, id(self.terrain): self.terrain,
-                id(self.index): self.index, id(self.low.law): self.low.law,
-                id(self.data): data, id(self.model): model}
-        low = copy.deepcopy(self.low, memo)
-        low.rebind(model, data)
-        new = Core(self.config, self.terrain, model, data, self.index, low)
-        new.events, new.step_count = list(self.events), self.step_count
-        new._next_terrain_check = self._next_terrain_check
-        return new
+        self.next_terrain_check = 0
+        self.changed = True   # commands or phase changed since the recorder's last sample
+        self._last_out = None
 
     def close(self) -> None:
         """Unregister the callback law (idempotent)."""
@@ -257,7 +234,6 @@ class Core:
             mjcb.unregister(self.data)
             self._registered = False
 
-    # --- reset -------------------------------------------------------------------------------
     def perturb_struts(self, rng: np.random.Generator | np.random.RandomState,
                        noise_m: float) -> None:
         """Add N(0, noise_m) to every strut length (m): struts lie along the straight run-up
@@ -266,34 +242,14 @@ class Core:
             self.data.qpos[self.index.slide_qpos] += rng.normal(0.0, noise_m,
                                                                 self.index.n_segments)
 
-    def reset_controller(self) -> None:
-        """Low level to rest at the current pose: stance commands, legs lowered, ``mj_forward``
-        with no Python callback, and every foot locked where it stands."""
-        self.begin_reset()
-        if self._forward is not None:
-            self._forward()
-        else:
-            with mjcb.suspended():
-                mujoco.mj_forward(self.model, self.data)
-        self.finish_reset()
-
     def begin_reset(self) -> None:
-        """First half of :meth:`reset_controller`: the low level at rest, counters cleared
-        (a batch runs one ``mj_forward`` for all its worlds, then :meth:`finish_reset`)."""
+        """The low level at rest and the counters cleared (before the reset's forward)."""
         self.low.reset(self.data.time)
         self.step_count = 0
-        self._next_terrain_check = 0
+        self.next_terrain_check = 0
         self.events = []
         self._last_out = None
-
-    def finish_reset(self) -> None:
-        """Second half of :meth:`reset_controller` (after ``mj_forward``): every foot locked."""
-        self.low.initial_grips(self.data)
-
-    def start(self, high: HighLevel | None) -> None:
-        """Apply the high level's first commands (after :meth:`reset_controller`)."""
-        if high is not None:
-            self.apply(*high.reset(self.state()))
+        self.changed = True
 
     def state(self) -> State:
         """A snapshot of the current state."""
@@ -308,16 +264,16 @@ class Core:
                                 views.cable_velocities_m_s(ix, d), low.filtered_commands(d.time),
                                 low.law)
 
-    # --- control -----------------------------------------------------------------------------
+    # --- commands ----------------------------------------------------------------------------
     def apply(self, cables, legs, lifts: list | None = None) -> None:
         """Cable commands (2N,) in [0, 1] and leg lift commands (N+1,) from now on.
 
         Args:
-            lifts: a batch's list that collects the changed leg commands as (bank world,
-                commands, time) for one :meth:`LegBank.set_lifts` of every world; None: set
-                them now.
+            lifts: the core's list of changed leg commands, (bank world, commands, time),
+                set for every world at once (:meth:`Core.set_lifts`); None: set them now.
         """
         t = self.data.time
+        self.changed = True
         self.low.set_cable_commands(cables, t)
         if lifts is None:
             self.low.set_leg_commands(legs, t)
@@ -326,45 +282,6 @@ class Core:
             if lift is not None:
                 lifts.append((self.low.world, lift, t))
 
-    def tick(self, high: HighLevel | None = None, lifts: list | None = None,
-             deferred: list | None = None, gravity_shares=None) -> tuple[list[int], list[int]]:
-        """One control tick: legs and grips, events, then ``high``'s commands (if given;
-        ``lifts``, ``deferred`` and ``gravity_shares`` as in :meth:`after_legs`).
-
-        Returns:
-            (touchdowns, lift-offs) of this tick (leg indices).
-        """
-        touchdowns, liftoffs = self.low.update_legs(self.data)
-        self.after_legs(high, touchdowns, liftoffs, lifts, deferred, gravity_shares)
-        return touchdowns, liftoffs
-
-    def after_legs(self, high: HighLevel | None, touchdowns: list[int],
-                   liftoffs: list[int], lifts: list | None = None,
-                   deferred: list | None = None, gravity_shares=None) -> None:
-        """The rest of :meth:`tick` once the legs have moved: the events, then ``high``'s
-        commands (a batch moves every world's legs at once, then calls this per world).
-
-        Args:
-            lifts: as in :meth:`apply`.
-            deferred: a batch's list: a high level that has ``begin_update`` appends
-                ``(core, high, pending commands)`` to it, and the batch makes every world's
-                cable commands in one call (:func:`.control.hierarchy.cable_commands`), then
-                calls ``finish_update`` and :meth:`apply_output`; None: all of it here.
-            gravity_shares: the (pull, tip) shares of this world's gravity sensors where a
-                batch computed them for all its worlds (:class:`TickState`).
-        """
-        if touchdowns or liftoffs:
-            t = float(self.data.time)
-            self.events.extend((t, "touchdown", j) for j in touchdowns)
-            self.events.extend((t, "liftoff", j) for j in liftoffs)
-        if high is None or is_idle(high, touchdowns, self.data.time):
-            return   # (idle: the high level would return its last output unchanged)
-        state = TickState(self, gravity_shares)
-        if deferred is not None and hasattr(high, "begin_update"):
-            deferred.append((self, high, high.begin_update(state, touchdowns)))
-            return
-        self.apply_output(high.update(state, touchdowns, liftoffs), lifts)
-
     def apply_output(self, out: tuple[np.ndarray, np.ndarray], lifts: list | None = None) -> None:
         """Apply a high level's output tuple unless it is the very tuple applied last
         (the high level's "unchanged")."""
@@ -372,63 +289,16 @@ class Core:
             self._last_out = out
             self.apply(*out, lifts=lifts)
 
-    # --- stepping ----------------------------------------------------------------------------
-    @contextlib.contextmanager
-    def dispatching(self) -> Iterator[None]:
-        """Keep the control dispatcher installed for a whole run (callback backend), instead
-        of once per :meth:`step`; nothing may compile a model meanwhile."""
-        if self.native:
-            yield
-            return
-        with mjcb.active():
-            self._dispatching = True
-            try:
-                yield
-            finally:
-                self._dispatching = False
-
-    def step(self, n: int) -> None:
-        """Advance ``n`` physics steps (no control tick), then :meth:`screen`.
-
-        Raises:
-            SimulationError: MuJoCo stopped (e.g. its arena is full) or :meth:`check` failed.
-        """
-        m, d = self.model, self.data
-        t_before = d.time
-        try:
-            if self.native:   # the laws are MuJoCo actuators: no Python callback may run
-                if mujoco.get_mjcb_control() is None:
-                    mujoco.mj_step(m, d, nstep=n)
-                else:
-                    with mjcb.suspended():
-                        mujoco.mj_step(m, d, nstep=n)
-            elif self._dispatching:
-                mujoco.mj_step(m, d, nstep=n)
-            else:
-                with mjcb.active():
-                    mujoco.mj_step(m, d, nstep=n)
-        except mujoco.FatalError as exc:   # e.g. arena (memory) exhausted mid-step
-            raise SimulationError(f"MuJoCo stopped: {str(exc).splitlines()[0]}", t_before,
-                                  cause="mujoco_error") from None
-        self.step_count += n
-        self.screen(t_before)
+    def log_events(self, touchdowns: list[int], liftoffs: list[int]) -> None:
+        t = float(self.data.time)
+        self.events.extend((t, "touchdown", j) for j in touchdowns)
+        self.events.extend((t, "liftoff", j) for j in liftoffs)
 
     # --- divergence guard --------------------------------------------------------------------
-    def screen(self, t_before: float) -> None:
-        """Cheap screening after every batch of steps: the full :meth:`check` runs when MuJoCo
-        raised any warning, a position or velocity is not finite, a cable is near its length
-        limit, no foot is locked, or the periodic terrain check is due (so a healthy crawl
-        skips most of its cost, and every cause is still detected within one control period)."""
-        warnings, qpos, qvel, lengths = self._screen_views
-        if (warnings.any() or not math.isfinite(qpos.sum() + qvel.sum())
-                or lengths[self.index.cable_tendon].max() > self._screen_length_m
-                or self.step_count >= self._next_terrain_check
-                or not self.low.any_locked()):   # free body: may leave the terrain
-            self.check(t_before)
-
     def check(self, t_before: float) -> None:
         """Raise :class:`SimulationError` on divergence or an absurd state, naming the time,
-        the segment and the cause.
+        the segment and the cause; the terrain check here only with no foot locked (the core
+        runs the periodic one of every world at once).
 
         ``t_before`` is the time before the last batch of steps (MuJoCo resets the data on
         bad accelerations, so ``data.time`` is then no longer valid).
@@ -444,16 +314,11 @@ class Core:
             raise SimulationError(f"cable length {lengths.max() * 1e3:.2f} mm exceeds "
                                   f"{CABLE_OVERSTRETCH:g} x the relaxed rest length",
                                   float(d.time), segment=i, cause="cable_overstretch")
-        if self.step_count < self._next_terrain_check and self.low.any_locked():
-            # The terrain projection is the costly part: while a foot is locked (pinned to
-            # the surface, so the body cannot be far from it) only every TERRAIN_CHECK_S;
-            # with no foot locked every time.
-            return
-        self._next_terrain_check = self.step_count + self._terrain_check_steps
-        _, _, height = self.terrain.project(views.bar_mid_xz(ix, d))
-        error = self.terrain_error(height)
-        if error is not None:
-            raise error
+        if not self.low.any_locked():   # a free body may leave the terrain at any time
+            _, _, height = self.terrain.project(views.bar_mid_xz(ix, d))
+            error = self.terrain_error(height)
+            if error is not None:
+                raise error
 
     def terrain_error(self, height_m: np.ndarray) -> SimulationError | None:
         """The error for bar midpoints at ``height_m`` (N+1,) (m) from the surface, if every
@@ -463,7 +328,6 @@ class Core:
                                    "mm from the surface)", float(self.data.time),
                                    cause="left_terrain")
         return None
-
     def _check_warnings(self, t_before: float) -> None:
         """The part of :meth:`check` that reads MuJoCo's warning counters."""
         m, d, W = self.model, self.data, mujoco.mjtWarning
@@ -518,6 +382,427 @@ class Core:
         return max(bars.index(body), 1) if body in bars else None
 
 
+
+
+class WorldData:
+    """One world of a batch engine seen as the ``MjData`` fields the controller uses: each
+    attribute is the world's row of the engine's live array (writes go to the engine)."""
+
+    __slots__ = tuple(f for f in STATE_FIELDS + DERIVED_FIELDS if f != "time") + ("_time", "_w")
+
+    def __init__(self, engine, world: int):
+        for name in STATE_FIELDS + DERIVED_FIELDS:
+            if name != "time":
+                setattr(self, name, engine.field(name)[world])
+        self._time, self._w = engine.field("time"), int(world)
+
+    @property
+    def time(self) -> float:
+        return float(self._time[self._w])
+
+
+def compile_model(config: Config, terrain: Terrain, spec_hook=None) -> mujoco.MjModel:
+    """``build_model(config, terrain)`` after checking that the body fits the terrain."""
+    g = config.geometry
+    terrain.check_fits(g.n_segments * g.strut_length_m)
+    return build_model(config, terrain, spec_hook)
+
+
+def _make_engine(name: str, model: mujoco.MjModel, nworld: int, threads: int | None):
+    if name == "mujoco":
+        return MujocoBatchEngine(model, nworld, threads)
+    if name == "warp":
+        try:
+            from .engines.warp import WarpEngine
+        except ImportError as exc:
+            raise ValueError(f"engine: 'warp' needs the optional dependency mujoco-warp "
+                             f"(pip install 'caterpillar-mj[warp]'): {exc}") from None
+        return WarpEngine(model, nworld)
+    raise ValueError(f"engine: must be one of {', '.join(ENGINES)}, got {name!r}")
+
+
+def _model_differences(base: mujoco.MjModel, other: mujoco.MjModel) -> list[str]:
+    """Names of the expandable model fields whose values differ between two models."""
+    import mujoco.batch
+
+    out = []
+    for name in sorted(mujoco.batch.MODEL_FIELDS):
+        if name.startswith("opt."):
+            a, b = getattr(base.opt, name[4:], None), getattr(other.opt, name[4:], None)
+        else:
+            a, b = getattr(base, name, None), getattr(other, name, None)
+        if a is not None and not np.array_equal(np.asarray(a), np.asarray(b)):
+            out.append(name)
+    return out
+
+
+_NO_EVENTS: tuple[list[int], list[int]] = ([], [])
+
+
+class Core:
+    """W worlds of one model over an engine: the one simulation core (module docstring).
+
+    Args:
+        configs: one config per world (only parameter values may differ: the models must
+            have one structure). Several worlds need ``controller.backend: native`` (an
+            engine cannot call a Python physics callback).
+        terrain: the surface of every world.
+        engine: ``single`` (one ``MjData``: :class:`~caterpillar_mj.engines.SingleEngine`),
+            ``mujoco`` (``mujoco.batch``) or ``warp`` (MJWarp); None: ``single`` for one
+            world given ``data``, else ``configs[0].sim.engine``.
+        threads: engine threads (None: every CPU).
+        spec_hook: optional edit of the ``MjSpec`` before compilation (one world).
+        model, data: an existing model and ``MjData`` (a dm-control ``Physics``'s) for the
+            single engine; None: compiled here.
+
+    Attributes:
+        worlds: the :class:`World` of each world. models: each world's compiled model.
+        model: the engine's. index: element ids. legs: every world's legs and grips
+        (:class:`~caterpillar_mj.control.legbank.LegBank`). expanded_fields: the model
+        fields given per-world values. engine_wall_s: wall seconds inside the engine's
+        ``step`` since construction (``caterpillar-mj bench``'s controller share).
+    """
+
+    def __init__(self, configs: Sequence[Config], terrain: Terrain, engine: str | None = None,
+                 threads: int | None = None, spec_hook=None,
+                 model: mujoco.MjModel | None = None, data: mujoco.MjData | None = None):
+        self.configs = list(configs)
+        if not self.configs:
+            raise ValueError("seeds: need at least one seed (one world each)")
+        if engine is None:
+            engine = "single" if data is not None else self.configs[0].sim.engine
+        single = engine == "single"
+        if single and len(self.configs) != 1:
+            raise ValueError(f"engine: 'single' steps one world, got {len(self.configs)}")
+        if not single:
+            for cfg in self.configs:
+                if cfg.controller.backend != "native":
+                    raise ValueError("controller.backend: a batch steps the laws as MuJoCo "
+                                     f"actuators; use 'native', got {cfg.controller.backend!r}")
+        self.nworld, self.terrain = len(self.configs), terrain
+        # One model per distinct config; the first is the engine's, the others' differing
+        # (parameter) fields become the engine's per-world expanded fields.
+        compiled: dict[str, mujoco.MjModel] = {}
+        self.models = []
+        for cfg in self.configs:
+            key = repr(cfg.to_dict())
+            if key not in compiled:
+                compiled[key] = model if model is not None else compile_model(cfg, terrain,
+                                                                               spec_hook)
+            self.models.append(compiled[key])
+        self.model = m0 = self.models[0]
+        sizes = lambda m: (m.nq, m.nv, m.nu, m.na, m.neq, m.nmocap, m.ntendon, m.nsensordata)
+        if any(sizes(m) != sizes(m0) for m in self.models[1:]):
+            raise ValueError("overrides: every world must compile to the same structure "
+                             "(only parameter values may differ)")
+        if single:
+            data = data if data is not None else mujoco.MjData(m0)
+            self.engine = SingleEngine(m0, data, self.configs[0].controller.backend == "callback")
+        else:
+            self.engine = _make_engine(engine, m0, self.nworld, threads)
+        self.engine_name = engine
+        self._expand_model_fields()
+        self.index = ix = views.ModelIndex.from_model(m0)
+        has_leg = ix.has_leg if ix.has_leg is not None else np.ones(ix.n_segments + 1, bool)
+        self.legs = LegBank(self.nworld, has_leg, ix.leg_act, ix.grip_eq, ix.touch_adr)
+        field = getattr(self.engine, "model_field", None)
+        dynprm = field("actuator_dynprm") if field is not None else [None] * self.nworld
+        self.worlds = []
+        for w, (cfg, m) in enumerate(zip(self.configs, self.models)):
+            wd = data if single else WorldData(self.engine, w)
+            low = make_low_level(cfg, ix, terrain, m, wd, legs=(self.legs, w), dynprm=dynprm[w])
+            self.worlds.append(World(cfg, terrain, m, wd, ix, low))
+        self.steps_per_control = self.worlds[0].steps_per_control
+        self._screen_length_m = np.array([w.screen_length_m for w in self.worlds])
+        self._legged = np.flatnonzero(has_leg)
+        self._legged_grip_eq = ix.grip_eq[has_leg]
+        self._foot_radius_m = np.array([c.geometry.foot_radius_m for c in self.configs])
+        self._edge_span_m = np.array([c.legs.edge_span_m for c in self.configs])
+        self._warnings = getattr(self.engine, "warnings", None)
+        self.engine_wall_s = 0.0
+
+    def copy_to(self, model: mujoco.MjModel, data: mujoco.MjData) -> "Core":
+        """A one-world core on another ``MjData`` (a copy of this one's) with a copy of the
+        controller state (dm-control's ``Physics.copy``); config, terrain and index are
+        shared (immutable)."""
+        if self.nworld != 1:
+            raise ValueError("copy_to: only a one-world core is copied onto an MjData")
+        act, ctrl = data.act.copy(), data.ctrl.copy()   # (a new native low level writes them)
+        new = Core(self.configs, self.terrain, model=model, data=data)
+        data.act[:], data.ctrl[:] = act, ctrl
+        for name, value in vars(self.legs).items():   # in place: views stay views
+            if isinstance(value, np.ndarray):
+                np.copyto(getattr(new.legs, name), value)
+        old, world = self.worlds[0], new.worlds[0]
+        memo = {id(old.config): old.config, id(self.terrain): self.terrain,
+                id(old.index): new.index, id(old.low.law): old.low.law,
+                id(old.low.bank): new.legs, id(old.data): data, id(old.model): model}
+        world.low = copy.deepcopy(old.low, memo)
+        world.low.rebind(model, data)
+        if world._registered:
+            mjcb.register(data, world.low)
+        world.events, world.step_count = list(old.events), old.step_count
+        world.next_terrain_check = old.next_terrain_check
+        return new
+
+    def _expand_model_fields(self) -> None:
+        """Per-world values of the model fields in which the worlds' models differ."""
+        names = sorted({n for m in self.models[1:] if m is not self.model
+                        for n in _model_differences(self.model, m)})
+        for name in names:
+            if name.startswith("opt."):
+                values = np.stack([np.asarray(getattr(m.opt, name[4:])) for m in self.models])
+            else:
+                values = np.stack([np.asarray(getattr(m, name)) for m in self.models])
+            self.engine.set_model_field(name, values)
+        self.expanded_fields = names
+
+    def close(self) -> None:
+        """Unregister the callback law (idempotent)."""
+        for world in self.worlds:
+            world.close()
+
+    def all_worlds(self) -> np.ndarray:
+        return np.arange(self.nworld)
+
+    # --- reset -------------------------------------------------------------------------------
+    def reset_controllers(self, ids: np.ndarray) -> None:
+        """The low level of worlds ``ids`` to rest at their current poses: stance commands,
+        legs lowered, one ``mj_forward`` with no Python callback, and every foot locked where
+        it stands."""
+        for w in ids.tolist():
+            self.worlds[w].begin_reset()
+        self.engine.forward(None if ids.size == self.nworld else ids)
+        k = self._legged.size
+        worlds, legs = np.repeat(ids, k), np.tile(self._legged, ids.size)
+        self._lock(worlds, legs)
+        w, j, values = self.legs.path_targets(self.engine.field("time"), ids)
+        self.engine.field("ctrl")[w, self.legs.leg_act[j]] = values
+
+    def start(self, ids: np.ndarray, highs: Sequence) -> None:
+        """Apply the first commands of the high levels ``highs`` (one per world, None for
+        none) of worlds ``ids`` (after :meth:`reset_controllers`)."""
+        for w in ids.tolist():
+            if highs[w] is not None:
+                self.worlds[w].apply(*highs[w].reset(self.worlds[w].state()))
+
+    def _lock(self, worlds: np.ndarray, legs: np.ndarray) -> None:
+        """Pin feet ``legs`` (k,) of ``worlds`` (k,) where they stand (:func:`lock_feet`)."""
+        if worlds.size:
+            lock_feet(self.terrain, self.index, self.legs, worlds, legs, worlds,
+                      tuple(self.engine.field(n) for n in _LOCK_FIELDS),
+                      self._foot_radius_m[worlds], self._edge_span_m[worlds])
+
+    # --- control -----------------------------------------------------------------------------
+    def tick(self, ids: np.ndarray, highs: Sequence) -> dict[int, tuple[list[int], list[int]]]:
+        """The control tick of worlds ``ids``: every leg and grip at once
+        (:meth:`LegBank.update`, the touchdowns pinned), the events, then the high level
+        ``highs[w]`` of each world (None: none) that is not idle (:func:`is_idle`), their
+        cable commands made in one :func:`.control.hierarchy.cable_commands` where the high
+        level splits its update (``begin_update`` / ``finish_update``), and their changed
+        leg commands set at once.
+
+        Returns:
+            ``{world: (touchdowns, lift-offs)}`` for the worlds with an event.
+        """
+        e = self.engine
+        time = e.field("time")
+        sub = None if ids.size == self.nworld else ids
+        tw, tj, ow, oj = self.legs.update(time, e.field("ctrl"), e.field("sensordata"),
+                                          e.field("eq_active"), sub)
+        self._lock(tw, tj)
+        events: dict[int, tuple[list[int], list[int]]] = {}
+        for w, j in zip(tw.tolist(), tj.tolist()):
+            events.setdefault(w, ([], []))[0].append(j)
+        for w, j in zip(ow.tolist(), oj.tolist()):
+            events.setdefault(w, ([], []))[1].append(j)
+        for w, (td, lo) in events.items():
+            self.worlds[w].log_events(td, lo)
+        active = []
+        for w in ids.tolist():
+            high = highs[w]
+            td, lo = events.get(w, _NO_EVENTS)
+            if high is not None and not is_idle(high, td, time[w]):
+                active.append((w, high, td, lo))
+        if not active:
+            return events
+        rows = _TickRows(self, [a[0] for a in active])
+        lifts: list = []
+        split = []
+        for i, (w, high, td, lo) in enumerate(active):
+            world = self.worlds[w]
+            world.changed = True
+            state = TickState(world, rows, i)
+            if hasattr(high, "begin_update"):
+                split.append((world, high, high.begin_update(state, td)))
+            else:
+                world.apply_output(high.update(state, td, lo), lifts)
+        if split:
+            from .control.hierarchy import cable_commands
+
+            for (world, high, _), row in zip(split, cable_commands([p for _, _, p in split])):
+                world.apply_output(high.finish_update(row), lifts)
+        self.set_lifts(lifts)
+        return events
+
+    def apply_commands(self, ids: np.ndarray, cables: np.ndarray, lifts: np.ndarray) -> None:
+        """Cable commands (k, 2N) in [0, 1] and leg lift commands (k, N+1) of worlds ``ids``
+        (k,) from now on (the leg commands of all of them set at once)."""
+        changed: list = []
+        for w, c, lift in zip(ids.tolist(), cables, lifts):
+            self.worlds[w].apply(c, lift, changed)
+        self.set_lifts(changed)
+
+    def set_lifts(self, lifts: list[tuple[int, np.ndarray, float]]) -> None:
+        """Changed leg commands of several worlds, (world, (N+1,) bool, time s) each, in one
+        :meth:`LegBank.set_lifts` (collected by :meth:`World.apply`)."""
+        if lifts:
+            w, lift, t = zip(*lifts)
+            self.legs.set_lifts(np.array(w), np.stack(lift), np.array(t, dtype=float))
+
+    # --- stepping ----------------------------------------------------------------------------
+    @contextlib.contextmanager
+    def dispatching(self) -> Iterator[None]:
+        """Keep the callback law's dispatcher installed for a whole run (single engine,
+        callback backend), instead of once per :meth:`step`; nothing may compile a model
+        meanwhile."""
+        e = self.engine
+        if not getattr(e, "callback", False):
+            yield
+            return
+        with mjcb.active():
+            e.dispatching = True
+            try:
+                yield
+            finally:
+                e.dispatching = False
+
+    def step(self, ids: np.ndarray, k: int, rollback: bool = False) -> dict[int, SimulationError]:
+        """Advance worlds ``ids`` by ``k`` physics steps (no control tick), then screen them.
+
+        Args:
+            rollback: a world that fails goes back to its state before the call (unless
+                that state was not finite), as a dm-control physics step does.
+
+        Returns:
+            The worlds that failed, with their errors (the caller decides what follows).
+        """
+        e = self.engine
+        time = e.field("time")
+        t_before = time[ids]
+        sub = None if ids.size == self.nworld else ids
+        saved = {n: e.field(n)[ids] for n in STATE_FIELDS} if rollback else None
+        failed: dict[int, SimulationError] = {}
+        t0 = _time.perf_counter()
+        try:
+            e.step(sub, k)
+        except EngineError as exc:
+            for w, msg in zip(exc.ids, exc.messages):
+                failed[w] = SimulationError(f"MuJoCo stopped: {msg}",
+                                            float(t_before[np.searchsorted(ids, w)]),
+                                            cause="mujoco_error")
+        finally:
+            self.engine_wall_s += _time.perf_counter() - t0
+        worlds = self.worlds
+        for w in ids.tolist():
+            worlds[w].step_count += k
+        live, t_live = ids, t_before
+        if failed:
+            ok = np.array([w not in failed for w in ids.tolist()], dtype=bool)
+            live, t_live = ids[ok], t_before[ok]
+        failed.update(self._screen(live, t_live, k))
+        if rollback and failed:
+            self._roll_back(ids, saved, failed)
+        return failed
+
+    def _roll_back(self, ids: np.ndarray, saved: dict, failed: dict) -> None:
+        e = self.engine
+        for w in failed:
+            i = int(np.searchsorted(ids, w))
+            if all(np.all(np.isfinite(v[i])) for v in saved.values()):
+                for name, value in saved.items():
+                    e.field(name)[w] = value[i]
+            e.forward(np.array([w]))
+
+    def _screen(self, ids: np.ndarray, t_before: np.ndarray, k: int) -> dict[int, SimulationError]:
+        """Cheap screening after every batch of steps, over all worlds in a few array
+        operations: a world runs the full :meth:`World.check` when MuJoCo raised a warning
+        (an engine without warning counters: its time went back, MuJoCo reset it), a
+        position or velocity is not finite, a cable is near its length limit or no foot is
+        locked; the periodic terrain check of the due worlds is one projection. A healthy
+        crawl skips most of the cost, and every cause is detected within one control
+        period."""
+        failed: dict[int, SimulationError] = {}
+        if ids.size == 0:
+            return failed
+        e, ix, worlds = self.engine, self.index, self.worlds
+        rows = (lambda a: a) if ids.size == self.nworld else (lambda a: a[ids])
+        qpos, qvel = rows(e.field("qpos")), rows(e.field("qvel"))
+        bad = ~np.isfinite(qpos.sum(axis=1) + qvel.sum(axis=1))
+        long = (rows(e.field("ten_length"))[:, ix.cable_tendon].max(axis=1)
+                > rows(self._screen_length_m))
+        free = ~(rows(e.field("eq_active"))[:, self._legged_grip_eq] > 0).any(axis=1)
+        if self._warnings is not None:
+            reset = np.array([self._warnings().any()])
+        else:
+            reset = rows(e.field("time")) < t_before + 0.5 * k * self.model.opt.timestep
+        flagged = reset | bad | long | free
+        for i in np.flatnonzero(flagged).tolist():
+            w = int(ids[i])
+            if reset[i] and self._warnings is None:
+                failed[w] = SimulationError("the simulation diverged (MuJoCo reset the world: "
+                                            "NaN, Inf or huge position, velocity or "
+                                            "acceleration)", float(t_before[i]), cause="nan")
+                continue
+            try:
+                worlds[w].check(float(t_before[i]))
+            except SimulationError as exc:
+                failed[w] = exc
+        due = [i for i, w in enumerate(ids.tolist())
+               if worlds[w].step_count >= worlds[w].next_terrain_check]
+        if due:   # the periodic terrain check, every due world in one projection
+            at = ids[due]
+            mids = e.field("site_xpos")[at][:, ix.bar_mid_site][:, :, ::2]
+            _, _, height = self.terrain.project(mids.reshape(-1, 2))
+            height = height.reshape(at.size, -1)
+            for i, w in enumerate(at.tolist()):
+                world = worlds[w]
+                world.next_terrain_check = world.step_count + world.terrain_check_steps
+                error = world.terrain_error(height[i])
+                if error is not None and w not in failed:
+                    failed[w] = error
+        return failed
+
+    # --- reading -----------------------------------------------------------------------------
+    def filtered_commands(self, ids: np.ndarray) -> np.ndarray:
+        """The filtered cable commands of worlds ``ids`` at their times, (k, 2N)."""
+        command, start, t_command, tau = (np.array(v) for v in zip(*(
+            self.worlds[w].low.filter_state() for w in ids.tolist())))
+        t = self.engine.field("time")[ids]
+        return laws.filtered_command(command, start, (t - t_command)[:, None], tau[:, None])
+
+
+_LOCK_FIELDS = ("time", "site_xpos", "qpos", "mocap_pos", "eq_active")
+
+
+class _TickRows:
+    """What the worlds whose high levels run at a tick read together, computed on the first
+    read for all of them: the (pull, tip) shares of g of their gravity sensors
+    (:func:`.control.gravity.shares`)."""
+
+    __slots__ = ("_core", "_worlds", "_shares")
+
+    def __init__(self, core: Core, worlds: list[int]):
+        self._core, self._worlds, self._shares = core, worlds, None
+
+    def gravity_shares(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        if self._shares is None:
+            core = self._core
+            rows = views.gravity_rows(core.index, core.engine.field("sensordata")[self._worlds])
+            self._shares = list(zip(*gravity.shares(rows)))
+        return self._shares[i]
+
+
 class TickState:
     """What a high level reads at the control tick, computed only when it is read.
 
@@ -526,11 +811,11 @@ class TickState:
     ``gravity_shares``) are cheap; any
     other :class:`State` field computes the full snapshot once.
     """
-    __slots__ = ("_core", "_full", "_shares", "time_s")
+    __slots__ = ("_core", "_full", "_rows", "_i", "time_s")
 
-    def __init__(self, core: Core, gravity_shares: tuple[np.ndarray, np.ndarray] | None = None):
-        self._core, self._full, self.time_s = core, None, float(core.data.time)
-        self._shares = gravity_shares
+    def __init__(self, world: World, rows: "_TickRows | None" = None, i: int = 0):
+        self._core, self._full, self.time_s = world, None, float(world.data.time)
+        self._rows, self._i = rows, i
 
     @property
     def cable_length_m(self) -> np.ndarray:
@@ -544,10 +829,10 @@ class TickState:
     @property
     def gravity_shares(self) -> tuple[np.ndarray, np.ndarray]:
         """(pull, tip) shares of g at each bar (:func:`.control.gravity.shares`), (N+1,)
-        each: as a batch computed them for all its worlds, or from this world's sensors."""
-        if self._shares is None:
-            self._shares = gravity.shares(self.gravity_m_s2)
-        return self._shares
+        each: as the tick computed them for all its worlds, or from this world's sensors."""
+        if self._rows is None:
+            return gravity.shares(self.gravity_m_s2)
+        return self._rows.gravity_shares(self._i)
 
     # what the stance fitting reads at a touchdown (cheap: no full snapshot)
     @property

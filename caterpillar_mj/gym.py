@@ -250,7 +250,7 @@ class CaterpillarVectorEnv(gymnasium.vector.VectorEnv):
         env = self._env
         reasons = np.array([t.termination_reason for t in env.tasks], dtype=object)
         velocity = time_step.observation["velocity"][:, 0]
-        times = np.array([p.data.time for p in env.physics])
+        times = np.array([p.world.data.time for p in env.physics])
         mask = np.ones(self.num_envs, dtype=bool)
         return {"time_s": times, "_time_s": mask, "velocity_m_s": velocity, "_velocity_m_s": mask,
                 "termination_reason": reasons, "_termination_reason": mask}

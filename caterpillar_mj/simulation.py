@@ -1,11 +1,13 @@
-"""Simulation: the simulation core plus a run loop and a recorder.
+"""Runs of the simulation core: :class:`Simulation` (one world) and the recorder.
 
-:class:`Simulation` wraps one :class:`caterpillar_mj.core.Core` (model, data, low level,
-reset, control tick, divergence guard): per physics step MuJoCo applies the element laws
-(the Python callback law through :mod:`caterpillar_mj.mjcb`, or the native actuators);
-every control period the core advances the leg/grip state machines, hands touchdown
-events to the high level and passes its commands down. Recording samples a
-:class:`Trajectory`.
+:class:`Simulation` is the one-world case of :class:`caterpillar_mj.core.Core` (model,
+data, low level, reset, control tick, divergence guard), on a single ``MjData``: per
+physics step MuJoCo applies the element laws (the Python callback law through
+:mod:`caterpillar_mj.mjcb`, or the native actuators); every control period the core
+advances the leg/grip state machines, hands touchdown events to the high level and passes
+its commands down. :class:`Runs` is the run loop and recorder it shares with
+:class:`caterpillar_mj.batch.BatchSimulation` (W worlds); recording samples a
+:class:`Trajectory` per world.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import pathlib
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
 import mujoco
 import numpy as np
@@ -25,11 +27,7 @@ from .terrain import Terrain, parse_terrain
 
 __all__ = ["HighLevel", "Simulation", "SimulationError", "State", "Trajectory", "read_state"]
 
-#: Raw per-sample buffers of Simulation._record.
-_RAW = ("state", "ten_length", "site_xz", "sensordata", "com_xz_m", "cable_command",
-        "grip_state", "leg_lift_command", "cpg_step", "stride", "cable_tension_n",
-        "cable_tension_max_n", "cable_tension_min_n")
-# One mj_getState call records these, concatenated in this order (MuJoCo's mjtState order).
+# The recorded MjData state rows, concatenated in this order (MuJoCo's mjtState order).
 _RECORDED_STATE = (mujoco.mjtState.mjSTATE_TIME | mujoco.mjtState.mjSTATE_QPOS
                    | mujoco.mjtState.mjSTATE_QVEL | mujoco.mjtState.mjSTATE_EQ_ACTIVE
                    | mujoco.mjtState.mjSTATE_MOCAP_POS)
@@ -106,8 +104,96 @@ class Trajectory:
         return cls(**arrays, **meta)
 
 
-class Simulation:
-    """One caterpillar on one terrain.
+class Runs:
+    """The run loop and recorder of W worlds on one :class:`Core`: what :class:`Simulation`
+    (W = 1) and :class:`caterpillar_mj.batch.BatchSimulation` share.
+
+    Args:
+        core: the core. highs: each world's high level (None: commands stay as set).
+        seeds: each world's seed. noise_m: each world's initial strut-length noise (m).
+
+    Attributes:
+        failed: (W,) bool, worlds that failed (no longer stepped). exceptions: each world's
+        :class:`SimulationError` or None.
+    """
+
+    def __init__(self, core: Core, highs: Sequence, seeds: Sequence[int],
+                 noise_m: Sequence[float]):
+        self.core, self.highs = core, list(highs)
+        self.seeds, self.nworld = [int(s) for s in seeds], core.nworld
+        self._noise_m = list(noise_m)
+        self.steps_per_control = core.steps_per_control
+        self.failed = np.zeros(self.nworld, dtype=bool)
+        self.exceptions: list[SimulationError | None] = [None] * self.nworld
+
+    @property
+    def errors(self) -> list[str]:
+        """Each world's error message ("" where it has not failed)."""
+        return [str(e) if e is not None else "" for e in self.exceptions]
+
+    @property
+    def alive(self) -> np.ndarray:
+        """Indices of the worlds still running."""
+        return np.flatnonzero(~self.failed)
+
+    def _reset_worlds(self) -> None:
+        """Every world back to its initial pose: the model's defaults, the initial-pose
+        noise of its seed, the low level at rest (every foot locked), the first commands."""
+        core = self.core
+        core.engine.reset(None)
+        for world, seed, noise in zip(core.worlds, self.seeds, self._noise_m):
+            if noise > 0:
+                world.perturb_struts(np.random.default_rng(seed), noise)
+        ids = core.all_worlds()
+        core.reset_controllers(ids)
+        core.start(ids, self.highs)
+        self.failed[:] = False
+        self.exceptions = [None] * self.nworld
+
+    def _step(self, n: int) -> None:
+        """Advance every live world ``n`` physics steps, the control ticks as they fall due."""
+        core, per_control, remaining = self.core, self.steps_per_control, int(n)
+        while remaining > 0:
+            alive = self.alive
+            if alive.size == 0:
+                return
+            phase = core.worlds[alive[0]].step_count % per_control
+            if phase == 0:
+                core.tick(alive, self.highs)
+            k = min(remaining, per_control - phase)
+            for w, exc in core.step(alive, k).items():
+                self.failed[w] = True
+                self.exceptions[w] = exc
+            remaining -= k
+
+    def _run(self, duration_s: float, progress: bool, desc: str) -> list["Trajectory"]:
+        """Simulate ``duration_s`` more seconds; one :class:`Trajectory` per world, recorded
+        every ``sim.record_period_s`` (a failed world's ends at its failure, ``failed=True``)."""
+        if not (isinstance(duration_s, (int, float)) and math.isfinite(duration_s) and duration_s > 0):
+            raise ValueError(f"duration_s: must be a positive number of seconds, got {duration_s!r}")
+        sim = self.core.configs[0].sim
+        per_sample = sim.steps_per_record
+        n_samples = int(round(duration_s / sim.timestep_s)) // per_sample
+        rows = _Recorder(self, n_samples + 1)
+        bar = _progress(n_samples, progress, desc)
+        # The callback law's dispatcher stays installed for the whole run (nothing here
+        # compiles a model, which a Python callback would forbid).
+        try:
+            with self.core.dispatching():
+                rows.record(self.alive)
+                for _ in range(n_samples):
+                    if self.failed.all():
+                        break
+                    self._step(per_sample)
+                    rows.record(self.alive)
+                    bar.update(1)
+        finally:
+            bar.close()
+        return [rows.trajectory(w) for w in range(self.nworld)]
+
+
+class Simulation(Runs):
+    """One caterpillar on one terrain: the core of one world on a single ``MjData``.
 
     Args:
         config: parameters (defaults: the package's ``caterpillar.yaml``).
@@ -122,8 +208,9 @@ class Simulation:
         spec_hook: optional edit of the ``MjSpec`` before compilation (experiments).
 
     Attributes:
-        core: the :class:`caterpillar_mj.core.Core`; ``model``, ``data``, ``index``, ``low``
-            and ``events`` are its.
+        core: the :class:`caterpillar_mj.core.Core` (one world). world: its
+            :class:`caterpillar_mj.core.World`; ``model``, ``data``, ``index`` and ``low``
+            are its. high: the high level.
     """
 
     def __init__(self, config: Config | None = None, terrain: "str | Terrain" = "flat",
@@ -135,41 +222,38 @@ class Simulation:
         # a random profile: the run's seed; a default run-up: the body's
         self.terrain = parse_terrain(terrain, seed=seed,
                                      body_length_m=self.config.geometry.body_length_m)
-        self.seed = int(seed)
         self.initial_noise_m = float(initial_noise_m) or noise_m
-        self.model = Core.compile(self.config, self.terrain, spec_hook)
-        self.data = mujoco.MjData(self.model)
-        self.core = Core(self.config, self.terrain, self.model, self.data)
-        self.index, self.low = self.core.index, self.core.low
-        self.steps_per_control = self.core.steps_per_control
-        self._state_size = mujoco.mj_stateSize(self.model, _RECORDED_STATE)
+        core = Core([self.config], self.terrain, "single", spec_hook=spec_hook)
         if high_level == "hierarchy":
             from .control.hierarchy import HighLevelController
             high_level = HighLevelController(self.config)
-        self.high = high_level
-        self._phase = getattr(self.high, "phase", None)   # (CPG step, stride) for the record
-        ix = self.index   # what _record copies per sample (derived arrays are built in run())
-        self._rec_tendons = np.concatenate([ix.cable_tendon, ix.strut_tendon, ix.shear_tendon])
-        self._rec_sites = np.concatenate([ix.foot_site, ix.bar_top_site, ix.bar_bottom_site])
+        super().__init__(core, [high_level], [seed], [self.initial_noise_m])
+        self.world = core.worlds[0]
+        self.model, self.data = core.model, core.engine.data
+        self.index, self.low = self.world.index, self.world.low
         self._closed = False
         self.reset()
+
+    @property
+    def seed(self) -> int:
+        return self.seeds[0]
+
+    @property
+    def high(self) -> "HighLevel | None":
+        return self.highs[0]
 
     # --- lifecycle -----------------------------------------------------------------------
     def reset(self, seed: int | None = None) -> State:
         """Back to the initial pose (all feet locked, stance commands); returns the state."""
         if seed is not None:
-            self.seed = int(seed)
-        mujoco.mj_resetData(self.model, self.data)
-        if self.initial_noise_m > 0:
-            self.core.perturb_struts(np.random.default_rng(self.seed), self.initial_noise_m)
-        self.core.reset_controller()
-        self.core.start(self.high)
+            self.seeds[0] = int(seed)
+        self._reset_worlds()
         return self.state()
 
     @property
     def events(self) -> list[tuple[float, str, int]]:
         """(time_s, ``touchdown`` | ``liftoff``, leg) since the last reset."""
-        return self.core.events
+        return self.world.events
 
     def close(self) -> None:
         if not self._closed:
@@ -192,6 +276,7 @@ class Simulation:
     def set_cable_commands(self, commands) -> None:
         """Cable commands in [0, 1], (2N,) ordered cable_1_top, cable_1_bottom, ..."""
         self.low.set_cable_commands(commands, self.data.time)
+        self.world.changed = True
 
     def set_leg_commands(self, lift) -> None:
         """Leg lift commands, (N+1,) booleans (True = lift)."""
@@ -206,89 +291,137 @@ class Simulation:
         """Advance ``n`` physics steps; the control tick runs whenever it falls due.
 
         Raises:
-            SimulationError: divergence or an absurd state (see :meth:`Core.check`).
+            SimulationError: divergence or an absurd state (see :meth:`World.check`); the
+                world may be stepped on after it.
         """
         if self._closed:
             raise RuntimeError("simulation is closed")
-        core, remaining, per_control = self.core, int(n), self.steps_per_control
-        while remaining > 0:
-            phase = core.step_count % per_control
-            if phase == 0:
-                core.tick(self.high)
-            k = min(remaining, per_control - phase)
-            core.step(k)
-            remaining -= k
+        self._step(n)
+        if self.failed[0]:
+            exc = self.exceptions[0]
+            self.failed[0], self.exceptions[0] = False, None
+            raise exc
 
     # --- reading ---------------------------------------------------------------------------
     def state(self) -> State:
         """A snapshot of the current state."""
-        return self.core.state()
+        return self.world.state()
 
-    def run(self, duration_s: float, progress: bool = False) -> Trajectory:
+    def run(self, duration_s: float, progress: bool = False) -> "Trajectory":
         """Simulate ``duration_s`` more seconds, recording every ``sim.record_period_s``.
 
         A :class:`SimulationError` stops the run; the partial trajectory is returned with
         ``failed=True`` and ``error`` set (never as a success).
         """
-        if not (isinstance(duration_s, (int, float)) and math.isfinite(duration_s) and duration_s > 0):
-            raise ValueError(f"duration_s: must be a positive number of seconds, got {duration_s!r}")
-        dt = self.config.sim.timestep_s
-        per_sample = self.config.sim.steps_per_record
-        n_samples = int(round(duration_s / dt)) // per_sample
-        rows: dict[str, list] = {k: [] for k in _RAW}
-        bar = _progress(n_samples, progress, f"crawl {self.terrain.label}")
-        failed, error = False, ""
-        # Install the control dispatcher once for the whole run, not once per control period
-        # (nothing here compiles a model, which a Python callback would forbid).
-        try:
-            with self.core.dispatching():
-                self._record(rows)
-                for _ in range(n_samples):
-                    self.step(per_sample)
-                    self._record(rows)
-                    bar.update(1)
-        except SimulationError as exc:
-            failed, error = True, str(exc)
-        finally:
-            bar.close()
-        arrays = self._assemble({k: np.asarray(v) for k, v in rows.items()})
-        return Trajectory(**arrays, events=list(self.events), terrain=self.terrain.label,
-                          config=self.config.to_dict(), seed=self.seed, failed=failed, error=error)
+        if self._closed:
+            raise RuntimeError("simulation is closed")
+        trajectory = self._run(duration_s, progress, f"crawl {self.terrain.label}")[0]
+        self.failed[0], self.exceptions[0] = False, None
+        return trajectory
 
-    def _record(self, rows: dict[str, list]) -> None:
-        """One sample: raw copies only; :meth:`_assemble` derives the :class:`State` fields
-        for all samples at once (the same values as :func:`read_state`, vectorised)."""
-        d, low, ix = self.data, self.low, self.index
-        state = np.empty(self._state_size)   # time, qpos, qvel, eq_active, mocap_pos
-        mujoco.mj_getState(self.model, d, state, _RECORDED_STATE)
-        phase = self._phase() if self._phase is not None else (-1, -1)
-        tension = self.core.cable_tensions_n()
-        extremes = (views.tension_extremes_n(ix, d.history) if self.core.step_count > 0
-                    else (tension, tension))   # a reset state: no step since
-        for key, value in (
-                ("state", state),
-                ("ten_length", d.ten_length[self._rec_tendons]),
-                ("site_xz", d.site_xpos[self._rec_sites][:, ::2]),
-                ("sensordata", d.sensordata[ix.touch_adr]),
-                ("com_xz_m", d.subtree_com[ix.bar_body[0]][::2].copy()),
-                ("cable_command", low.command.copy()),
-                ("grip_state", low.grip_states),
-                ("leg_lift_command", low.leg_lift.copy()),
-                ("cpg_step", phase[0]),
-                ("stride", phase[1]),
-                ("cable_tension_n", tension),
-                ("cable_tension_max_n", extremes[0]),
-                ("cable_tension_min_n", extremes[1])):
-            rows[key].append(value)
 
-    def _assemble(self, raw: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-        return assemble(raw, self.index, self.low.law, self.model)
+class _Recorder:
+    """Samples of every live world, into arrays allocated for the whole run: per sample the
+    engine's rows and the leg bank are copied once for all worlds. Each world's commands
+    and CPG phase change only when its controller ticks: they are logged per world when they
+    change (with the sample from which they hold) and expanded to every sample at the end.
+    The :class:`Trajectory` fields derived from the raw rows are computed for all samples
+    at once (:func:`assemble`: the values of :func:`read_state`, vectorised).
+
+    Args:
+        sim: the runs. capacity: the most samples :meth:`record` will be called for.
+    """
+
+    def __init__(self, sim: Runs, capacity: int):
+        self.sim, self.count = sim, 0
+        self.buffers: dict[str, np.ndarray] | None = None   # key -> (capacity, W, ...)
+        self.capacity = int(capacity)
+        self.live = np.zeros((self.capacity, sim.nworld), dtype=bool)
+        # per world: [(first sample, (command, step, stride)), ...]
+        self.changes: list[list[tuple[int, tuple]]] = [[] for _ in range(sim.nworld)]
+        ix = sim.core.index
+        self._tendons = np.concatenate([ix.cable_tendon, ix.strut_tendon, ix.shear_tendon])
+        self._sites = np.concatenate([ix.foot_site, ix.bar_top_site, ix.bar_bottom_site])
+
+    def _rows(self) -> dict[str, np.ndarray]:
+        """The sampled engine rows of every world now (key -> (W, ...)); the keys of
+        :func:`assemble` (``state`` rows as ``_RECORDED_STATE``)."""
+        core = self.sim.core
+        e, ix, W = core.engine, core.index, core.nworld
+        return {
+            "state": (e.field("time")[:, None], e.field("qpos"), e.field("qvel"),
+                      e.field("eq_active"), e.field("mocap_pos").reshape(W, -1)),
+            "ten_length": e.field("ten_length")[:, self._tendons],
+            "site_xz": e.field("site_xpos")[:, self._sites][:, :, ::2],
+            "sensordata": e.field("sensordata")[:, ix.touch_adr],
+            "com_xz_m": e.field("subtree_com")[:, ix.bar_body[0], ::2],
+            "grip_state": core.legs.grip,
+            "leg_lift_command": core.legs.lift,
+            # the tension sensors (a world at its reset state: see record)
+            "cable_tension_n": views.applied_cable_tensions_n(ix, e.field("sensordata")),
+            **dict(zip(("cable_tension_max_n", "cable_tension_min_n"),
+                       views.tension_extremes_n(ix, e.field("history")))),
+        }
+
+    def record(self, alive: np.ndarray) -> None:
+        s, sample = self.sim, self.count
+        if sample >= self.capacity:
+            raise RuntimeError(f"the recorder holds {self.capacity} samples")
+        rows = self._rows()
+        if self.buffers is None:
+            shape = lambda v: (sum(x.shape[1] for x in v),) if isinstance(v, tuple) else v.shape[1:]
+            dtype = lambda v: np.float64 if isinstance(v, tuple) else v.dtype
+            self.buffers = {k: np.empty((self.capacity, s.nworld) + shape(v), dtype=dtype(v))
+                            for k, v in rows.items()}
+        for k, v in rows.items():
+            if isinstance(v, tuple):
+                np.concatenate(v, axis=1, out=self.buffers[k][sample])
+            else:
+                self.buffers[k][sample] = v
+        self.live[sample, alive] = True
+        self.count += 1
+        buffers, worlds, highs, changes = self.buffers, s.core.worlds, s.highs, self.changes
+        for w in alive.tolist():
+            world = worlds[w]
+            if world.step_count == 0:   # a reset state: the tension its first step applies
+                tension = world.cable_tensions_n()
+                for key in ("cable_tension_n", "cable_tension_max_n", "cable_tension_min_n"):
+                    buffers[key][sample, w] = tension
+            # (commands and phase: of the worlds that changed since the last sample)
+            if world.changed or sample == 0:
+                world.changed = False
+                high = highs[w]
+                row = (world.low.command,) + (tuple(high.phase()) if high is not None
+                                              and hasattr(high, "phase") else (-1, -1))
+                log = changes[w]
+                if not log or not _same_row(log[-1][1], row):
+                    log.append((sample, (row[0].copy(),) + row[1:]))
+
+    def trajectory(self, w: int) -> Trajectory:
+        s, core = self.sim, self.sim.core
+        n = int(self.live[:self.count, w].sum())   # a world is live in a first run of samples
+        raw = {k: v[:n, w] for k, v in self.buffers.items()}
+        log = self.changes[w]
+        held = np.searchsorted([first for first, _ in log], np.arange(n),
+                               side="right") - 1   # the change in force at each sample
+        command, step, stride = (np.asarray(v)[held] for v in zip(*(row for _, row in log)))
+        raw.update(cable_command=command, cpg_step=step, stride=stride)
+        world = core.worlds[w]
+        arrays = assemble(raw, core.index, world.low.law, core.models[w])
+        return Trajectory(**arrays, events=list(world.events), terrain=core.terrain.label,
+                          config=core.configs[w].to_dict(), seed=s.seeds[w],
+                          failed=bool(s.failed[w]), error=s.errors[w])
+
+
+def _same_row(a: tuple, b: tuple) -> bool:
+    """Two recorder rows (command, step, stride) are equal."""
+    return a[1:] == b[1:] and np.array_equal(a[0], b[0])
 
 
 def assemble(raw: dict[str, np.ndarray], ix: views.ModelIndex, law: laws.ElementLaw,
              m: mujoco.MjModel) -> dict[str, np.ndarray]:
-    """Trajectory arrays from raw samples (the ``_RAW`` keys of :meth:`Simulation._record`;
-    ``state`` rows are ``_RECORDED_STATE`` vectors), as :func:`read_state` computes them."""
+    """Trajectory arrays from raw samples (the keys of :meth:`_Recorder._rows`; ``state``
+    rows are ``_RECORDED_STATE`` vectors), as :func:`read_state` computes them."""
     n = ix.n_segments
     size = mujoco.mj_stateSize(m, _RECORDED_STATE)
     state = raw.pop("state").reshape(-1, size)

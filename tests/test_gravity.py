@@ -90,7 +90,7 @@ def test_the_hierarchy_takes_a_full_state_snapshot_too():
     cfg = cm.load_config("manduca")
     with cm.Simulation(cfg, "upside_down", seed=0) as sim:
         sim.run(6.0)
-        full, lazy = sim.core.state(), TickState(sim.core)
+        full, lazy = sim.world.state(), TickState(sim.world)
         a, b = HighLevelController(cfg), HighLevelController(cfg)
         a.reset(full)
         b.reset(full)

@@ -278,12 +278,12 @@ def test_batched_env_refuses_a_bad_action_before_any_world_changes():
     env = BatchedEnvironment("crawl", 3, config=_native(), threads=1)
     env.reset()
     env.step(np.zeros((3, 2)))
-    before = [(p.low.tempo, p.data.ptr.qpos.copy()) for p in env.physics]
+    before = [(p.low.tempo, p.world.data.qpos.copy()) for p in env.physics]
     bad = np.array([[0.5, 0.0], [0.5, 0.0], [np.nan, 0.0]])
     with pytest.raises(ValueError, match="^action: entries must be finite, got .*=nan"):
         env.step(bad)
     for (tempo, qpos), p in zip(before, env.physics):
         assert p.low.tempo == tempo
-        np.testing.assert_array_equal(p.data.ptr.qpos, qpos)
+        np.testing.assert_array_equal(p.world.data.qpos, qpos)
     assert env.step(np.zeros((3, 2))).step_type.tolist() == [1, 1, 1]   # MID: the episodes go on
     env.close()

@@ -173,7 +173,7 @@ def _truth_time(overrides, terrain, high, prepare, predicate, max_s=1.0):
     """First time ``predicate(sim)`` holds, stepping one physics step at a time with the
     guard switched off (the same physics: one mj_step at a time is bit-identical)."""
     with _make(overrides, terrain, high) as sim:
-        sim.core.check = lambda t_before: None
+        sim.core._screen = lambda ids, t_before, k: {}
         if prepare:
             prepare(sim)
         while sim.time_s < max_s:
@@ -193,7 +193,7 @@ def _off_the_terrain(sim):
     from caterpillar_mj import views
 
     _, _, h = sim.terrain.project(views.bar_mid_xz(sim.index, sim.data))
-    return bool(np.all(np.abs(h) > sim.core.max_height_m))
+    return bool(np.all(np.abs(h) > sim.world.max_height_m))
 
 
 @pytest.mark.parametrize("name, predicate", [("strut force tears a cable", _cable_overstretched),

@@ -4,9 +4,8 @@
 with a leading world axis, and advances all of them in one call per control period
 (:meth:`LegBank.update`): the servo targets of every leg on a path, then one transition of
 every grip state machine (thesis Fig. 7.4, :func:`caterpillar_mj.control.legs.next_state`,
-here as array masks). A single :class:`~caterpillar_mj.control.lowlevel.LowLevelController`
-is world 0 of a bank of one; a :class:`caterpillar_mj.batch.BatchSimulation` shares one bank
-among its worlds' controllers, so a control tick costs about the same for 64 worlds as for 1.
+here as array masks). The core (:class:`caterpillar_mj.core.Core`) has one bank for its
+worlds' controllers, so a control tick costs about the same for 64 worlds as for 1.
 
 Leg slide coordinates (m): 0 is the nominal (lowered) length, ``+stroke`` lifted, down to
 ``-reach`` extended. A lowering leg follows the cubic path to ``-press`` in
@@ -76,9 +75,6 @@ class LegBank:
         self._move_col, self._speed_col = self.move_time_s[:, None], self.search_speed_m_s[:, None]
         self._reach_col = self.reach_m[:, None]
         self._buf = {k: np.empty((W, L)) for k in ("elapsed", "u", "h", "q", "out")}
-        # per world: (touchdowns, lift-offs) of the last update() not yet taken by its
-        # controller (LowLevelController.update_legs of a shared bank)
-        self.pending: list[tuple[list[int], list[int]] | None] = [None] * W
 
     # --- per world -----------------------------------------------------------------------------
     def configure(self, w: int, press_m: float, stroke_m: float, reach_m: float,
@@ -232,7 +228,6 @@ class LegBank:
         else:
             self.commanded[:] = False
         if not candidate.any():
-            self._set_pending(worlds, _NONE, _NONE, _NONE, _NONE)
             return _NONE, _NONE, _NONE, _NONE
         # One transition of each candidate, looked up in the table of legs.next_state.
         w, j = np.nonzero(candidate)
@@ -247,23 +242,7 @@ class LegBank:
         g[w[keep], j[keep]] = after[keep]
         if off.any():
             eq_active[w[off], self.grip_eq[j[off]]] = 0
-        out = w[touch], j[touch], w[off], j[off]
-        self._set_pending(worlds, *out)
-        return out
-
-    def _set_pending(self, worlds, tw, tj, ow, oj) -> None:
-        """Each updated world's (touchdowns, lift-offs), for its controller to take."""
-        if self.nworld == 1:   # a bank of one: its controller reads update()'s result
-            return
-        ids = range(self.nworld) if worlds is None else np.asarray(worlds).tolist()
-        touch: dict[int, list[int]] = {w: [] for w in ids}
-        off: dict[int, list[int]] = {w: [] for w in ids}
-        for w, j in zip(tw.tolist(), tj.tolist()):
-            touch[w].append(j)
-        for w, j in zip(ow.tolist(), oj.tolist()):
-            off[w].append(j)
-        for w in ids:
-            self.pending[w] = (touch[w], off[w])
+        return w[touch], j[touch], w[off], j[off]
 
 
 def _transition_table() -> np.ndarray:

@@ -6,16 +6,15 @@ command filter is integrated exactly from the time of the last command change,
 so the callback is a pure function of ``data.time`` and the state: it may run
 any number of times per step (``mj_forward``, RK4) without side effects.
 
-Legs and grips change at the control period (:meth:`LowLevelController.update_legs`),
-between physics steps, so that equality toggles take effect at the next step.
+Legs and grips change at the control period (the core's tick moves every world's
+:class:`~caterpillar_mj.control.legbank.LegBank` at once), between physics steps, so that
+equality toggles take effect at the next step.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
-from typing import Sequence
-
 import mujoco
 import numpy as np
 
@@ -140,7 +139,6 @@ class LowLevelController:
             legs = (LegBank(1, self._has_leg(index), index.leg_act, index.grip_eq,
                             index.touch_adr), 0)
         self.bank, self.world = legs
-        self._rows = None   # (data, 2-D views of its ctrl, sensordata, eq_active): a bank of one
         self._shear_gain = -2.0 * self.law.shear_stiffness_n_m_rad   # f = 2M = -2 K_M beta
         self._law_tendons = np.concatenate([index.cable_tendon, index.shear_tendon])
         self._law_acts = np.concatenate([index.cable_act, index.shear_act])
@@ -165,7 +163,7 @@ class LowLevelController:
 
     def rebind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Forget the cached views of the old ``data`` (after a copy onto ``model`` / ``data``)."""
-        self._bound = self._rows = None
+        self._bound = None
 
     @staticmethod
     def _has_leg(index: views.ModelIndex) -> np.ndarray:
@@ -352,70 +350,8 @@ class LowLevelController:
         self._offset, self._slope = self._coef[:m], self._coef[m:]
         self._out = np.empty(m)
 
-    # --- legs and grips (control period) -----------------------------------------------------
-    def initial_grips(self, data: mujoco.MjData) -> None:
-        """Lock every foot where it stands (call after ``mj_forward``)."""
-        self._lock(data, self._legged)
-        bank = self.bank
-        _, j, values = bank.path_targets(np.full(bank.nworld, float(data.time)),
-                                         np.array([self.world]))
-        data.ctrl[bank.leg_act[j]] = values
-
-    def update_legs(self, data: mujoco.MjData) -> tuple[list[int], list[int]]:
-        """Advance every leg's path and grip state machine (:meth:`LegBank.update`); lock
-        the feet that touched down.
-
-        Returns:
-            (touchdowns, lift-offs): leg indices that locked / released in this period.
-
-        The legs of a shared bank (a batch's world) were moved, and its touchdowns locked, by
-        the batch's one :meth:`LegBank.update` and :func:`lock_feet` of every world: this
-        takes the world's results.
-
-        Raises:
-            RuntimeError: a shared bank's world whose legs the batch has not updated.
-        """
-        bank = self.bank
-        if bank.nworld != 1:
-            pending = bank.pending[self.world]
-            if pending is None:
-                raise RuntimeError("these legs are a row of a batch's leg bank: the batch "
-                                   "updates them first (LegBank.update)")
-            bank.pending[self.world] = None
-            return pending
-        else:
-            rows = self._rows
-            if rows is None or rows[0] is not data:
-                rows = self._rows = (data, data.ctrl[None], data.sensordata[None],
-                                     data.eq_active[None])
-            _, touch, _, off = bank.update(np.array([data.time]), rows[1], rows[2], rows[3])
-            touchdowns, liftoffs = touch.tolist(), off.tolist()
-        self._lock(data, touchdowns)
-        return touchdowns, liftoffs
-
-    def _lock(self, data: mujoco.MjData, legs: list[int]) -> None:
-        """Pin feet ``legs`` of this world where they stand (:func:`lock_feet`)."""
-        if not legs:
-            return
-        j = np.asarray(legs, dtype=np.int64)
-        k = j.size
-        fields = (np.array([data.time]), data.site_xpos[None], data.qpos[None],
-                  data.mocap_pos[None], data.eq_active[None])
-        lock_feet(self.terrain, self.index, self.bank, np.full(k, self.world), j,
-                  np.zeros(k, dtype=np.int64), fields,
-                  np.full(k, self.config.geometry.foot_radius_m),
-                  np.full(k, self.config.legs.edge_span_m))
-
+    # --- legs and grips ------------------------------------------------------------------------
     @property
     def grip_states(self) -> np.ndarray:
         """Grip state per leg (:class:`Grip` values), (N+1,) int8."""
         return self.bank.grip[self.world].copy()
-
-
-def filtered_commands_rows(lows: Sequence["LowLevelController"], time_s: np.ndarray
-                           ) -> np.ndarray:
-    """:meth:`LowLevelController.filtered_commands` of several controllers at once, each at
-    its own time ``time_s`` (k,) (s): (k, 2N)."""
-    command, start, t_command, tau = (np.array(v) for v in zip(*(low.filter_state()
-                                                                 for low in lows)))
-    return laws.filtered_command(command, start, (time_s - t_command)[:, None], tau[:, None])

@@ -1,4 +1,4 @@
-"""Engines that step many worlds of one model: MuJoCo's C thread pool, or MJWarp.
+"""Engines that step the worlds of one model: one ``MjData``, MuJoCo's C thread pool, or MJWarp.
 
 An engine holds ``nworld`` simulations of one compiled model and exposes their MjData
 fields as host (numpy) arrays with a leading world axis, ``engine.field(name)`` of shape
@@ -15,8 +15,10 @@ out. Two kinds of field:
   those of the state before the last substep, exactly as ``MjData`` after ``mj_step``, and
   after :meth:`Engine.forward` those of the current state.
 
-:class:`MujocoBatchEngine` (``mujoco.batch.Batch``) is bit-identical to stepping one
-``MjData`` per world. The MJWarp engine (``caterpillar_mj.engines.warp``, optional
+:class:`SingleEngine` is one world on one ``MjData`` (the caller's or a
+dm-control ``Physics``'s); it alone can run a Python physics callback (the callback law,
+:mod:`caterpillar_mj.mjcb`). :class:`MujocoBatchEngine` (``mujoco.batch.Batch``) is
+bit-identical to stepping one ``MjData`` per world. The MJWarp engine (``caterpillar_mj.engines.warp``, optional
 dependency ``mujoco-warp``) has the same interface.
 """
 
@@ -121,3 +123,88 @@ class MujocoBatchEngine:
     def get_data(self, world: int) -> mujoco.MjData:
         """A new ``MjData`` holding world ``world``'s state (for rendering)."""
         return self._batch.get_data(int(world))
+
+
+class SingleEngine:
+    """One world on one ``MjData``: the fields are ``(1, ...)`` views of its arrays.
+
+    ``time`` is a ``(1,)`` array that the engine keeps equal to ``data.time``: a value
+    written into it goes into ``data`` at the next call, and every call (and :meth:`sync`,
+    for a change of ``data`` outside the engine) reads ``data.time`` back.
+    ``eq_active`` is the data's own ``uint8`` array. The only engine with MuJoCo's warning
+    counters (:meth:`warnings`) and a Python physics callback (``callback``: step inside
+    :func:`caterpillar_mj.mjcb.active`, a reset's forward without it).
+
+    Args:
+        model, data: the compiled model and its data (not owned).
+        callback: the low level is the Python callback law.
+    """
+
+    nworld = 1
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, callback: bool = False):
+        self.model, self.data, self.callback = model, data, bool(callback)
+        self._time = np.array([data.time])
+        self._synced = float(data.time)   # the value of _time that data.time holds
+        self._fields = {name: getattr(data, name)[None] for name in STATE_FIELDS + DERIVED_FIELDS
+                        if name != "time"}
+        self._fields["time"] = self._time
+        self.dispatching = False   # the callback dispatcher is installed for a whole run
+
+    def field(self, name: str) -> np.ndarray:
+        return self._fields[name]
+
+    def set_model_field(self, name: str, values: np.ndarray) -> None:
+        raise ValueError(f"{name}: one world has one model (no per-world fields)")
+
+    def model_field(self, name: str) -> np.ndarray:
+        """The model's own array ``name`` as ``(1, ...)`` (writes are the model's)."""
+        return getattr(self.model, name)[None]
+
+    def warnings(self) -> np.ndarray:
+        """MuJoCo's warning counts of the data (``mjNWARNING``,)."""
+        return self.data.warning.number
+
+    def sync(self) -> None:
+        """Take ``data.time`` (after a change of ``data`` outside the engine)."""
+        self._time[0] = self._synced = self.data.time
+
+    def _push_time(self) -> None:
+        if self._time[0] != self._synced:   # written since the last call
+            self.data.time = self._time[0]
+
+    def step(self, ids: np.ndarray | None, nstep: int) -> None:
+        from .. import mjcb
+
+        m, d = self.model, self.data
+        self._push_time()
+        try:
+            if not self.callback:   # the laws are MuJoCo actuators: no Python callback may run
+                if mujoco.get_mjcb_control() is None:
+                    mujoco.mj_step(m, d, nstep=nstep)
+                else:
+                    with mjcb.suspended():
+                        mujoco.mj_step(m, d, nstep=nstep)
+            elif self.dispatching:
+                mujoco.mj_step(m, d, nstep=nstep)
+            else:
+                with mjcb.active():
+                    mujoco.mj_step(m, d, nstep=nstep)
+        except mujoco.FatalError as exc:   # e.g. arena (memory) exhausted mid-step
+            raise EngineError([0], [str(exc).splitlines()[0]]) from None
+        finally:
+            self.sync()
+
+    def forward(self, ids: np.ndarray | None = None) -> None:
+        """``mj_forward`` with no Python callback (a reset: the law is at rest)."""
+        from .. import mjcb
+
+        self._push_time()
+        with mjcb.suspended():
+            mujoco.mj_forward(self.model, self.data)
+        self.sync()
+
+    def reset(self, ids: np.ndarray | None = None) -> None:
+        mujoco.mj_resetData(self.model, self.data)
+        self.sync()
+

@@ -1,22 +1,21 @@
 """Batched suite environments: many episodes of one task stepped together (dm_env-style).
 
 :class:`BatchedEnvironment` runs ``num_worlds`` episodes of a suite task as the worlds of
-one :class:`caterpillar_mj.batch.BatchCore` (one model, ``mujoco.batch`` on C threads, the
-legs of every world in one leg bank). Each world has its own
+one :class:`caterpillar_mj.core.Core` (one model, ``mujoco.batch`` on C threads), the core
+a single-world suite ``Physics`` is the one-world case of. Each world has its own
 :class:`~caterpillar_mj.suite.Caterpillar` task, the very class of the single-world suite,
 seeing its world through :class:`WorldPhysics`; every step does, as
 ``dm_control.rl.control.Environment.step`` does for one episode, but once for all worlds:
 
 1. worlds whose previous step was their last start a new episode instead (``FIRST``);
 2. every other world's action is validated and modulates its hierarchy
-   (:meth:`Caterpillar.modulate`); all their legs and grips move at once
-   (:meth:`BatchCore.move_legs`); each world's control tick runs
-   (:meth:`Caterpillar.control_tick`);
+   (:meth:`Caterpillar.modulate`); one control tick of all of them (:meth:`Core.tick`);
+   in direct mode their actions' commands (:meth:`Core.apply_commands`);
 3. one engine call advances them ``n_sub_steps`` physics steps; a world that fails is
    rolled back to before the step, as the single-world ``Physics.step`` does, and its
    task ends the episode;
-4. each task measures its world (reward, observation, termination); the time limit
-   truncates (discount 1).
+4. one measurement of all of them (:func:`caterpillar_mj.suite.physics.measure`), then each
+   task's reward, observation and termination; the time limit truncates (discount 1).
 
 So world *i* of a batch is step for step the single-world environment of the same task,
 config and task seed (native backend), which ``tests/test_gym.py`` checks through the
@@ -35,63 +34,22 @@ import mujoco
 import numpy as np
 from dm_env import StepType
 
-from ..batch import BatchCore
 from ..config import Config, default_config
-from ..control.lowlevel import filtered_commands_rows
-from ..engines import STATE_FIELDS
-from .physics import SurfaceMeter, _Reads
-from .task import TARGET_VELOCITY_M_S, Caterpillar, body_observations, validate_actions
+from ..core import Core
+from .physics import SurfaceMeter, WorldView, measure
+from .task import TARGET_VELOCITY_M_S, Caterpillar, validate_actions
 
 #: The tasks a batch can run (one model for every episode).
 BATCHABLE_TASKS = ("crawl", "climb_incline", "climb_vertical", "crawl_curved", "crawl_upside_down")
 
 
-class _DataHandle:
-    """``physics.data`` of a world: ``.ptr`` is the world's :class:`WorldData`."""
+class WorldPhysics(WorldView):
+    """World ``world_id`` of a batch's core as its :class:`Caterpillar` task reads it (the
+    core, the world, the failure of its latest step, the surface meter)."""
 
-    __slots__ = ("ptr",)
-
-    def __init__(self, data):
-        self.ptr = data
-
-    @property
-    def time(self) -> float:
-        return self.ptr.time
-
-
-class WorldPhysics:
-    """One world of a batch as its :class:`Caterpillar` task reads it: the core, the data,
-    the failure of the latest step and the surface measurement of ``suite.Physics``."""
-
-    def __init__(self, core, meter: SurfaceMeter):
-        self.core = core
-        self.model_index = core.index
+    def __init__(self, core: Core, world_id: int, meter: SurfaceMeter):
+        self.core, self.world_id, self.surface_meter = core, int(world_id), meter
         self.failure = None
-        self.data = _DataHandle(core.data)
-        self._reads = _Reads(core.index, core.data)
-        self._surface = meter
-
-    @property
-    def config(self) -> Config:
-        return self.core.config
-
-    @property
-    def terrain(self):
-        return self.core.terrain
-
-    @property
-    def low(self):
-        return self.core.low
-
-    @property
-    def n_segments(self) -> int:
-        return self.core.index.n_segments
-
-    def _require_core(self):
-        return self.core
-
-    def surface_state(self):
-        return self._surface.measure(self._reads)
 
 
 @dataclasses.dataclass
@@ -158,9 +116,9 @@ class BatchedEnvironment:
             template.close()
             template.physics.free()
         self.task_name, self.action_mode, self.num_worlds = task, action_mode, num_worlds
-        self.batch = BatchCore([config] * num_worlds, terrain, threads, engine)
+        self.core = Core([config] * num_worlds, terrain, engine or config.sim.engine, threads)
         self._meter = meter = SurfaceMeter(terrain)
-        self.physics = [WorldPhysics(core, meter) for core in self.batch.cores]
+        self.physics = [WorldPhysics(self.core, w, meter) for w in range(num_worlds)]
         self._obs: collections.OrderedDict | None = None   # the latest observation, (W, ...)
         seeds = range(num_worlds) if seeds is None else list(seeds)
         if len(seeds) != num_worlds:
@@ -169,8 +127,8 @@ class BatchedEnvironment:
                                   target_velocity_m_s=target_velocity_m_s) for s in seeds]
         self._step_count = np.zeros(num_worlds, dtype=np.int64)
         self._reset_next = np.ones(num_worlds, dtype=bool)
-        self._dt = self.batch.model.opt.timestep
-        engine_ = self.batch.engine
+        self._dt = self.core.model.opt.timestep
+        engine_ = self.core.engine
         field = getattr(engine_, "model_field", None)
         self._disableflags = field("opt.disableflags") if field is not None else None
 
@@ -208,26 +166,24 @@ class BatchedEnvironment:
             step_type[w] = StepType.FIRST
         run = np.flatnonzero(step_type != StepType.FIRST)
         if run.size:
-            tasks, physics = self.tasks, self.physics
+            tasks, physics, core = self.tasks, self.physics, self.core
             valid = validate_actions(actions[run], self._action_spec)
-            acts = [tasks[w].modulate_validated(a, physics[w]) for w, a in zip(run.tolist(), valid)]
-            self.batch.move_legs(run)
-            lifts: list = []
-            deferred: list = []   # every world's cable commands, made in one call
-            high = tasks[run[0]].high   # (the worlds share one config)
-            shares = self.batch.gravity_shares(run, high is not None and high.senses_gravity)
-            for w, a, sh in zip(run.tolist(), acts, shares):
-                tasks[w].control_tick(a, physics[w], lifts, deferred, sh)
-            self.batch.finish_deferred(deferred, lifts)
-            self.batch.set_lifts(lifts)
-            self._physics_step(run)
-            body, surfaces = self._measure(run)
+            for w, a in zip(run.tolist(), valid):
+                tasks[w].modulate(a, physics[w])
+            events = core.tick(run, [t.high for t in tasks])
+            for w in run.tolist():
+                tasks[w].take_events(events.get(w))
+            if self.action_mode == "direct":
+                core.apply_commands(run, *tasks[run[0]].direct_commands(valid))
+            for w, exc in core.step(run, self._n_sub_steps, rollback=True).items():
+                physics[w].failure = exc
+            body, surfaces = measure(core, self._meter, run)
             scalars = []
             for i, w in enumerate(run.tolist()):
                 task, phys = tasks[w], physics[w]
                 task.after_step_measured(phys, {k: v[i] for k, v in body.items()}, surfaces[i])
                 reward = task.get_reward(phys)
-                scalars.append(task.scalar_observations(surfaces[i], phys.data.time))
+                scalars.append(task.scalar_observations(surfaces[i], phys.world.data.time))
                 self._step_count[w] += 1
                 if self._step_count[w] >= self._step_limit:
                     discount = 1.0
@@ -243,8 +199,7 @@ class BatchedEnvironment:
         return self._assemble(obs, rewards, step_type)
 
     def close(self) -> None:
-        for core in self.batch.cores:
-            core.close()
+        self.core.close()
 
     # --- pieces ---------------------------------------------------------------------------------
     def _reset_world(self, w: int) -> dict:
@@ -252,10 +207,10 @@ class BatchedEnvironment:
         defaults, the low level at rest), the task's episode start, then a forward pass
         with actuation disabled (``Physics.after_reset``)."""
         ids = np.array([w])
-        core, phys, task = self.batch.cores[w], self.physics[w], self.tasks[w]
-        self.batch.engine.reset(ids)
+        phys, task = self.physics[w], self.tasks[w]
+        self.core.engine.reset(ids)
         phys.failure = None
-        core.reset_controller()
+        self.core.reset_controllers(ids)
         task.initialize_episode(phys)
         self._forward_without_actuation(ids)
         self._step_count[w] = 0
@@ -265,45 +220,14 @@ class BatchedEnvironment:
     def _forward_without_actuation(self, ids: np.ndarray) -> None:
         flags = self._disableflags
         if flags is None:   # an engine without per-world options: a plain forward
-            self.batch.engine.forward(ids)
+            self.core.engine.forward(ids)
             return
         before = flags[ids].copy()
         flags[ids] = before | int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
         try:
-            self.batch.engine.forward(ids)
+            self.core.engine.forward(ids)
         finally:
             flags[ids] = before
-
-    def _physics_step(self, run: np.ndarray) -> None:
-        """``n_sub_steps`` of the worlds ``run``; a failed world goes back to its state before
-        the step (unless that state was not finite) and records the failure."""
-        e = self.batch.engine
-        saved = {name: e.field(name)[run].copy() for name in STATE_FIELDS}
-        failures = self.batch.step(run, self._n_sub_steps)
-        for w, exc in failures.items():
-            self.physics[w].failure = exc
-            i = int(np.searchsorted(run, w))
-            if all(np.all(np.isfinite(v[i])) for v in saved.values()):
-                for name, value in saved.items():
-                    e.field(name)[w] = value[i]
-            e.forward(np.array([w]))
-
-    def _measure(self, run: np.ndarray) -> tuple[dict[str, np.ndarray], list]:
-        """The body observations ((k, ...) arrays, :func:`body_observations`) and surface
-        states of the worlds ``run`` (k,), all at once from the engine's arrays."""
-        e, ix, cores = self.batch.engine, self.batch.index, self.batch.cores
-        field = e.field
-        lows = [cores[w].low for w in run.tolist()]
-        cf = filtered_commands_rows(lows, field("time")[run])
-        body = body_observations(ix, field("ten_length")[run], field("ten_velocity")[run],
-                                 field("qpos")[run], field("sensordata")[run], cf,
-                                 self.batch.legs.grip[run], lows[0].law,
-                                 np.array([cores[w].step_count > 0 for w in run.tolist()]))
-        adr = int(ix.com_velocity_adr[0])
-        surfaces = self._meter.measure_rows(
-            field("subtree_com")[run, int(ix.bar_body[0])], field("sensordata")[run, adr:adr + 3],
-            field("xmat")[run].reshape(run.size, -1), field("site_xpos")[run], ix)
-        return body, surfaces
 
     def _write_rows(self, worlds: np.ndarray, rows: dict[str, np.ndarray]) -> None:
         """Observations (key -> (k, ...)) of ``worlds`` into the latest observation of every

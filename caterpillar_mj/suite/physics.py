@@ -1,10 +1,13 @@
 """The caterpillar's dm-control ``Physics``: the simulation core behind dm-control's API.
 
-:class:`Physics` wraps the same :class:`caterpillar_mj.core.Core` as
-:class:`caterpillar_mj.Simulation` (model compilation, the low level of either backend, the
-reset sequence, the control tick and the divergence guard), so the same config and seed
-give bit-identical trajectories through both. It adds dm-control's lifetime rules
-(copies, reloads, pickling) and read-only accessors for the task.
+:class:`Physics` is a one-world :class:`caterpillar_mj.core.Core` on dm-control's
+``MjData``, as :class:`caterpillar_mj.Simulation` is on its own (model compilation, the low
+level of either backend, the reset sequence, the control tick and the divergence guard),
+so the same config and seed give bit-identical trajectories through both. It adds
+dm-control's lifetime rules (copies, reloads, pickling) and read-only accessors for the
+task. :class:`WorldView` is what the task reads of its world, here or in a batch
+(:class:`caterpillar_mj.suite.batched.WorldPhysics`); :func:`measure` is its measurement of
+any number of worlds at once.
 """
 
 from __future__ import annotations
@@ -22,11 +25,10 @@ from .. import views
 from ..config import Config, default_config
 from ..control.legs import Grip
 from ..control.lowlevel import LowLevelController
-from ..core import Core, SimulationError, State
+from ..core import Core, SimulationError, State, World, compile_model
 from ..surface import SurfaceProjector
 from ..terrain import Terrain, parse_terrain
 
-_STATE_SIG = _mujoco.mjtState.mjSTATE_INTEGRATION
 
 
 @dataclasses.dataclass(frozen=True)
@@ -46,7 +48,46 @@ class SurfaceState:
     orientation_rad: float
 
 
-class Physics(mujoco.Physics):
+class WorldView:
+    """World ``world_id`` of the core ``core``, as the suite's task reads it (its config,
+    terrain, low level and the failure of its latest step)."""
+
+    core: Core | None = None
+    world_id: int = 0
+    failure: SimulationError | None = None
+
+    @property
+    def world(self) -> World:
+        return self._require_core().worlds[self.world_id]
+
+    @property
+    def config(self) -> Config | None:
+        """Model parameters (None without a core)."""
+        return self.core.configs[self.world_id] if self.core is not None else None
+
+    @property
+    def terrain(self) -> Terrain | None:
+        """The surface (None without a core)."""
+        return self.core.terrain if self.core is not None else None
+
+    @property
+    def low(self) -> LowLevelController | None:
+        """The world's low-level controller (None without a core)."""
+        return self.world.low if self.core is not None else None
+
+    @property
+    def n_segments(self) -> int:
+        """N, the number of segments."""
+        return self._require_core().index.n_segments
+
+    def _require_core(self) -> Core:
+        if self.core is None:
+            raise RuntimeError("this caterpillar Physics has no simulation core: "
+                               "build it with Physics.from_config(config, terrain)")
+        return self.core
+
+
+class Physics(WorldView, mujoco.Physics):
     """dm-control physics of the caterpillar, with its simulation core.
 
     Build it with :meth:`from_config`. The low level (cable impedance, strut pressure,
@@ -57,32 +98,15 @@ class Physics(mujoco.Physics):
     dm-control): an unpickled physics has no core.
 
     Attributes:
-        core: the :class:`caterpillar_mj.core.Core` bound to this physics's ``MjData`` (None
-            for a physics made from bare XML).
+        core: the one-world :class:`caterpillar_mj.core.Core` on this physics's ``MjData``
+            (None for a physics made from bare XML); ``world`` is its world.
         model_index: element ids of the model (:class:`caterpillar_mj.views.ModelIndex`).
         failure: the :class:`caterpillar_mj.SimulationError` of a failed step (the state was
             rolled back to before that step), or None; cleared by :meth:`reset`.
     """
 
-    core: Core | None = None
     model_index: views.ModelIndex | None = None
-    failure: SimulationError | None = None
     _finalizer: weakref.finalize | None = None
-
-    @property
-    def config(self) -> Config | None:
-        """Model parameters (None without a core)."""
-        return self.core.config if self.core is not None else None
-
-    @property
-    def terrain(self) -> Terrain | None:
-        """The surface (None without a core)."""
-        return self.core.terrain if self.core is not None else None
-
-    @property
-    def low(self) -> LowLevelController | None:
-        """The low-level controller of the core (None without a core)."""
-        return self.core.low if self.core is not None else None
 
     # --- construction and lifetime -----------------------------------------------------------
     @classmethod
@@ -100,14 +124,13 @@ class Physics(mujoco.Physics):
         """
         config = config or default_config()
         terrain = parse_terrain(terrain, body_length_m=config.geometry.body_length_m)
-        model = Core.compile(config, terrain)
+        model = compile_model(config, terrain)
         physics = cls.from_model(mujoco.wrapper.MjModel(model))
         # No trailing mj_step1: the control tick then reads the same (one physics step old)
         # derived quantities as Simulation's, e.g. a foot's position when its grip locks, so
         # both give bit-identical trajectories. Set it True for fresh ones.
         physics.legacy_step = False
-        physics._attach(Core(config, terrain, physics.model.ptr, physics.data.ptr,
-                             index=physics.model_index))
+        physics._attach(Core([config], terrain, model=physics.model.ptr, data=physics.data.ptr))
         physics.reset()
         return physics
 
@@ -137,14 +160,12 @@ class Physics(mujoco.Physics):
         self._detach()
         super()._reload_from_data(data)
         self.model_index = views.ModelIndex.from_model(self.model.ptr)
-        self._state_buffer = np.empty(_mujoco.mj_stateSize(self.model.ptr, _STATE_SIG))
-        self._reads = _Reads(self.model_index, self.data.ptr)
         self.failure = None
 
     def _attach(self, core: Core) -> None:
         self._detach()
         self.core = core
-        self._surface = SurfaceMeter(core.terrain)
+        self.surface_meter = SurfaceMeter(core.terrain)
         # Unregister when this physics goes away, even without free(). The finalizer holds
         # the core (and so the MjData): its address cannot be reused before it unregisters.
         self._finalizer = weakref.finalize(self, core.close)
@@ -178,13 +199,15 @@ class Physics(mujoco.Physics):
         super().reset(keyframe_id)
         self.failure = None
         if self.core is not None:
-            self.core.reset_controller()
+            self.reset_controller()
 
     def reset_controller(self) -> None:
         """Low level to rest at the current pose: stance commands, legs lowered and every
-        foot locked where it stands (:meth:`Core.reset_controller`). Call after editing ``qpos``.
+        foot locked where it stands (:meth:`Core.reset_controllers`). Call after editing ``qpos``.
         """
-        self._require_core().reset_controller()
+        core = self._require_core()
+        core.engine.sync()
+        core.reset_controllers(np.array([0]))
 
     def step(self, nstep: int = 1) -> None:
         """Advance ``nstep`` physics steps (:meth:`Core.step`: the element laws apply).
@@ -209,37 +232,17 @@ class Physics(mujoco.Physics):
         if self.failure is not None:
             raise SimulationError(f"physics failed earlier ({self.failure}); call reset()",
                                   float(self.data.time), cause="failed")
-        m, d = self.model.ptr, self.data.ptr
-        _mujoco.mj_getState(m, d, self._state_buffer, _STATE_SIG)
-        try:
-            core.step(nstep)
-            if self.legacy_step:
-                with mjcb.suspended() if core.native else mjcb.active():
-                    _mujoco.mj_step1(m, d)
-        except SimulationError as failure:
-            self.failure = failure
-            # Roll back to the last good state; a state that was already non-finite (edited
-            # by hand) stays as MuJoCo's automatic reset left it.
-            if np.all(np.isfinite(self._state_buffer)):
-                _mujoco.mj_setState(m, d, self._state_buffer, _STATE_SIG)
-            with mjcb.suspended():
-                _mujoco.mj_forward(m, d)
-
-    def _require_core(self) -> Core:
-        if self.core is None:
-            raise RuntimeError("this caterpillar Physics has no simulation core: "
-                               "build it with Physics.from_config(config, terrain)")
-        return self.core
+        failed = core.step(np.array([0]), nstep, rollback=True)
+        if failed:
+            self.failure = failed[0]
+        elif self.legacy_step:
+            with mjcb.active() if core.engine.callback else mjcb.suspended():
+                _mujoco.mj_step1(self.model.ptr, self.data.ptr)
 
     # --- read-only accessors -------------------------------------------------------------------
-    @property
-    def n_segments(self) -> int:
-        """N, the number of segments."""
-        return self.model_index.n_segments
-
     def snapshot(self) -> State:
         """The caterpillar's :class:`caterpillar_mj.State` (SI units, fresh arrays)."""
-        return self._require_core().state()
+        return self.world.state()
 
     def cable_lengths(self) -> np.ndarray:
         """Cable lengths (2N,) in m, ordered cable_1_top, cable_1_bottom, ..."""
@@ -255,7 +258,7 @@ class Physics(mujoco.Physics):
 
     def grips_locked(self) -> np.ndarray:
         """(N+1,) bool: leg j's grip is locked."""
-        return self._require_core().low.grip_states == int(Grip.LOCKED)
+        return self.world.low.grip_states == int(Grip.LOCKED)
 
     def centre_of_mass_velocity(self) -> np.ndarray:
         """Velocity of the whole caterpillar's centre of mass, world (x, z) in m/s."""
@@ -265,15 +268,14 @@ class Physics(mujoco.Physics):
 
     def surface_state(self) -> SurfaceState:
         """Position, velocity and orientation of the body along the terrain surface
-        (:meth:`SurfaceMeter.measure`)."""
-        return self._surface.measure(self._reads)
+        (:meth:`SurfaceMeter.measure_rows`)."""
+        return measure(self._require_core(), self.surface_meter, np.array([0]))[1][0]
 
 
 class SurfaceMeter:
-    """Measures the body against one terrain's surface (:class:`SurfaceState`) from the views
-    of :class:`_Reads`: computed once per control step by the task, so it projects with
-    floats; the arithmetic is that of :meth:`caterpillar_mj.Terrain.project` and
-    :mod:`caterpillar_mj.views`. Also used per world by the batched environments."""
+    """Measures bodies against one terrain's surface (:class:`SurfaceState`): computed once
+    per control step by the task, so it projects with floats; the arithmetic is that of
+    :meth:`caterpillar_mj.Terrain.project` and :mod:`caterpillar_mj.views`."""
 
     def __init__(self, terrain: Terrain):
         self.terrain = terrain
@@ -285,20 +287,12 @@ class SurfaceMeter:
         self._line_angle = (float(pieces[0].start_angle_rad)
                             if len(pieces) == 1 and pieces[0].curvature_1_m == 0.0 else None)
 
-    def measure(self, r: "_Reads") -> SurfaceState:
-        """The :class:`SurfaceState` of the data that ``r`` views."""
-        cx, cz = float(r.com[0]), float(r.com[2])
-        projected, angles = self._project(cx, cz, r.site_xpos, r.index)
-        orientation = float(_mean_relative_angle(r.xmat[r.bar_xmat_02], r.xmat[r.bar_xmat_00],
-                                                 angles))
-        return _surface_state(*projected, float(r.com_vel[0]), float(r.com_vel[2]), orientation)
-
     def measure_rows(self, com: np.ndarray, com_vel: np.ndarray, xmat: np.ndarray,
                      site_xpos: np.ndarray, index: views.ModelIndex) -> list[SurfaceState]:
-        """:meth:`measure` of R bodies at once (the worlds of a batch), the same numbers: their
-        centres of mass (R, 3) (m) and its velocities (R, 3) (m/s), rotation matrices
-        (R, nbody * 9) (row-major) and sites (R, nsite, 3) (m). The projections run per body
-        on floats, the bar angles as one (R, N+1) array."""
+        """The :class:`SurfaceState` of R bodies (worlds): their centres of mass (R, 3) (m)
+        and its velocities (R, 3) (m/s), rotation matrices (R, nbody * 9) (row-major) and
+        sites (R, nsite, 3) (m). The projections run per body on floats, the bar angles as
+        one (R, N+1) array."""
         projected, angles = [], []
         for (cx, cz), sites in zip(com[:, ::2].tolist(), site_xpos):
             p, a = self._project(cx, cz, sites, index)
@@ -347,28 +341,24 @@ def _surface_state(s: float, height: float, a0: float, curvature: float, vx: flo
     return SurfaceState(s, height, velocity, orientation)
 
 
-class _Reads:
-    """Views into one ``MjData`` (its arrays never move) and the indices that the per-step
-    measurements read (:meth:`Physics.surface_state`, the task's body observations): centre
-    of mass and its velocity (subtree of bar 0), bar midpoints, the bars' rotation entries
-    (row-major ``xmat``: 0 = xx, 2 = xz), tendon lengths and velocities, ``qpos`` and the
-    sensors, with the index arrays of :class:`caterpillar_mj.views.ModelIndex`."""
+def measure(core: Core, meter: SurfaceMeter, ids: np.ndarray
+            ) -> tuple[dict[str, np.ndarray], list[SurfaceState]]:
+    """What the task measures of worlds ``ids`` (k,) of ``core`` after a step, all at once
+    from the engine's arrays: their body observations (key -> (k, ...),
+    :func:`caterpillar_mj.suite.task.body_observations`) and surface states."""
+    from .task import body_observations
 
-    __slots__ = ("com", "com_vel", "site_xpos", "xmat", "bar_xmat_00", "bar_xmat_02",
-                 "ten_length", "ten_velocity", "qpos", "sensordata", "index")
-
-    def __init__(self, index: views.ModelIndex, data) -> None:
-        self.index = index
-        self.ten_length, self.ten_velocity = data.ten_length, data.ten_velocity
-        self.qpos, self.sensordata = data.qpos, data.sensordata
-        root = int(index.bar_body[0])
-        self.com = data.subtree_com[root]
-        adr = int(index.com_velocity_adr[0])
-        self.com_vel = data.sensordata[adr:adr + 3]   # a view: the body_com_velocity sensor
-        self.site_xpos = data.site_xpos
-        self.xmat = data.xmat.reshape(-1)
-        self.bar_xmat_00 = index.bar_body * 9
-        self.bar_xmat_02 = index.bar_body * 9 + 2
+    field, ix = core.engine.field, core.index
+    worlds = [core.worlds[w] for w in ids.tolist()]
+    body = body_observations(ix, field("ten_length")[ids], field("ten_velocity")[ids],
+                             field("qpos")[ids], field("sensordata")[ids],
+                             core.filtered_commands(ids), core.legs.grip[ids], worlds[0].low.law,
+                             np.array([w.step_count > 0 for w in worlds]))
+    adr = int(ix.com_velocity_adr[0])
+    surfaces = meter.measure_rows(
+        field("subtree_com")[ids, int(ix.bar_body[0])], field("sensordata")[ids, adr:adr + 3],
+        field("xmat")[ids].reshape(ids.size, -1), field("site_xpos")[ids], ix)
+    return body, surfaces
 
 
 def _wrap(angle: np.ndarray) -> np.ndarray:

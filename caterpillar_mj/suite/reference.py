@@ -40,7 +40,7 @@ def reference_policy(env: control.Environment):
         else:
             # What Simulation's control tick passes: the fields the hierarchy reads, the full
             # snapshot only if it reads another one.
-            out = high.update(TickState(physics._require_core()), task.touchdowns,
+            out = high.update(TickState(physics.world), task.touchdowns,
                               task.liftoffs)
         if out is not last[0]:
             cables, legs = out

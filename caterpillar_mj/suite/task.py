@@ -20,7 +20,7 @@ from ..control.hierarchy import HighLevelController
 from ..core import cable_tensions_n
 from ..control.legs import Grip
 from ..metrics import BEHIND_BAR_LENGTHS, DETACH_BAR_LENGTHS, THESIS, off_surface
-from .physics import Physics, SurfaceState
+from .physics import Physics, SurfaceState, measure
 
 ACTION_MODES = ("hierarchy", "direct")
 
@@ -113,16 +113,16 @@ class Caterpillar(base.Task):
     # --- episode -------------------------------------------------------------------------------
     def initialize_episode(self, physics: Physics) -> None:
         """Perturb the strut lengths, re-lock every foot and start the high level."""
-        core = physics._require_core()
-        core.perturb_struts(self.random, self.initial_noise_m)
-        core.reset_controller()
+        core, ids = physics._require_core(), np.array([physics.world_id])
+        physics.world.perturb_struts(self.random, self.initial_noise_m)
+        core.reset_controllers(ids)
         self.termination_reason = ""
         self.touchdowns, self.liftoffs = [], []
         self._unlocked_since = None
         self._measured = None
         if self.action_mode == "hierarchy":
             self.high = HighLevelController(physics.config)
-            core.start(self.high)
+            core.start(ids, {physics.world_id: self.high})
         else:
             self.high = None
         super().initialize_episode(physics)   # calls after_step
@@ -148,40 +148,33 @@ class Caterpillar(base.Task):
     def before_step(self, action, physics: Physics) -> None:
         """One control period, the core's control tick (as in ``Simulation``): legs and grips,
         then the commands of the hierarchy (modulated by the action) or of the action."""
-        self.control_tick(self.modulate(action, physics), physics)
+        w = physics.world_id
+        a = self.modulate(validate_action(action, self.action_spec(physics)), physics)
+        events = physics.core.tick(np.array([w]), {w: self.high})
+        self.take_events(events.get(w))
+        if self.action_mode == "direct":
+            physics.core.apply_commands(np.array([w]), *self.direct_commands(a[None]))
 
-    def modulate(self, action, physics: Physics) -> np.ndarray:
-        """First half of :meth:`before_step`: the validated action; in hierarchy mode its
-        modulation of the CPG and the low level's tempo (before the legs move: a batch of
-        worlds moves every world's legs at once between the two halves)."""
-        a = validate_action(action, self.action_spec(physics))
-        return self.modulate_validated(a, physics)
-
-    def modulate_validated(self, a: np.ndarray, physics: Physics) -> np.ndarray:
-        """:meth:`modulate` of an action already validated (a batch validates every world's
-        at once: :func:`validate_actions`)."""
+    def modulate(self, a: np.ndarray, physics: Physics) -> np.ndarray:
+        """The first part of :meth:`before_step`, before the legs move: in hierarchy mode the
+        validated action ``a``'s modulation of the CPG and the low level's tempo."""
         if self.action_mode == "hierarchy":
-            core = physics._require_core()
+            low = physics.world.low
             # The low level's clocks (command filter, leg paths) follow the CPG's tempo.
-            core.low.set_tempo(_FREQUENCY_BASE ** float(a[0]), float(physics.data.time))
-            self.high.modulation.frequency_scale = core.low.tempo
+            low.set_tempo(_FREQUENCY_BASE ** float(a[0]), float(physics.world.data.time))
+            self.high.modulation.frequency_scale = low.tempo
             self.high.modulation.amplitude_scale = 1.0 + _AMPLITUDE_GAIN * float(a[1])
         return a
 
-    def control_tick(self, a: np.ndarray, physics: Physics, lifts: list | None = None,
-                     deferred: list | None = None, gravity_shares=None) -> None:
-        """Second half of :meth:`before_step`: the core's tick (legs, grips, events, the
-        hierarchy's commands) and, in direct mode, the action's commands (``lifts``: a
-        batch's collector of the changed leg commands, :meth:`Core.apply`; ``deferred``,
-        ``gravity_shares``: a batch's cable commands and gravity sensing of all its worlds
-        at once, :meth:`Core.after_legs`)."""
-        core = physics._require_core()
-        if self.action_mode == "hierarchy":
-            self.touchdowns, self.liftoffs = core.tick(self.high, lifts, deferred, gravity_shares)
-        else:
-            n = physics.n_segments
-            self.touchdowns, self.liftoffs = core.tick()
-            core.apply(a[:2 * n], a[2 * n:] > 0.5, lifts)
+    def take_events(self, events: "tuple[list[int], list[int]] | None") -> None:
+        """The touchdowns and lift-offs of the task's world at this tick (None: none)."""
+        self.touchdowns, self.liftoffs = events if events is not None else ([], [])
+
+    def direct_commands(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Direct mode: validated actions (k, 3N+1) as (cable commands (k, 2N), leg lift
+        commands (k, N+1) bool)."""
+        n = (actions.shape[1] - 1) // 3
+        return actions[:, :2 * n], actions[:, 2 * n:] > 0.5
 
     def after_step(self, physics: Physics) -> None:
         """Measure once per step: state, surface state, reward terms and termination reason.
@@ -194,8 +187,8 @@ class Caterpillar(base.Task):
     def after_step_measured(self, physics: Physics, state: dict[str, np.ndarray],
                             surface: SurfaceState) -> None:
         """:meth:`after_step` with the step's measurement given (a batch of worlds measures
-        every world at once: :func:`body_observations`, ``SurfaceMeter.measure_rows``)."""
-        time_s = float(physics.data.time)
+        every world at once: :func:`caterpillar_mj.suite.physics.measure`)."""
+        time_s = float(physics.world.data.time)
         grips = state["grip_state"].tolist()
         locked = grips.count(_LOCKED)
         if locked:
@@ -226,12 +219,14 @@ class Caterpillar(base.Task):
                  ) -> tuple[dict[str, np.ndarray], SurfaceState]:
         """(body observations, surface state) of ``physics`` now, measured once per state:
         a cached measurement serves while the physics, its time and its ``qpos`` are the same."""
-        d = physics.data.ptr
+        d = physics.world.data
         cached = self._measured
         if (refresh or cached is None or cached[0] != id(physics) or cached[1] != d.time
                 or not (cached[2] == d.qpos).all()):
-            cached = (id(physics), d.time, d.qpos.copy(), _body_observations(physics),
-                      physics.surface_state())
+            w = np.array([physics.world_id])
+            body, surfaces = measure(physics.core, physics.surface_meter, w)
+            cached = (id(physics), d.time, d.qpos.copy(), {k: v[0] for k, v in body.items()},
+                      surfaces[0])
             self._measured = cached
         return cached[3], cached[4]
 
@@ -243,7 +238,7 @@ class Caterpillar(base.Task):
         self._measured = None
         obs = collections.OrderedDict(body)
         for key, value in zip(self.scalar_observation_keys,
-                              self.scalar_observations(surface, float(physics.data.time))):
+                              self.scalar_observations(surface, float(physics.world.data.time))):
             obs[key] = np.array([value])
         return obs
 
@@ -317,15 +312,6 @@ class _RewardTerms(collections.abc.Mapping):
         return repr(dict(self))
 
 
-def _body_observations(physics: Physics) -> dict[str, np.ndarray]:
-    """The body's observations of one world (:func:`body_observations` through the views of
-    ``physics._reads``)."""
-    r, low = physics._reads, physics.low
-    return body_observations(r.index, r.ten_length, r.ten_velocity, r.qpos, r.sensordata,
-                             low.filtered_commands(physics.data.ptr.time), low.grip_states,
-                             low.law, physics._require_core().step_count > 0)
-
-
 def body_observations(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
                       qpos: np.ndarray, sensordata: np.ndarray, cf: np.ndarray,
                       grip: np.ndarray, law: laws.ElementLaw, stepped) -> dict[str, np.ndarray]:
@@ -365,7 +351,8 @@ def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tupl
 
 
 def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
-    """``action`` as a float array clipped to ``spec``'s bounds.
+    """``action`` as a float array clipped to ``spec``'s bounds (:func:`validate_actions` of
+    one row).
 
     Raises:
         ActionError: wrong shape, a non-numeric entry or a non-finite entry (named by the
@@ -376,28 +363,27 @@ def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
     except (TypeError, ValueError):
         raise ActionError(f"action: expected {spec.shape[0]} numbers ({_layout(spec)}), "
                           f"got {action!r}") from None
-    if arr.shape != spec.shape:
-        raise ActionError(f"action: expected shape {spec.shape} ({_layout(spec)}), "
-                          f"got shape {arr.shape}")
-    finite = np.isfinite(arr)
-    if not finite.all():
-        labels = spec.name.split("\t")
-        which = ", ".join(f"{labels[i]}={arr[i]}" for i in np.flatnonzero(~finite))
-        raise ActionError(f"action: entries must be finite, got {which}")
-    # np.clip's result for finite entries, without its Python-level dispatch.
-    return np.minimum(np.maximum(arr, spec.minimum), spec.maximum)
+    return validate_actions(arr[None], spec)[0]
 
 
 def validate_actions(actions: np.ndarray, spec: specs.BoundedArray) -> np.ndarray:
-    """:func:`validate_action` of every row of ``actions`` (k, action size) at once.
+    """Actions ``actions`` (k, action size), one per world, clipped to ``spec``'s bounds.
 
     Raises:
-        ActionError: as :func:`validate_action`, for the first bad row.
+        ActionError: a row of the wrong shape or with a non-finite entry (the first bad
+            one's entries named by the spec's entry names).
     """
     arr = np.asarray(actions, dtype=np.float64)
-    if arr.ndim != 2 or arr.shape[1:] != spec.shape or not np.isfinite(arr).all():
-        for row in arr.reshape(len(arr), -1) if arr.ndim else [arr]:
-            validate_action(row, spec)   # raises the row's error
+    if arr.ndim < 1 or arr.shape[1:] != spec.shape:
+        raise ActionError(f"action: expected shape {spec.shape} ({_layout(spec)}), "
+                          f"got shape {arr.shape[1:] if arr.ndim else arr.shape}")
+    finite = np.isfinite(arr)
+    if not finite.all():
+        row = arr[np.flatnonzero(~finite.all(axis=1))[0]]
+        labels = spec.name.split("\t")
+        which = ", ".join(f"{labels[i]}={row[i]}" for i in np.flatnonzero(~np.isfinite(row)))
+        raise ActionError(f"action: entries must be finite, got {which}")
+    # np.clip's result for finite entries, without its Python-level dispatch.
     return np.minimum(np.maximum(arr, spec.minimum), spec.maximum)
 
 
