@@ -40,6 +40,10 @@ Measured, per repeat, in this order:
    processes: wall time per world-step of each, their ratio (target >= 5), and the engine
    alone stepping the same worlds (the physics' share of the batched env's step).
 
+``caterpillar-mj bench --baseline DIR`` measures instead this package and the one in the
+checkout ``DIR`` side by side (:func:`compare_with`: the crawls of both backends, the
+64-world batch against serial bare ``mj_step``, the batches' shares outside the engine).
+
 ``caterpillar-mj bench [--quick] [--json FILE]`` prints the table; ``scripts/benchmark.py``
 does the same. ``python -m caterpillar_mj.bench [--quick] [--json FILE] [--markdown FILE]
 [--readme README.md]`` (``make bench``) also writes the markdown file of the figures,
@@ -287,6 +291,90 @@ def peak_memory_mib(config: Config, duration_s: float) -> float:
                          capture_output=True, text=True, check=True, env=env)
     rec = json.loads(out.stdout.strip().splitlines()[-1])
     return rec["max_rss_kib"] / 1024.0
+
+
+#: What a child process of :func:`compare_with` measures with the package on its path (the
+#: private helpers of this module, which every version since the batch engine has).
+_SIDE_BY_SIDE = """
+import json, sys
+from caterpillar_mj import bench, load_config
+s, worlds, threads = float(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
+cb = load_config(overrides={"controller.backend": "callback"})
+nat = load_config(overrides={"controller.backend": "native"})
+man = load_config("manduca", overrides={"controller.backend": "native"})
+model, states, spc = bench._tick_states(nat, s)
+out = {"crawl_callback": bench._crawl_rtf(cb, s), "crawl_native": bench._crawl_rtf(nat, s),
+       "bare_native": bench._bare_rtf(model, states, spc)}
+out["batch"], out["batch_share"], _ = bench._batch_rtf(nat, worlds, threads, s, held=False)
+out["manduca_batch"], out["manduca_share"], _ = bench._batch_rtf(man, worlds, threads, s,
+                                                                 held=False)
+out["batch_vs_bare"] = out["batch"] / out["bare_native"]
+print(json.dumps(out))
+"""
+
+#: The figures of :func:`compare_with`, each with its label.
+SIDE_BY_SIDE_KEYS = {
+    "crawl_callback": "full crawl, callback backend (x real time)",
+    "crawl_native": "full crawl, native backend (x real time)",
+    "batch_vs_bare": f"{BATCH_WORLDS}-world batch / serial bare native mj_step",
+    "batch_share": f"{BATCH_WORLDS}-world batch, share outside the engine",
+    "manduca_share": f"{BATCH_WORLDS}-world Manduca batch, share outside the engine",
+}
+
+
+def compare_with(baseline: "str | os.PathLike", repeats: int = 5, crawl_s: float = 10.0,
+                 log: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """This package against the one in the directory ``baseline`` (another checkout, e.g.
+    ``git worktree add /tmp/base main``), side by side: per repeat one child process of
+    each, alternately (this one first in even repeats), measures the crawls of both
+    backends, the bare native ``mj_step`` rate and the native batches of
+    :data:`BATCH_WORLDS` worlds (thesis and Manduca bodies) over ``crawl_s`` simulated
+    seconds. Returns the medians of each side, and of the per-repeat ratios this / baseline.
+
+    Raises:
+        ValueError: ``baseline`` holds no ``caterpillar_mj`` package.
+    """
+    import subprocess
+
+    log = log or (lambda s: None)
+    base = pathlib.Path(baseline).resolve()
+    if not (base / "caterpillar_mj" / "__init__.py").is_file():
+        raise ValueError(f"--baseline: {base} holds no caterpillar_mj package")
+    here = pathlib.Path(__file__).resolve().parent.parent
+    sides: dict[str, list[dict[str, float]]] = {"this": [], "baseline": []}
+    for r in range(repeats):
+        order = (("this", here), ("baseline", base))
+        for name, root in order if r % 2 == 0 else order[::-1]:
+            env = dict(os.environ, PYTHONPATH=str(root))
+            done = subprocess.run([sys.executable, "-c", _SIDE_BY_SIDE, str(crawl_s),
+                                   str(BATCH_WORLDS), str(BATCH_THREADS)], cwd=root, env=env,
+                                  capture_output=True, text=True, check=False)
+            if done.returncode != 0:
+                raise RuntimeError(f"the {name} side failed: {done.stderr.strip()[-400:]}")
+            sides[name].append(json.loads(done.stdout.strip().splitlines()[-1]))
+        log(f"side by side {r + 1}/{repeats}: " + ", ".join(
+            f"{k} {sides['this'][-1][k]:.3g} vs {sides['baseline'][-1][k]:.3g}"
+            for k in SIDE_BY_SIDE_KEYS))
+    keys = list(SIDE_BY_SIDE_KEYS)
+    return {"baseline": str(base), "repeats": repeats, "crawl_s": crawl_s,
+            "this": {k: _median([x[k] for x in sides["this"]]) for k in keys},
+            "other": {k: _median([x[k] for x in sides["baseline"]]) for k in keys},
+            "ratio": {k: _median([a[k] / b[k] for a, b in zip(sides["this"], sides["baseline"])])
+                      for k in keys},
+            "per_repeat": sides}
+
+
+def format_comparison(res: dict[str, Any]) -> str:
+    """:func:`compare_with`'s figures as a markdown table."""
+    lines = [f"This tree against {res['baseline']}: {res['repeats']} alternating repeats of "
+             f"{res['crawl_s']:g} s simulated, medians (ratio: of each repeat's pair).", "",
+             "| measure | this | baseline | this / baseline |", "|---|---|---|---|"]
+    for k, label in SIDE_BY_SIDE_KEYS.items():
+        pct = k.endswith("share")
+        fmt = (lambda v: f"{100 * v:.1f} %") if pct else (lambda v: f"{v:.2f}")
+        lines.append(f"| {label} | {fmt(res['this'][k])} | {fmt(res['other'][k])} | "
+                     f"{res['ratio'][k]:.3f} |")
+    return "\n".join(lines)
 
 
 def _median(xs):
@@ -724,10 +812,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="copy the markdown page's headline block into this README (with --markdown)")
     p.add_argument("--no-run", action="store_true",
                    help="do not benchmark: only copy --markdown's block into --readme")
+    p.add_argument("--baseline", type=pathlib.Path, metavar="DIR",
+                   help="instead: the headline speeds of this package and of the one in DIR "
+                        "(another checkout), measured side by side")
 
 
 def cli_bench(args) -> int:
-    """``caterpillar-mj bench [--quick] [--json FILE] [--markdown FILE [--readme FILE] [--no-run]]``."""
+    """``caterpillar-mj bench [--quick] [--json FILE] [--markdown FILE [--readme FILE] [--no-run]]
+    [--baseline DIR]``."""
     markdown, readme = getattr(args, "markdown", None), getattr(args, "readme", None)
     if readme is not None and markdown is None:
         raise ValueError("--readme needs --markdown: the file whose block it copies")
@@ -738,6 +830,15 @@ def cli_bench(args) -> int:
         print(f"{'updated' if changed else 'unchanged'}: {readme}")
         return 0
     quick = bool(getattr(args, "quick", False))
+    baseline = getattr(args, "baseline", None)
+    if baseline is not None:
+        res = compare_with(baseline, repeats=3 if quick else 5, crawl_s=4.0 if quick else 10.0,
+                           log=lambda s: print(s, file=sys.stderr))
+        print(format_comparison(res))
+        if getattr(args, "json", None) is not None:
+            write_json(args.json, res)
+            print(f"wrote {args.json}")
+        return 0
     kwargs = dict(repeats=3, crawl_s=4.0, reference_s=4.0, sweep_repeats=1, memory_crawl_s=10.0,
                   sweep_spec=dict(BENCH_SWEEP, duration_s=10.0)) if quick else {}
     res = run_bench(log=lambda s: print(s, file=sys.stderr), **kwargs)

@@ -747,7 +747,7 @@ class Core:
         else:
             reset = rows(e.field("time")) < t_before + 0.5 * k * self.model.opt.timestep
         flagged = reset | bad | long | free
-        for i in np.flatnonzero(flagged).tolist():
+        for i in np.flatnonzero(flagged).tolist() if flagged.any() else ():
             w = int(ids[i])
             if reset[i] and self._warnings is None:
                 failed[w] = SimulationError("the simulation diverged (MuJoCo reset the world: "

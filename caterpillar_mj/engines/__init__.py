@@ -149,6 +149,7 @@ class SingleEngine:
         self._fields = {name: getattr(data, name)[None] for name in STATE_FIELDS + DERIVED_FIELDS
                         if name != "time"}
         self._fields["time"] = self._time
+        self._warnings = data.warning.number   # a live view of the counters
         self.dispatching = False   # the callback dispatcher is installed for a whole run
 
     def field(self, name: str) -> np.ndarray:
@@ -163,7 +164,7 @@ class SingleEngine:
 
     def warnings(self) -> np.ndarray:
         """MuJoCo's warning counts of the data (``mjNWARNING``,)."""
-        return self.data.warning.number
+        return self._warnings
 
     def sync(self) -> None:
         """Take ``data.time`` (after a change of ``data`` outside the engine)."""
