@@ -583,8 +583,14 @@ class Core:
         """Apply the first commands of the high levels ``highs`` (one per world, None for
         none) of worlds ``ids`` (after :meth:`reset_controllers`)."""
         for w in ids.tolist():
-            if highs[w] is not None:
-                self.worlds[w].apply(*highs[w].reset(self.worlds[w].state()))
+            high, world = highs[w], self.worlds[w]
+            if high is None:
+                continue
+            world.apply(*high.reset(world.state()))
+            modulation = getattr(high, "modulation", None)
+            if modulation is not None:   # the low level's clocks follow the pattern's tempo
+                low, data = world.low, world.data
+                modulation.follower = lambda tempo: low.set_tempo(tempo, data.time)
 
     def _lock(self, worlds: np.ndarray, legs: np.ndarray) -> None:
         """Pin feet ``legs`` (k,) of ``worlds`` (k,) where they stand (:func:`lock_feet`)."""

@@ -88,16 +88,31 @@ class _Stride:
     done: set[int] = dataclasses.field(default_factory=set)   # indices of executed actions
 
 
-@dataclasses.dataclass
 class Modulation:
-    """Bounded modulation of the pattern (dm-control ``hierarchy`` action mode).
+    """Bounded modulation of the pattern (dm-control ``hierarchy`` action mode): the owner
+    of the tempo.
 
     Attributes:
-        frequency_scale: > 1 runs the timed commands of each step faster (0.5 .. 2).
+        frequency_scale: > 1 runs the timed commands of each step faster (0.5 .. 2); the
+            low level follows it (``follower``, set by the core when the high level starts
+            on a world: the command filter and leg paths run at the same tempo).
         amplitude_scale: scales shrink / hold commands toward 0 (0.5 .. 1.5, result clipped).
     """
-    frequency_scale: float = 1.0
-    amplitude_scale: float = 1.0
+
+    def __init__(self, frequency_scale: float = 1.0, amplitude_scale: float = 1.0):
+        self.follower = None   # called with each new frequency_scale
+        self._frequency = float(frequency_scale)
+        self.amplitude_scale = float(amplitude_scale)
+
+    @property
+    def frequency_scale(self) -> float:
+        return self._frequency
+
+    @frequency_scale.setter
+    def frequency_scale(self, value: float) -> None:
+        if self.follower is not None:
+            self.follower(value)
+        self._frequency = float(value)
 
 
 class StrideBook:

@@ -157,12 +157,9 @@ class Caterpillar(base.Task):
 
     def modulate(self, a: np.ndarray, physics: Physics) -> np.ndarray:
         """The first part of :meth:`before_step`, before the legs move: in hierarchy mode the
-        validated action ``a``'s modulation of the CPG and the low level's tempo."""
-        if self.action_mode == "hierarchy":
-            low = physics.world.low
-            # The low level's clocks (command filter, leg paths) follow the CPG's tempo.
-            low.set_tempo(_FREQUENCY_BASE ** float(a[0]), float(physics.world.data.time))
-            self.high.modulation.frequency_scale = low.tempo
+        validated action ``a``'s modulation of the pattern (its tempo and amplitude)."""
+        if self.action_mode == "hierarchy":   # (the low level's clocks follow the tempo)
+            self.high.modulation.frequency_scale = _FREQUENCY_BASE ** float(a[0])
             self.high.modulation.amplitude_scale = 1.0 + _AMPLITUDE_GAIN * float(a[1])
         return a
 
