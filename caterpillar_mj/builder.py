@@ -248,17 +248,15 @@ def _add_leg(spec, bar_body, j: int, config: Config, foot_default, visual_defaul
 
 
 def _terrain_geoms(spec: mujoco.MjSpec, terrain: Terrain) -> None:
-    world = spec.worldbody
-    common = dict(contype=0, conaffinity=_COLLIDE_TERRAIN, condim=3, rgba=list(_RGBA_TERRAIN))
-    if terrain.infinite_plane:
-        world.add_geom(name=names.terrain_geom(0), type=mujoco.mjtGeom.mjGEOM_PLANE,
-                       size=[0, 0, 0.01], **common)
-        return
-    common["conaffinity"] = _COLLIDE_TERRAIN | _COLLIDE_BODY
-    for k, (centre, angle, half) in enumerate(terrain.box_geoms()):
-        world.add_geom(name=names.terrain_geom(k), type=mujoco.mjtGeom.mjGEOM_BOX,
-                       pos=[centre[0], 0.0, centre[1]], quat=_pitch_quat(-angle),
-                       size=[half, 0.01, terrain.thickness_m / 2], **common)
+    """The surface's geoms (:meth:`caterpillar_mj.surface.Surface.geoms`): a plane collides
+    with the feet, a box also with the bars."""
+    kinds = {"plane": (mujoco.mjtGeom.mjGEOM_PLANE, _COLLIDE_TERRAIN),
+             "box": (mujoco.mjtGeom.mjGEOM_BOX, _COLLIDE_TERRAIN | _COLLIDE_BODY)}
+    for k, geom in enumerate(terrain.geoms()):
+        kind, collide = kinds[geom.kind]
+        spec.worldbody.add_geom(name=names.terrain_geom(k), type=kind, pos=list(geom.pos),
+                                quat=list(geom.quat), size=list(geom.size), contype=0,
+                                conaffinity=collide, condim=3, rgba=list(_RGBA_TERRAIN))
 
 
 def _actuators(spec: mujoco.MjSpec, config: Config) -> None:

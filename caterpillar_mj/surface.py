@@ -1,4 +1,9 @@
-"""Nearest surface points of a few points at a time, in plain Python (observations).
+"""What the simulation needs of a surface (:class:`Surface`), and fast projection onto it.
+
+:class:`Surface` is the seam between the simulation and the ground it crawls on: the core
+screens and pins grips through it, the builder adds its geoms, the suite measures the body
+along it. :class:`caterpillar_mj.terrain.Terrain` (a chain of lines and arcs in the x-z
+plane) implements it; a new surface is a new class with these methods.
 
 :meth:`caterpillar_mj.Terrain.project` is vectorised numpy: right for many points, but for the
 ten points an observation projects every control period (centre of mass and bar midpoints)
@@ -9,13 +14,64 @@ give the same arc lengths, points and distances (to 1e-15 m).
 
 from __future__ import annotations
 
+import dataclasses
 import math
+from typing import TYPE_CHECKING, Mapping, Protocol
 
 import numpy as np
 
-from .terrain import Terrain
+if TYPE_CHECKING:
+    from .terrain import Terrain
 
 _TWO_PI = 2.0 * math.pi
+
+
+@dataclasses.dataclass(frozen=True)
+class SurfaceGeom:
+    """One MuJoCo geom of a surface, in the world frame: ``kind`` ``plane`` (collides with
+    the feet) or ``box`` (collides with the feet and the bars); ``pos`` (m), ``quat``
+    (w, x, y, z), ``size`` (m, MuJoCo's half sizes)."""
+    kind: str
+    pos: tuple[float, float, float]
+    quat: tuple[float, float, float, float]
+    size: tuple[float, float, float]
+
+
+class Surface(Protocol):
+    """What the simulation needs of a surface (lengths in m; points and directions in the
+    world's x-z plane, (k, 2), for today's planar bodies).
+
+    Attributes:
+        name: the surface kind. params: its parameters. label: its canonical string.
+        start_s_m: surface coordinate (arc length) where the tail starts.
+    """
+
+    name: str
+    params: Mapping[str, float]
+    start_s_m: float
+
+    @property
+    def label(self) -> str: ...
+
+    def check_fits(self, body_length_m: float) -> None:
+        """Raise a ``FieldError`` if a body of this length cannot start on the surface."""
+
+    def project(self, points_xz: np.ndarray, solid_only: bool = False
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Nearest surface points: (surface coordinates s (k,), points (k, 2), signed
+        heights (k,), > 0 on the body's side); ``solid_only``: only where a foot can grip."""
+
+    def frames_at(self, s_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The frame at surface coordinates ``s_m`` (k,): points (k, 2), unit tangents
+        (k, 2) (the direction of travel) and unit normals (k, 2) (toward the body)."""
+
+    def pin_normals(self, s_m: np.ndarray, edge_span_m: np.ndarray,
+                    normals: np.ndarray | None = None) -> np.ndarray:
+        """The edge query of a grip: directions (k, 2) along which feet gripping at ``s_m``
+        are pinned off the surface (the mean normal over ``edge_span_m`` at a convex edge)."""
+
+    def geoms(self) -> list[SurfaceGeom]:
+        """The geoms the builder adds for the surface."""
 
 
 class SurfaceProjector:
@@ -25,7 +81,7 @@ class SurfaceProjector:
     :meth:`Terrain.project`.
     """
 
-    def __init__(self, terrain: Terrain):
+    def __init__(self, terrain: "Terrain"):
         self._terrain = terrain
         self._pieces = []
         start, last = 0.0, len(terrain.pieces) - 1

@@ -1,5 +1,8 @@
 """Terrains: a planar surface curve in the x-z plane, its MuJoCo geoms and its geometry.
 
+:class:`Terrain` implements :class:`caterpillar_mj.surface.Surface`, what the simulation
+needs of a surface.
+
 A terrain is a chain of straight pieces and circular arcs, parametrised by arc
 length ``s`` (metres). The caterpillar always starts on a straight run-up and
 travels along the tangent; its body lies on the side of the surface normal,
@@ -308,6 +311,47 @@ class Terrain:
         normal = np.stack([-np.sin(best_a), np.cos(best_a)], -1)
         dist = ((pts - best_p) * normal).sum(-1)
         return best_s, best_p, dist
+
+    def pin_normals(self, s_m: np.ndarray, edge_span_m: np.ndarray,
+                    normals: np.ndarray | None = None) -> np.ndarray:
+        """Directions (k, 2) (world x, z unit vectors) along which feet gripping at arc
+        lengths ``s_m`` (k,) (m) are pinned off the surface, one foot radius; ``normals``:
+        the surface normals there (k, 2) if already known (``frames_at(s_m)[2]``).
+
+        Where the surface within ``edge_span_m / 2`` (k,) (m) of a grip turns convex (a piece
+        of negative curvature: a step's top edge, a ledge's edge, the crest of a bump), it is
+        the mean surface normal over that span: the normal of the chord between the surface
+        points ``edge_span_m / 2`` behind and ahead. A foot that lands on a 2 mm riser just
+        below its top edge is then pinned up and over the edge (the proleg hooks its crochets
+        over it) instead of hanging on the vertical face, where the body folded up against
+        the riser. Elsewhere (flat ground, inclines, concave corners, walls, a gap's flat
+        sides) it is the normal at the grip. ``edge_span_m`` 0: always the normal there.
+        """
+        s = np.asarray(s_m, dtype=float).reshape(-1)
+        span = np.broadcast_to(np.asarray(edge_span_m, dtype=float), s.shape)
+        out = (self.frames_at(s)[2] if normals is None else np.asarray(normals)).copy()
+        lo, hi = s - 0.5 * span, s + 0.5 * span
+        starts, ends = self.piece_extents
+        # a convex piece within [lo, hi] of the grip (the pieces run in arc-length order)
+        edge = (span > 0.0) & ((starts[None, :] <= hi[:, None]) & (ends[None, :] > lo[:, None])
+                               & self.convex_pieces[None, :]).any(axis=1)
+        if edge.any():
+            chord = self.frames_at(hi[edge])[0] - self.frames_at(lo[edge])[0]
+            length = np.array([math.hypot(x, z) for x, z in chord.tolist()])
+            out[edge] = np.stack([-chord[:, 1], chord[:, 0]], axis=-1) / length[:, None]
+        return out
+
+    def geoms(self) -> "list[SurfaceGeom]":
+        """The MuJoCo geoms of the surface (the builder adds them): the ground plane, or the
+        boxes of :meth:`box_geoms` (which also collide with the body's bars)."""
+        from .surface import SurfaceGeom
+
+        if self.infinite_plane:
+            return [SurfaceGeom("plane", (0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.01))]
+        return [SurfaceGeom("box", (float(c[0]), 0.0, float(c[1])),
+                            (math.cos(-a / 2), 0.0, math.sin(-a / 2), 0.0),
+                            (half, 0.01, self.thickness_m / 2))
+                for c, a, half in self.box_geoms()]
 
     def box_geoms(self, max_box_length_m: float = 1.0e-3,
                   max_sagitta_m: float = 2.0e-6) -> list[tuple[np.ndarray, float, float]]:

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 import caterpillar_mj as cm
-from caterpillar_mj.control import fitting, lowlevel
+from caterpillar_mj.control import fitting
 from caterpillar_mj.control.hierarchy import HighLevelController
 from caterpillar_mj.terrain import parse_terrain
 
@@ -115,24 +115,28 @@ def test_step_up_stalls_with_the_feet_pinned_on_the_riser():
     assert result.metrics["velocity_m_s"] < 0.70 * _crawl("flat").metrics["velocity_m_s"]
 
 
+def _pin_normal(terrain, s_m, span_m):
+    return terrain.pin_normals(np.array([s_m]), np.array([span_m]))[0]
+
+
 def test_edge_grip_normal_tilts_only_near_a_convex_edge():
     span = 5e-3
     up = parse_terrain("step:height_m=0.002")
     # on the riser 0.2 mm below the top edge (riser from s = 50 to 52 mm): the chord from
     # s = 49.3 mm (floor, x = 49.3 mm) to 54.3 mm (top, x = 52.3 mm) rises 2 mm over 3 mm
-    n = lowlevel.edge_grip_normal(up, 0.0518, span)
+    n = _pin_normal(up, 0.0518, span)
     assert math.degrees(math.atan2(n[0], n[1])) == pytest.approx(-math.degrees(math.atan2(2, 3)),
                                                                  abs=0.5)
     assert np.hypot(*n) == pytest.approx(1.0)
     # far from the edge, or with no span: the normal at the grip
-    assert np.array_equal(lowlevel.edge_grip_normal(up, 0.06, span), up.frame_at(0.06)[2])
+    assert np.array_equal(_pin_normal(up, 0.06, span), up.frame_at(0.06)[2])
     riser = up.frame_at(0.0518)[2]
     assert np.allclose(riser, [-1.0, 0.0])
-    assert np.array_equal(lowlevel.edge_grip_normal(up, 0.0518, 0.0), riser)
+    assert np.array_equal(_pin_normal(up, 0.0518, 0.0), riser)
     # a concave corner and its wall (no convex piece): unchanged, so the corners climb as before
     wall = parse_terrain("vertical:radius_m=0.002")
     for s in (0.0505, 0.052, 0.06):
-        assert np.array_equal(lowlevel.edge_grip_normal(wall, s, span), wall.frame_at(s)[2])
+        assert np.array_equal(_pin_normal(wall, s, span), wall.frame_at(s)[2])
 
 
 @pytest.mark.slow

@@ -53,7 +53,7 @@ legs:
   edge_span_m: 5.0e-3        # [T] a foot gripping within 2.5 mm of a convex edge (a step's top, a
                              #     ledge's edge, rough crests) is pinned along the mean surface
                              #     normal over 5 mm: on a riser it hooks over the edge
-                             #     (control/lowlevel.py edge_grip_normal; docs/terrains.md)
+                             #     (Terrain.pin_normals; docs/terrains.md)
 cpg:
   shrink_command: 1.0        # [P E8] SH: both cables at 1.0 ...
   hold_command: 0.676        # [T] ... then held: L0(0.676) = 3.23 mm gives the 3.06 mm minimum

@@ -46,42 +46,6 @@ def validate_commands(values, size: int, field: str) -> np.ndarray:
     return arr
 
 
-def edge_grip_normal(terrain: Terrain, s_m: float, edge_span_m: float) -> np.ndarray:
-    """Direction (world x, z unit vector) along which a foot gripping at arc length ``s_m``
-    (m) is pinned off the surface, one foot radius.
-
-    Where the surface within ``edge_span_m / 2`` (m) of the grip turns convex (a piece of
-    negative curvature: a step's top edge, a ledge's edge, the crest of a bump), it is the
-    mean surface normal over that span: the normal of the chord between the surface points
-    ``edge_span_m / 2`` behind and ahead. A foot that lands on a 2 mm riser just below its
-    top edge is then pinned up and over the edge (the proleg hooks its crochets over it)
-    instead of hanging on the vertical face, where the body folded up against the riser.
-    Elsewhere (flat ground, inclines, concave corners, walls, a gap's flat sides) it is the
-    normal at the grip, as before. ``edge_span_m`` 0: always the normal at the grip.
-    """
-    return edge_grip_normals(terrain, np.array([float(s_m)]), np.array([float(edge_span_m)]))[0]
-
-
-def edge_grip_normals(terrain: Terrain, s_m: np.ndarray, edge_span_m: np.ndarray,
-                      normals: np.ndarray | None = None) -> np.ndarray:
-    """:func:`edge_grip_normal` of every grip at once: arc lengths ``s_m`` (k,) (m), spans
-    ``edge_span_m`` (k,) (m), and optionally the surface normals there (k, 2) if already
-    known (``terrain.frames_at(s_m)[2]``). Returns (k, 2) unit vectors (world x, z)."""
-    s = np.asarray(s_m, dtype=float).reshape(-1)
-    span = np.broadcast_to(np.asarray(edge_span_m, dtype=float), s.shape)
-    out = (terrain.frames_at(s)[2] if normals is None else np.asarray(normals)).copy()
-    lo, hi = s - 0.5 * span, s + 0.5 * span
-    starts, ends = terrain.piece_extents
-    # a convex piece within [lo, hi] of the grip (the pieces run in arc-length order)
-    edge = (span > 0.0) & ((starts[None, :] <= hi[:, None]) & (ends[None, :] > lo[:, None])
-                           & terrain.convex_pieces[None, :]).any(axis=1)
-    if edge.any():
-        chord = terrain.frames_at(hi[edge])[0] - terrain.frames_at(lo[edge])[0]
-        length = np.array([math.hypot(x, z) for x, z in chord.tolist()])
-        out[edge] = np.stack([-chord[:, 1], chord[:, 0]], axis=-1) / length[:, None]
-    return out
-
-
 def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: np.ndarray,
               legs: np.ndarray, rows: np.ndarray, fields: tuple, foot_radius_m: np.ndarray,
               edge_span_m: np.ndarray) -> None:
@@ -97,7 +61,7 @@ def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: 
     The foot centre is pinned one foot radius off the surface point nearest to it, not where
     the (slightly penetrated) foot is, so grip and contact do not fight
     (docs/mujoco_notes.md). Near a convex edge the pin lies along the mean normal
-    (:func:`edge_grip_normal`): the foot hooks over a step's edge; the normal it reports to
+    (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`): the foot hooks over a step's edge; the normal it reports to
     the fitting (``bank.grip_normal``) stays the local one. The leg then returns from its
     touchdown length to nominal (pressed) along the cubic path: a leg that searched pulls
     its pinned bar back to standing height (on a ceiling, up against gravity), one that
@@ -107,7 +71,7 @@ def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: 
     foot = site_xpos[rows, index.foot_site[legs]]                     # (k, 3)
     s, surface, _ = terrain.project(foot[:, ::2], solid_only=True)
     _, _, normal = terrain.frames_at(s)
-    pin = surface + edge_grip_normals(terrain, s, edge_span_m, normal) * foot_radius_m[:, None]
+    pin = surface + terrain.pin_normals(s, edge_span_m, normal) * foot_radius_m[:, None]
     bank.grip_normal[worlds, legs] = normal
     mocap_pos[rows, index.grip_mocap[legs]] = np.stack([pin[:, 0], foot[:, 1], pin[:, 1]], axis=-1)
     eq_active[rows, index.grip_eq[legs]] = 1
