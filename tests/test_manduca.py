@@ -18,8 +18,8 @@ from caterpillar_mj import crawl, load_config, names
 from caterpillar_mj.builder import build_model, build_xml
 from caterpillar_mj.config import ConfigError, default_config
 from caterpillar_mj.control import gravity
-from caterpillar_mj.control.cpg import step_table
-from caterpillar_mj.control.wave import WaveGenerator, wave_table
+from caterpillar_mj.control.cpg import step_table, wave_table
+from caterpillar_mj.control.wave import WaveGenerator
 
 from shared_runs import shared
 

@@ -46,38 +46,66 @@ def end_leg(step: int) -> int:
     return max(step - 1, 0)
 
 
-def step_table(n_segments: int, p: Cpg) -> tuple[tuple[Action, ...], ...]:
-    """The stride as data: ``table[k - 1]`` lists the actions of step k (k = 1 .. N+1).
+def wave_table(n_segments: int, width: int, cpg: Cpg, lower_advance_s: float = 0.0,
+               has_leg: Sequence[bool] | None = None) -> tuple[tuple[Action, ...], ...]:
+    """The stride of a contraction wave of ``width`` segments (W) as data: ``table[k - 1]``
+    lists the actions of step k (k = 1 .. N+1), each step's sorted by time.
 
-    Stage 1 (step 1): lift L0, L1, L2 and shrink H1-H3, ``lift_delay_s`` apart; lower L0.
-    Stage 2 (steps 2 .. N-2): relax H(k-1), lift L(k+1), shrink H(k+2), hold H(k), H(k+1);
-    lower L(k-1). Stage 3 (steps N-1 .. N+1): the same rule without legs or segments past
-    the head; step N-1 relaxes later and lowers later (docs/equations.md section 8).
+    Step 1 lifts bars 0 .. W-1 and shrinks H1 .. HW, ``lift_delay_s`` apart, and lowers bar
+    0 ``lower_delay_step1_s`` into the step. Step k relaxes H(k-1), holds H(k) .. H(k+W-2),
+    lifts bar k+W-2, shrinks H(k+W-1) (those that exist) and lowers bar k-1
+    ``lower_delay_s`` into the step (the last step: ``lower_delay_last_s``).
+
+    Actions name bars (LIFT / LOWER) and segments (SHRINK / HOLD / RELAX) whatever the
+    legs: the lift state of a legless bar is kept (it says the bar is in the moving
+    window) and drives nothing. ``lower_advance_s`` (s) lowers the legged bars (``has_leg``,
+    (N+1,) bool) of steps 2 .. N+1 that much earlier (never before the step starts).
+    """
+    n, w, d = n_segments, width, cpg.lift_delay_s
+    a = Action
+    step1 = []
+    for m in range(w):
+        step1 += [a(m * d, Kind.LIFT, m), a(m * d, Kind.SHRINK, m + 1),
+                  a(m * d + cpg.shrink_time_s, Kind.HOLD, m + 1)]
+    step1.append(a(cpg.lower_delay_step1_s, Kind.LOWER, 0))
+    table = [_sorted(step1)]
+    for k in range(2, n + 2):
+        rows = [a(0.0, Kind.HOLD, i) for i in range(k, k + w - 1) if i <= n]
+        if k + w - 2 <= n:
+            rows.append(a(0.0, Kind.LIFT, k + w - 2))
+        if k + w - 1 <= n:
+            rows += [a(0.0, Kind.SHRINK, k + w - 1), a(cpg.shrink_time_s, Kind.HOLD, k + w - 1)]
+        lower = cpg.lower_delay_last_s if k == n + 1 else cpg.lower_delay_s
+        if lower_advance_s and has_leg is not None and has_leg[k - 1]:
+            lower = max(lower - lower_advance_s, 0.0)
+        rows += [a(0.0, Kind.RELAX, k - 1), a(lower, Kind.LOWER, k - 1)]
+        table.append(_sorted(rows))
+    return tuple(table)
+
+
+def step_table(n_segments: int, p: Cpg) -> tuple[tuple[Action, ...], ...]:
+    """The thesis stride as data: ``table[k - 1]`` lists the actions of step k (k = 1 .. N+1).
+
+    It is the wave of 3 segments (:func:`wave_table`): stage 1 (step 1) lifts L0, L1, L2 and
+    shrinks H1-H3; stage 2 (steps 2 .. N-2) relaxes H(k-1), lifts L(k+1), shrinks H(k+2),
+    holds H(k), H(k+1) and lowers L(k-1); stage 3 (steps N-1 .. N+1) is the same rule
+    without legs or segments past the head, except that step N-1 relaxes ``lift_delay_s``
+    and lowers ``lower_delay_step7_s`` into the step (docs/equations.md section 8).
     """
     n = n_segments
     if n < 4:
         raise ConfigError("geometry.n_segments",
                           f"{n} is too few for the crawl: the CPG needs at least 4 segments")
-    d = p.lift_delay_s
-    a = Action
-    table: list[tuple[Action, ...]] = []
-    step1 = []
-    for m in range(3):
-        step1 += [a(m * d, Kind.LIFT, m), a(m * d, Kind.SHRINK, m + 1),
-                  a(m * d + p.shrink_time_s, Kind.HOLD, m + 1)]
-    step1.append(a(p.lower_delay_step1_s, Kind.LOWER, 0))
-    table.append(tuple(sorted(step1, key=lambda x: x.time_s)))
-    for k in range(2, n + 2):
-        relax_t, lower_t = ((d, p.lower_delay_step7_s) if k == n - 1 else
-                            (0.0, p.lower_delay_last_s) if k == n + 1 else (0.0, p.lower_delay_s))
-        rows = [a(0.0, Kind.HOLD, i) for i in (k, k + 1) if i <= n]
-        if k + 1 <= n:
-            rows.append(a(0.0, Kind.LIFT, k + 1))
-        if k + 2 <= n:
-            rows += [a(0.0, Kind.SHRINK, k + 2), a(p.shrink_time_s, Kind.HOLD, k + 2)]
-        rows += [a(relax_t, Kind.RELAX, k - 1), a(lower_t, Kind.LOWER, k - 1)]
-        table.append(tuple(sorted(rows, key=lambda x: x.time_s)))
+    table = list(wave_table(n, 3, p))
+    later = {Kind.RELAX: p.lift_delay_s, Kind.LOWER: p.lower_delay_step7_s}
+    table[n - 2] = _sorted([dataclasses.replace(act, time_s=later.get(act.kind, act.time_s))
+                            for act in table[n - 2]])
     return tuple(table)
+
+
+def _sorted(rows: Sequence[Action]) -> tuple[Action, ...]:
+    """A step's actions in the order they fall due (a stable sort by time)."""
+    return tuple(sorted(rows, key=lambda x: x.time_s))
 
 
 @dataclasses.dataclass

@@ -3,13 +3,7 @@
 The thesis step table (:mod:`control.cpg`) is written for one body: 3 segments
 contracted, a leg on every bar. This generator builds the same kind of stride for any
 segment count N, any wave width W (``cpg.wave_segments``) and any leg layout
-(``legs.layout``):
-
-  * step 1 lifts the legs of bars 0 .. W-1 and shrinks H1 .. HW, ``lift_delay_s`` apart;
-    bar 0 is lowered ``lower_delay_step1_s`` into the step;
-  * step k (2 .. N+1) relaxes H(k-1), holds H(k) .. H(k+W-2), lifts bar k+W-2 and
-    shrinks H(k+W-1) (those that exist), and lowers bar k-1 ``lower_delay_s`` into it
-    (the last step: ``lower_delay_last_s``).
+(``legs.layout``): the table of :func:`.cpg.wave_table`, one step per bar.
 
 The W bars inside the contracted window move forward by the shortening of one segment
 per step, so each bar advances W shortenings per stride: stride ~ W x (stance - swing
@@ -39,39 +33,8 @@ import numpy as np
 
 from ..config import Config
 from . import gravity as gravity_sense
-from .cpg import Action, Kind, Modulation, StrideBook
+from .cpg import Action, Kind, Modulation, StrideBook, wave_table
 from .cpg import _Stride as _ThesisStride
-
-
-def wave_table(n_segments: int, width: int, cpg, lower_advance_s: float = 0.0,
-               has_leg: Sequence[bool] | None = None) -> tuple[tuple[Action, ...], ...]:
-    """The stride as data: ``table[k - 1]`` lists the actions of step k (k = 1 .. N+1).
-
-    Actions name bars (LIFT / LOWER) and segments (SHRINK / HOLD / RELAX) whatever the
-    legs: the lift state of a legless bar is kept (it says the bar is in the moving
-    window) and drives nothing. ``lower_advance_s`` (s) lowers the legged bars (``has_leg``,
-    (N+1,) bool) of steps 2 .. N+1 that much earlier (never before the step starts).
-    """
-    n, w, d = n_segments, width, cpg.lift_delay_s
-    a = Action
-    step1 = []
-    for m in range(w):
-        step1 += [a(m * d, Kind.LIFT, m), a(m * d, Kind.SHRINK, m + 1),
-                  a(m * d + cpg.shrink_time_s, Kind.HOLD, m + 1)]
-    step1.append(a(cpg.lower_delay_step1_s, Kind.LOWER, 0))
-    table = [tuple(sorted(step1, key=lambda x: x.time_s))]
-    for k in range(2, n + 2):
-        rows = [a(0.0, Kind.HOLD, i) for i in range(k, k + w - 1) if i <= n]
-        if k + w - 2 <= n:
-            rows.append(a(0.0, Kind.LIFT, k + w - 2))
-        if k + w - 1 <= n:
-            rows += [a(0.0, Kind.SHRINK, k + w - 1), a(cpg.shrink_time_s, Kind.HOLD, k + w - 1)]
-        lower = cpg.lower_delay_last_s if k == n + 1 else cpg.lower_delay_s   # as cpg.step_table
-        if lower_advance_s and has_leg is not None and has_leg[k - 1]:
-            lower = max(lower - lower_advance_s, 0.0)
-        rows += [a(0.0, Kind.RELAX, k - 1), a(lower, Kind.LOWER, k - 1)]
-        table.append(tuple(sorted(rows, key=lambda x: x.time_s)))
-    return tuple(table)
 
 
 @dataclasses.dataclass
