@@ -219,9 +219,11 @@ class Legs(_Section):
         return tuple(range(n_segments + 1)) if self.layout == "all" else tuple(self.layout)
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(frozen=True, kw_only=True)
 class Cpg(_Section):
-    """Level-1 step table parameters (thesis 7.3.1; docs/equations.md section 8). Commands in [0, 1]."""
+    """Level-1 parameters that both gaits read (thesis 7.3.1; docs/equations.md section 8).
+    Commands in [0, 1]. The ``cpg`` section is one of its gaits' sections, chosen by
+    ``gait`` (:data:`CPG_GAITS`): :class:`ThesisCpg` or :class:`WaveCpg`."""
     shrink_command: float = _unit()           # command during the first part of a shrink
     hold_command: float = _unit()             # command that holds a segment shrunk
     shrink_time_s: float = _pos()             # how long shrink_command is applied
@@ -230,45 +232,64 @@ class Cpg(_Section):
     lift_delay_s: float = _f(0.0, None)       # delay between the lifts of step 1
     lower_delay_step1_s: float = _f(0.0, None)  # when L0 is lowered in step 1
     lower_delay_s: float = _f(0.0, None)      # when the trailing leg is lowered in steps 2-N
-    lower_delay_step7_s: float = _f(0.0, None)  # when L(N-2) is lowered in step N-1
+    lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
+                                                              # step, N+1
     watchdog_s: float = _pos()                # a step longer than this is reported
     # Which level-1 generator runs: "thesis" (the 9-step table of thesis 7.3.1) or "wave"
     # (control.wave: a contraction wave generated from the body and its leg layout).
     gait: str = _f(choices=("thesis", "wave"), kind=str, default="thesis")
-    wave_segments: int = _f(1, 16, kind=int, default=3)       # wave: segments contracted at once
-    wave_segments_hanging: int = _f(0, 16, kind=int, default=0)  # wave: the same where gravity
-                                                              # pulls the body off the surface
-                                                              # (0: wave_segments)
-    wave_overlap_steps: int = _f(0, 8, kind=int, default=2)   # wave: steps of a stride run with
-                                                              # the next stride's first steps
-    arrival_fraction: float = _f(0.5, 1.0, default=0.95)      # wave: a legless bar has arrived
-                                                              # when its posterior segment is back
-                                                              # to this fraction of its length
-    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # wave: gravity reflex, command
-                                                              # difference per gravity moment of
-                                                              # a hanging 6-segment end (wave.py)
-    gravity_sag_factor: float = _f(0.0, 10.0, default=1.0)    # wave: x gravity_bend_command for
-                                                              # a span sagging off a ceiling
-    wall_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # wave: x gravity_bend_command for
-                                                              # a span buckling on a wall
-    search_unheld_s: float = _f(0.0, 5.0, default=0.0)        # wave: a lowered leg not down after
-                                                              # this long holds nothing in the
-                                                              # gravity reflex (0: off)
-    hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # wave: hanging strides lower
-                                                              # their legs this much earlier
-    wall_arrival_fraction: float = _f(0.0, 1.0, default=0.0)  # wave: arrival_fraction on a wall
-                                                              # (0: arrival_fraction)
-    wall_overlap_steps: int = _f(-1, 8, kind=int, default=-1)  # wave: wave_overlap_steps of a
-                                                              # stride on a wall (-1: the same)
-    wall_legless_stance: bool = _f(kind=bool, default=False)  # wave: on a wall a legless bar's
-                                                              # arrival resets its segments to
-                                                              # stance_command, not a length fit
-    lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
-                                                              # step, N+1
+
+    def __post_init__(self):
+        super().__post_init__()
+        if type(self) is not CPG_GAITS[self.gait]:
+            raise ConfigError("cpg.gait", f"{self.gait!r} is not the gait of {type(self).__name__}")
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class ThesisCpg(Cpg):
+    """``cpg`` of the thesis gait (``gait: thesis``, :mod:`.control.cpg`)."""
+    lower_delay_step7_s: float = _f(0.0, None)  # when L(N-2) is lowered in step N-1
     contact_feedback: bool = _f(kind=bool, default=True)      # False: steps end on timers, not
                                                               # on touchdowns (ablation, 9.2)
     open_loop_margin_s: float = _f(0.0, None, default=0.08)   # open loop: a step ends this long
                                                               # after its leg is commanded down
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class WaveCpg(Cpg):
+    """``cpg`` of the wave gait (``gait: wave``, :mod:`.control.wave`)."""
+    wave_segments: int = _f(1, 16, kind=int, default=3)       # segments contracted at once
+    wave_segments_hanging: int = _f(0, 16, kind=int, default=0)  # the same where gravity
+                                                              # pulls the body off the surface
+                                                              # (0: wave_segments)
+    wave_overlap_steps: int = _f(0, 8, kind=int, default=2)   # steps of a stride run with the
+                                                              # next stride's first steps
+    arrival_fraction: float = _f(0.5, 1.0, default=0.95)      # a legless bar has arrived when
+                                                              # its posterior segment is back to
+                                                              # this fraction of its length
+    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # gravity reflex, command
+                                                              # difference per gravity moment of
+                                                              # a hanging 6-segment end (wave.py)
+    gravity_sag_factor: float = _f(0.0, 10.0, default=1.0)    # x gravity_bend_command for a span
+                                                              # sagging off a ceiling
+    wall_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # x gravity_bend_command for a span
+                                                              # buckling on a wall
+    search_unheld_s: float = _f(0.0, 5.0, default=0.0)        # a lowered leg not down after this
+                                                              # long holds nothing in the gravity
+                                                              # reflex (0: off)
+    hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # hanging strides lower their
+                                                              # legs this much earlier
+    wall_arrival_fraction: float = _f(0.0, 1.0, default=0.0)  # arrival_fraction on a wall
+                                                              # (0: arrival_fraction)
+    wall_overlap_steps: int = _f(-1, 8, kind=int, default=-1)  # wave_overlap_steps of a stride
+                                                              # on a wall (-1: the same)
+    wall_legless_stance: bool = _f(kind=bool, default=False)  # on a wall a legless bar's arrival
+                                                              # resets its segments to
+                                                              # stance_command, not a length fit
+
+
+#: The ``cpg`` section of each gait, by ``cpg.gait``: each holds exactly the keys its gait reads.
+CPG_GAITS: dict[str, type[Cpg]] = {"thesis": ThesisCpg, "wave": WaveCpg}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -364,6 +385,7 @@ _SECTIONS: dict[str, type] = {
     "sim": SimParams, "controller": Controller,
 }
 _SECTION_NAMES = {cls: name for name, cls in _SECTIONS.items()}
+_SECTION_NAMES.update({cls: "cpg" for cls in CPG_GAITS.values()})
 _SECTION_NAMES[Randomize] = "sim.randomize"
 #: Sections holding a nested section, by key (dotted override ``sim.randomize.enabled=true``).
 _NESTED = {("sim", "randomize")}
@@ -378,7 +400,7 @@ class Config:
     strut: Strut
     shear: ShearTorque
     legs: Legs
-    cpg: Cpg
+    cpg: ThesisCpg | WaveCpg
     ganglia: Ganglia
     fitting: Fitting
     sim: SimParams
@@ -411,8 +433,13 @@ class Config:
         return {name: dataclasses.asdict(getattr(self, name)) for name in _SECTIONS}
 
     def replace(self, **dotted: Any) -> "Config":
-        """A copy with dotted keys replaced, e.g. ``cfg.replace(**{"strut.force_n": 0.1})``."""
-        return from_dict(_merge(self.to_dict(), _dotted_to_nested(dotted)))
+        """A copy with dotted keys replaced, e.g. ``cfg.replace(**{"strut.force_n": 0.1})``.
+        A new ``cpg.gait`` takes the keys of that gait not given from the defaults."""
+        given = _dotted_to_nested(dotted)
+        base = self.to_dict()
+        if given.get("cpg", {}).get("gait", self.cpg.gait) != self.cpg.gait:
+            base = _merge(read_builtin_config(DEFAULT_CONFIG), base)
+        return from_dict(_merge(base, given), given)
 
 
 def builtin_configs() -> tuple[str, ...]:
@@ -437,6 +464,30 @@ def _builtin_name(path: str | pathlib.Path) -> str | None:
     return path if isinstance(path, str) and path in builtin_configs() else None
 
 
+def _known_keys(section: str) -> set[str]:
+    """The keys that ``section`` accepts in a file or an override (``cpg``: those of every
+    gait; :func:`_gait_section` then refuses those of another gait)."""
+    classes = CPG_GAITS.values() if section == "cpg" else (_SECTIONS[section],)
+    return {f.name for cls in classes for f in dataclasses.fields(cls)}
+
+
+def _gait_section(values: Mapping[str, Any], given: Mapping[str, Any]) -> tuple[type, dict]:
+    """The ``cpg`` class of the configured gait (:data:`CPG_GAITS`) and the ``values`` it
+    reads. A key that the gait does not read is refused where it is ``given`` (set by a file
+    or an override) and dropped where it is a default (of the other gait)."""
+    gait = values.get("gait", "thesis")
+    if not isinstance(gait, str) or gait not in CPG_GAITS:
+        raise ConfigError("cpg.gait", f"{gait!r} is not one of {', '.join(CPG_GAITS)}")
+    reads = {f.name for f in dataclasses.fields(CPG_GAITS[gait])}
+    for key in values:
+        if key not in reads and key in given:
+            owners = [g for g, cls in CPG_GAITS.items()
+                      if key in {f.name for f in dataclasses.fields(cls)}]
+            raise ConfigError(f"cpg.{key}", f"not read by the {gait} gait (cpg.gait: {gait}); "
+                              f"only the {' and '.join(owners)} gait reads it")
+    return CPG_GAITS[gait], {k: v for k, v in values.items() if k in reads}
+
+
 def _merge(base: dict, top: Mapping) -> dict:
     out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
     for key, value in top.items():
@@ -445,7 +496,7 @@ def _merge(base: dict, top: Mapping) -> dict:
         if not isinstance(value, Mapping):
             raise ConfigError(str(key), f"expected a mapping of keys, got {value!r}")
         section = dict(out.get(key, {}))
-        known = {f.name for f in dataclasses.fields(_SECTIONS[key])}
+        known = _known_keys(key)
         for sub, v in value.items():
             if sub not in known:
                 raise ConfigError(f"{key}.{sub}", f"unknown key; allowed: {', '.join(sorted(known))}")
@@ -526,8 +577,13 @@ def apply_scale(data: Mapping[str, Mapping[str, Any]]) -> dict:
     return out
 
 
-def from_dict(data: Mapping[str, Mapping[str, Any]]) -> Config:
+def from_dict(data: Mapping[str, Mapping[str, Any]],
+              given: Mapping[str, Mapping[str, Any]] | None = None) -> Config:
     """Build a :class:`Config` from a complete nested dict, validating every field.
+
+    ``given``: the part of ``data`` set by the user (a file, overrides; None: all of it). A
+    ``cpg`` key that the configured gait does not read is a :class:`ConfigError` there and
+    dropped elsewhere (a default of the other gait).
 
     A ``geometry.scale`` k other than 1 is applied first (:func:`apply_scale`): the config
     then holds the scaled values and scale 1, so that ``to_dict`` / ``replace`` round-trip.
@@ -536,16 +592,18 @@ def from_dict(data: Mapping[str, Mapping[str, Any]]) -> Config:
     scaled = apply_scale(data)
     if scaled.get("geometry", {}).get("scale", 1.0) != k:   # k was applied: name it on errors
         try:
-            return _build(scaled)
+            return _build(scaled, data if given is None else given)
         except ConfigError as exc:
             raise ConfigError("geometry.scale", f"{k!r} makes {exc}") from None
-    return _build(scaled)
+    return _build(scaled, data if given is None else given)
 
 
-def _build(data: Mapping[str, Mapping[str, Any]]) -> Config:
+def _build(data: Mapping[str, Mapping[str, Any]], given: Mapping[str, Mapping[str, Any]]) -> Config:
     sections = {}
     for name, cls in _SECTIONS.items():
         values = dict(data.get(name, {}))
+        if name == "cpg":
+            cls, values = _gait_section(values, given.get("cpg", {}))
         missing = [f.name for f in dataclasses.fields(cls)
                    if f.name not in values and f.default is dataclasses.MISSING]
         if missing:
@@ -569,21 +627,23 @@ def load_config(path: str | pathlib.Path | None = None,
         A validated, frozen :class:`Config`.
 
     Raises:
-        ConfigError: naming the field, the value and the allowed range.
+        ConfigError: naming the field, the value and the allowed range; or a ``cpg`` key
+            that the configured gait does not read, set by the file or an override.
     """
-    data = _merge({}, read_builtin_config(DEFAULT_CONFIG))
+    given: dict = {}
     if path is not None:
         name = _builtin_name(path)
         if name is not None:
-            data = _merge(data, read_builtin_config(name))
+            if name != DEFAULT_CONFIG:   # the defaults are merged below
+                given = _merge(given, read_builtin_config(name))
         elif isinstance(path, str) and path and not any(c in path for c in "./\\") \
                 and not pathlib.Path(path).exists():
             raise ConfigError("config", f"{path!r} is neither a file nor a built-in config "
                               f"(built-in: {', '.join(builtin_configs())})")
         else:
-            data = _merge(data, read_yaml(path, "config", ConfigError))
-    data = _merge(data, _dotted_to_nested(overrides))
-    return from_dict(data)
+            given = _merge(given, read_yaml(path, "config", ConfigError))
+    given = _merge(given, _dotted_to_nested(overrides))
+    return from_dict(_merge(_merge({}, read_builtin_config(DEFAULT_CONFIG)), given), given)
 
 
 def default_config() -> Config:

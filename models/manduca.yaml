@@ -42,7 +42,6 @@ cpg:
   lower_delay_s: 0.2         # [T] steps of 0.25 s: a new stride every 2.78 s (Table 8.1: 2.81)
   stance_command: 0.3        # the former thesis-model defaults, which this model was tuned with
   lift_delay_s: 0.05
-  lower_delay_step7_s: 0.275
   lower_delay_last_s: 0.2
   gravity_bend_command: 0.3  # [T] gravity reflex gain: 0.2 loses the ceiling, 0.4 slows it
   gravity_sag_factor: 0.0    # [T] no span reflex on the ceiling once hanging legs are lowered early:

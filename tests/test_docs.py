@@ -191,7 +191,8 @@ def _config_keys(obj, prefix=""):
 
 def test_interface_lists_every_config_key_and_no_other():
     table = section(text(ROOT / "docs" / "interface.md"), "Config keys")
-    keys = set(_config_keys(config.load_config()))
+    keys = {key for gait in ("caterpillar", "manduca")   # the thesis and the wave gait
+            for key in _config_keys(config.load_config(gait))}
     listed = set(re.findall(r"^\| `([\w.]+)` \|", table, flags=re.M))
     assert not keys - listed, f"undocumented config keys: {sorted(keys - listed)}"
     assert not listed - keys, f"docs/interface.md lists keys that do not exist: {sorted(listed - keys)}"

@@ -22,7 +22,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ..config import ConfigError, Cpg
+from ..config import ConfigError, Cpg, ThesisCpg
 
 
 class Kind(enum.Enum):
@@ -83,7 +83,7 @@ def wave_table(n_segments: int, width: int, cpg: Cpg, lower_advance_s: float = 0
     return tuple(table)
 
 
-def step_table(n_segments: int, p: Cpg) -> tuple[tuple[Action, ...], ...]:
+def step_table(n_segments: int, p: ThesisCpg) -> tuple[tuple[Action, ...], ...]:
     """The thesis stride as data: ``table[k - 1]`` lists the actions of step k (k = 1 .. N+1).
 
     It is the wave of 3 segments (:func:`wave_table`): stage 1 (step 1) lifts L0, L1, L2 and
@@ -205,11 +205,11 @@ class CentralPatternGenerator(StrideBook):
 
     Args:
         n_segments: N (>= 4).
-        params: the ``cpg`` config section.
+        params: the ``cpg`` config section of the thesis gait.
         start_s: time of the first stride's start (s).
     """
 
-    def __init__(self, n_segments: int, params: Cpg, start_s: float = 0.2):
+    def __init__(self, n_segments: int, params: ThesisCpg, start_s: float = 0.2):
         self.n = n_segments
         self.params = params
         self.table = step_table(n_segments, params)
