@@ -257,39 +257,51 @@ class ThesisCpg(Cpg):
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class WaveCpg(Cpg):
-    """``cpg`` of the wave gait (``gait: wave``, :mod:`.control.wave`)."""
+    """``cpg`` of the wave gait (``gait: wave``, :mod:`.control.wave`). Gravity loads the body
+    in two ways (:func:`.control.gravity.pull_and_tip`): *axially*, along the body, tipping
+    an end over (a wall), and *pulling it off* the surface (past a wall, a ceiling); the keys
+    ending in ``_axial`` and ``_pull_off`` act where most legs that are down sense that load."""
     wave_segments: int = _f(1, 16, kind=int, default=3)       # segments contracted at once
-    wave_segments_hanging: int = _f(0, 16, kind=int, default=0)  # the same where gravity
-                                                              # pulls the body off the surface
+    wave_segments_pull_off: int = _f(0, 16, kind=int, default=0)  # the same where pulled off
                                                               # (0: wave_segments)
     wave_overlap_steps: int = _f(0, 8, kind=int, default=2)   # steps of a stride run with the
                                                               # next stride's first steps
+    wave_overlap_steps_axial: int = _f(-1, 8, kind=int, default=-1)  # the same where axially
+                                                              # loaded (-1: wave_overlap_steps)
     arrival_fraction: float = _f(0.5, 1.0, default=0.95)      # a legless bar has arrived when
                                                               # its posterior segment is back to
                                                               # this fraction of its length
+    arrival_fraction_axial: float = _f(0.0, 1.0, default=0.0)  # the same where axially loaded
+                                                              # (0: arrival_fraction)
+    legless_stance_reset_axial: bool = _f(kind=bool, default=False)  # where axially loaded a
+                                                              # legless bar's arrival resets its
+                                                              # segments to stance_command, not
+                                                              # a length fit
+    lower_advance_pull_off_s: float = _f(0.0, 1.0, default=0.0)  # strides started pulled off
+                                                              # lower their legs this much earlier
     gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # gravity reflex, command
                                                               # difference per gravity moment of
                                                               # a hanging 6-segment end (wave.py)
-    gravity_sag_factor: float = _f(0.0, 10.0, default=1.0)    # x gravity_bend_command for a span
-                                                              # sagging off a ceiling
-    wall_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # x gravity_bend_command for a span
-                                                              # buckling on a wall
+    span_sag_factor: float = _f(0.0, 10.0, default=1.0)       # x gravity_bend_command for a span
+                                                              # between held bars pulled off
+    span_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # x gravity_bend_command for a span
+                                                              # between held bars loaded axially
     search_unheld_s: float = _f(0.0, 5.0, default=0.0)        # a lowered leg not down after this
                                                               # long holds nothing in the gravity
                                                               # reflex (0: off)
-    hanging_lower_advance_s: float = _f(0.0, 1.0, default=0.0)  # hanging strides lower their
-                                                              # legs this much earlier
-    wall_arrival_fraction: float = _f(0.0, 1.0, default=0.0)  # arrival_fraction on a wall
-                                                              # (0: arrival_fraction)
-    wall_overlap_steps: int = _f(-1, 8, kind=int, default=-1)  # wave_overlap_steps of a stride
-                                                              # on a wall (-1: the same)
-    wall_legless_stance: bool = _f(kind=bool, default=False)  # on a wall a legless bar's arrival
-                                                              # resets its segments to
-                                                              # stance_command, not a length fit
 
 
 #: The ``cpg`` section of each gait, by ``cpg.gait``: each holds exactly the keys its gait reads.
 CPG_GAITS: dict[str, type[Cpg]] = {"thesis": ThesisCpg, "wave": WaveCpg}
+#: Former keys, as dotted keys, by the key that replaced them.
+_RENAMED = {f"cpg.{old}": f"cpg.{new}" for old, new in (
+    ("wall_overlap_steps", "wave_overlap_steps_axial"),
+    ("wall_arrival_fraction", "arrival_fraction_axial"),
+    ("wall_legless_stance", "legless_stance_reset_axial"),
+    ("wall_buckle_factor", "span_buckle_factor"),
+    ("gravity_sag_factor", "span_sag_factor"),
+    ("wave_segments_hanging", "wave_segments_pull_off"),
+    ("hanging_lower_advance_s", "lower_advance_pull_off_s"))}
 
 
 @dataclasses.dataclass(frozen=True)
@@ -420,7 +432,7 @@ class Config:
             if self.cpg.gait == "thesis" and len(bars) != n + 1:
                 raise ConfigError("legs.layout", f"{list(bars)!r}: the thesis gait (cpg.gait = "
                                   "thesis) needs a leg on every bar; use cpg.gait = wave")
-        for key in ("wave_segments", "wave_segments_hanging"):
+        for key in ("wave_segments", "wave_segments_pull_off"):
             if self.cpg.gait == "wave" and getattr(self.cpg, key) >= n:
                 raise ConfigError(f"cpg.{key}", f"{getattr(self.cpg, key)} must be below "
                                   f"geometry.n_segments ({n})")
@@ -498,6 +510,8 @@ def _merge(base: dict, top: Mapping) -> dict:
         section = dict(out.get(key, {}))
         known = _known_keys(key)
         for sub, v in value.items():
+            if f"{key}.{sub}" in _RENAMED:
+                raise ConfigError(f"{key}.{sub}", f"renamed {_RENAMED[f'{key}.{sub}']}")
             if sub not in known:
                 raise ConfigError(f"{key}.{sub}", f"unknown key; allowed: {', '.join(sorted(known))}")
             if (key, sub) in _NESTED and isinstance(v, Mapping) and isinstance(section.get(sub), Mapping):

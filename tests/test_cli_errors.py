@@ -78,6 +78,8 @@ CASES = {
         (["crawl", "--config", "manduca", "--set", "cpg.contact_feedback=false"],
          "cpg.contact_feedback: not read by the wave gait"),
         (["crawl", "--set", "cpg.wave_segments=4"], "cpg.wave_segments: not read by the thesis gait"),
+        (["crawl", "--config", "manduca", "--set", "cpg.wall_overlap_steps=2"],
+         "cpg.wall_overlap_steps: renamed cpg.wave_overlap_steps_axial"),
         (["crawl", "--config", "bad.yaml"], "invalid YAML"),
         (["crawl", "--config", "bin.yaml"], "config"),
         (["crawl", "--config", "list.yaml"], "mapping"),

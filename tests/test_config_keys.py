@@ -1,7 +1,7 @@
 """Every config key is read by the code it configures: each section's keys somewhere in the
 package, and the ``cpg`` section's by its gait. ``cpg`` is one section per gait
 (``config.CPG_GAITS``): a key that the configured gait does not read is refused where it is
-set."""
+set, and the keys renamed for what they do name their new key."""
 
 from __future__ import annotations
 
@@ -23,6 +23,14 @@ PACKAGE = pathlib.Path(config_module.__file__).parent
 GAIT_CONFIGS = {"thesis": "caterpillar", "wave": "manduca"}
 #: Keys that the config itself applies when it is built (config.apply_scale).
 APPLIED_BY_CONFIG = {"geometry.scale"}
+#: Former cpg keys, by the key that replaced them.
+RENAMED = {"wall_overlap_steps": "wave_overlap_steps_axial",
+           "wall_arrival_fraction": "arrival_fraction_axial",
+           "wall_legless_stance": "legless_stance_reset_axial",
+           "wall_buckle_factor": "span_buckle_factor",
+           "gravity_sag_factor": "span_sag_factor",
+           "wave_segments_hanging": "wave_segments_pull_off",
+           "hanging_lower_advance_s": "lower_advance_pull_off_s"}
 
 
 def _sections(obj, prefix: str = ""):
@@ -158,3 +166,15 @@ def test_the_defaults_of_the_other_gait_are_no_error():
     assert back.cpg.lower_delay_step7_s == load_config().cpg.lower_delay_step7_s
     assert back.cpg.hold_command == load_config("manduca").cpg.hold_command
     assert config_module.from_dict(wave.to_dict()) == wave
+
+
+@pytest.mark.parametrize("old, new", sorted(RENAMED.items()))
+def test_renamed_keys_name_their_new_key(old, new, tmp_path):
+    message = rf"^cpg\.{old}: renamed cpg\.{new}$"
+    with pytest.raises(ConfigError, match=message):
+        load_config("manduca", overrides=[f"cpg.{old}=1"])
+    path = tmp_path / "old.yaml"
+    path.write_text(f"cpg:\n  gait: wave\n  {old}: 1\n")
+    with pytest.raises(ConfigError, match=message):
+        load_config(path)
+    assert new in {f.name for f in dataclasses.fields(CPG_GAITS["wave"])}

@@ -134,11 +134,11 @@ def test_thesis_gait_needs_a_leg_on_every_bar(config):
         config.replace(**{"cpg.gait": "thesis"})
 
 
-@pytest.mark.parametrize("key, value", [("cpg.wall_arrival_fraction", 1.5),
-                                        ("cpg.wall_overlap_steps", -2),
-                                        ("cpg.wall_overlap_steps", 9),
-                                        ("cpg.hanging_lower_advance_s", -0.1),
-                                        ("cpg.gravity_sag_factor", -1.0)])
+@pytest.mark.parametrize("key, value", [("cpg.arrival_fraction_axial", 1.5),
+                                        ("cpg.wave_overlap_steps_axial", -2),
+                                        ("cpg.wave_overlap_steps_axial", 9),
+                                        ("cpg.lower_advance_pull_off_s", -0.1),
+                                        ("cpg.span_sag_factor", -1.0)])
 def test_gravity_keys_out_of_range_name_the_field(config, key, value):
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
         config.replace(**{key: value})
@@ -292,7 +292,7 @@ def test_wall_crawls_without_stalling(flat):
     m = _terrain_run("vertical")["metrics"]
     assert m["strides"] >= 15
     assert m["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
-    off = _crawl_metrics("vertical", 60.0, (("cpg.wall_legless_stance", False),))
+    off = _crawl_metrics("vertical", 60.0, (("cpg.legless_stance_reset_axial", False),))
     assert off["velocity_m_s"] < 0.75 * flat["metrics"]["velocity_m_s"]
 
 
@@ -319,9 +319,9 @@ def test_gravity_sense_keeps_it_on_the_ceiling(config):
     without lowering the hanging legs early it stalls within a few strides."""
     on = crawl("upside_down", 20.0, config=config).metrics
     off = crawl("upside_down", 20.0, config=config.replace(
-        **{"cpg.gravity_bend_command": 0.0, "cpg.wave_segments_hanging": 0})).metrics
+        **{"cpg.gravity_bend_command": 0.0, "cpg.wave_segments_pull_off": 0})).metrics
     late = crawl("upside_down", 20.0, config=config.replace(
-        **{"cpg.hanging_lower_advance_s": 0.0})).metrics
+        **{"cpg.lower_advance_pull_off_s": 0.0})).metrics
     assert on["distance_m"] > 0.04 and on["strides"] >= 5
     assert abs(off["distance_m"]) < 0.005
     assert late["strides"] <= 2          # stalled (60 s: 2 strides, 0.3 mm/s)
@@ -354,21 +354,22 @@ def test_legless_stance_reset_only_on_a_wall(config, up, legless_reset):
     gen = WaveGenerator(config)
     g = np.tile(np.array(up) * 9.81, (12, 1))
     gen.sense(np.full(22, 5.5e-3), g)
-    assert gen.on_wall() is legless_reset
+    assert gen.axially_loaded() is legless_reset
     assert gen.keeps_stance(6) is legless_reset and gen.keeps_stance(7) is legless_reset
     assert gen.keeps_stance(5) is False                            # a legged bar: fitted
-    assert WaveGenerator(config.replace(**{"cpg.wall_legless_stance": False})).keeps_stance(6) is False
+    off = config.replace(**{"cpg.legless_stance_reset_axial": False})
+    assert WaveGenerator(off).keeps_stance(6) is False
 
 
 @pytest.mark.parametrize("up, overlap", [((0.0, 0.0, 1.0), 1), ((1.0, 0.0, 0.0), 2),
                                          ((0.0, 0.0, -1.0), 1)])
 def test_wall_overlap_only_on_a_wall(config, up, overlap):
-    """The next stride starts ``wall_overlap_steps`` (2) steps before the end on a wall only;
-    flat ground and the ceiling keep ``wave_overlap_steps`` (1); -1 means the same."""
+    """The next stride starts ``wave_overlap_steps_axial`` (2) steps before the end on a wall
+    only; flat ground and the ceiling keep ``wave_overlap_steps`` (1); -1 means the same."""
     gen = WaveGenerator(config)
     gen.sense(np.full(22, 5.5e-3), np.tile(np.array(up) * 9.81, (12, 1)))
     assert gen._overlap_steps() == overlap
-    same = WaveGenerator(config.replace(**{"cpg.wall_overlap_steps": -1}))
+    same = WaveGenerator(config.replace(**{"cpg.wave_overlap_steps_axial": -1}))
     same.sense(np.full(22, 5.5e-3), np.tile(np.array(up) * 9.81, (12, 1)))
     assert same._overlap_steps() == 1
 

@@ -135,7 +135,7 @@ class HighLevelController:
                     self.ganglia.stance, state, lambda i: self.cpg.segment_command[i] is not None,
                     self.no_ground.unsupported) is None:
                 if leg in touchdowns and self._wave and self.cpg.keeps_stance(leg):
-                    # a legless bar on a wall: its segments back to the stance command
+                    # a legless bar, axially loaded: its segments back to the stance command
                     self.ganglia.reset_stance(leg)
                 elif leg in touchdowns:
                     self.ganglia.on_touchdown(leg, state.cable_length_m)

@@ -41,7 +41,7 @@ from .cpg import _Stride as _ThesisStride
 class _Stride(_ThesisStride):
     """A stride of the thesis CPG's bookkeeping, and how this one was generated."""
     width: int = 0                  # segments contracted at once in this stride
-    hanging: bool = False           # started with gravity pulling the body off the surface
+    pulled_off: bool = False        # started with gravity pulling the body off the surface
     spawned: bool = False           # the next stride has been started from this one
 
 
@@ -58,13 +58,13 @@ class WaveGenerator(StrideBook):
         self.params = p = config.cpg
         self.width = p.wave_segments
         # Where gravity pulls the body off the surface, strides contract fewer segments.
-        self.hanging_width = p.wave_segments_hanging or p.wave_segments
+        self.width_pull_off = p.wave_segments_pull_off or p.wave_segments
         self.has_leg = np.zeros(n + 1, dtype=bool)
         self.has_leg[list(config.legs.bars_with_legs(n))] = True
-        # Tables by (width, hanging): a hanging stride lowers its legs earlier.
-        self.tables = {(w, False): wave_table(n, w, p) for w in {self.width, self.hanging_width}}
-        self.tables[(self.hanging_width, True)] = wave_table(
-            n, self.hanging_width, p, p.hanging_lower_advance_s, self.has_leg)
+        # Tables by (width, pulled off): a stride started pulled off lowers its legs earlier.
+        self.tables = {(w, False): wave_table(n, w, p) for w in {self.width, self.width_pull_off}}
+        self.tables[(self.width_pull_off, True)] = wave_table(
+            n, self.width_pull_off, p, p.lower_advance_pull_off_s, self.has_leg)
         self.table = self.tables[(self.width, False)]
         self.start_s = start_s
         self.modulation = Modulation()
@@ -96,29 +96,29 @@ class WaveGenerator(StrideBook):
         """Indices of the bars held by a leg that is down."""
         return np.flatnonzero(self.has_leg & ~self.leg_lift)
 
-    def _hanging(self) -> bool:
-        """Most legs that are down sense gravity pulling the body off the surface (past 60
-        degrees beyond a wall: pull-off share > 0.5)."""
+    def pulled_off(self) -> bool:
+        """Most legs that are down sense gravity pulling the body off the surface (pull-off
+        share > 0.5, see :func:`.gravity.pull_and_tip`: past 30 degrees beyond a wall)."""
         return gravity_sense.median_above(self._pull[self._held_bars()])
 
-    def on_wall(self) -> bool:
-        """Most legs that are down sense gravity along the body tipping an end over (a wall:
-        tip share > 0.5, see :func:`.gravity.pull_and_tip`)."""
+    def axially_loaded(self) -> bool:
+        """Most legs that are down sense gravity along the body tipping an end over (tip
+        share > 0.5, see :func:`.gravity.pull_and_tip`: a wall)."""
         return gravity_sense.median_above(np.abs(self._tip[self._held_bars()]))
 
     def keeps_stance(self, bar: int) -> bool:
         """The arrival of ``bar`` sets the stance commands of the two segments behind it
         (those the ganglia would fit) to ``stance_command`` instead of fitting them to their
-        lengths: with ``wall_legless_stance``, for a legless bar on a wall, where the weight of
-        the body above has compressed them (a fit would keep them short, stride after
-        stride)."""
-        return (self.params.wall_legless_stance and 1 <= bar <= self.n
-                and not self.has_leg[bar] and self.on_wall())
+        lengths: with ``legless_stance_reset_axial``, for a legless bar while the body is
+        axially loaded (:meth:`axially_loaded`): the weight of the body above has compressed
+        them, and a fit would keep them short, stride after stride."""
+        return (self.params.legless_stance_reset_axial and 1 <= bar <= self.n
+                and not self.has_leg[bar] and self.axially_loaded())
 
     def _next_width(self) -> int:
-        """Segments the next stride contracts: ``wave_segments_hanging`` where hanging
-        (:meth:`_hanging`), else ``wave_segments``."""
-        return self.hanging_width if self._hanging() else self.width
+        """Segments the next stride contracts: ``wave_segments_pull_off`` where pulled off
+        (:meth:`pulled_off`), else ``wave_segments``."""
+        return self.width_pull_off if self.pulled_off() else self.width
 
     def reflex(self) -> gravity_sense.Reflex | None:
         """The gravity reflex now, as data for :func:`.gravity.bend_many` (a batch bends every
@@ -152,20 +152,20 @@ class WaveGenerator(StrideBook):
         if not held.any():
             return None
         p = self.params
-        return gravity_sense.Reflex(held, self._pull, self._tip, gain, p.gravity_sag_factor,
-                                    p.wall_buckle_factor)
+        return gravity_sense.Reflex(held, self._pull, self._tip, gain, p.span_sag_factor,
+                                    p.span_buckle_factor)
 
     def arrivals(self, time_s: float) -> list[int]:
         """Legless bars that arrive now: in the step that lowers them, once lowered, the
-        segment behind is back to ``arrival_fraction`` (on a wall, :meth:`on_wall`:
-        ``wall_arrival_fraction`` where set) of its length before its swing or has stopped
+        segment behind is back to ``arrival_fraction`` (axially loaded, :meth:`axially_loaded`:
+        ``arrival_fraction_axial`` where set) of its length before its swing or has stopped
         lengthening (shorter than one control period before)."""
         out = []
         if self._lengths is None:
             return out
         frac = self.params.arrival_fraction
-        if self.params.wall_arrival_fraction and self.strides and self.on_wall():
-            frac = self.params.wall_arrival_fraction   # the weight above slows the last part
+        if self.params.arrival_fraction_axial and self.strides and self.axially_loaded():
+            frac = self.params.arrival_fraction_axial   # the weight above slows the last part
         for stride in self.strides:
             bar = stride.step - 1
             if bar < 1 or self.has_leg[bar] or self.leg_lift[bar]:
@@ -221,9 +221,9 @@ class WaveGenerator(StrideBook):
     # --- internals -------------------------------------------------------------------------
     def _new_stride(self, time_s: float) -> None:
         number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1
-        hanging = self._hanging()
-        self.strides.append(_Stride(number, 1, time_s, width=self.hanging_width if hanging
-                                    else self.width, hanging=hanging))
+        pulled_off = self.pulled_off()
+        self.strides.append(_Stride(number, 1, time_s, width=self.width_pull_off if pulled_off
+                                    else self.width, pulled_off=pulled_off))
         self.step_starts.append((time_s, number, 1))
 
     def _advance(self, stride: _Stride, time_s: float) -> None:
@@ -237,7 +237,7 @@ class WaveGenerator(StrideBook):
         stride.start_s = time_s
         stride.done = set()
         self.step_starts.append((time_s, stride.number, stride.step))
-        # The overlap can change between steps (on and off a wall): the next stride starts
+        # The overlap can change between steps (axial load on and off): the next stride starts
         # at the first step that reaches it, exactly once (checking for equality skipped it
         # when the overlap grew between two steps, and the gait stopped).
         if not stride.spawned and stride.step >= self.n + 2 - self._overlap_steps():
@@ -246,15 +246,17 @@ class WaveGenerator(StrideBook):
 
     def _overlap_steps(self) -> int:
         """Steps of a stride that run with the next stride's first steps: ``wave_overlap_steps``,
-        or on a wall (:meth:`on_wall`) ``wall_overlap_steps`` where that is set (>= 0)."""
+        or axially loaded (:meth:`axially_loaded`) ``wave_overlap_steps_axial`` where that is
+        set (>= 0)."""
         p = self.params
-        if p.wall_overlap_steps >= 0 and p.wall_overlap_steps != p.wave_overlap_steps \
-                and self.on_wall():
-            return p.wall_overlap_steps
+        if p.wave_overlap_steps_axial >= 0 and p.wave_overlap_steps_axial != p.wave_overlap_steps \
+                and self.axially_loaded():
+            return p.wave_overlap_steps_axial
         return p.wave_overlap_steps
 
     def _table(self, stride: _Stride) -> tuple[tuple[Action, ...], ...]:
-        return self.tables[(stride.width, stride.hanging and stride.width == self.hanging_width)]
+        pulled_off = stride.pulled_off and stride.width == self.width_pull_off
+        return self.tables[(stride.width, pulled_off)]
 
     def _execute(self, stride: _Stride, time_s: float) -> None:
         elapsed = (time_s - stride.start_s) * self.modulation.frequency_scale
