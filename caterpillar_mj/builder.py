@@ -127,7 +127,8 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
                         type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=False,
                         diffuse=[0.8, 0.8, 0.8])
 
-    legged = set(config.legs.bars_with_legs(n))
+    plan = config.plan
+    legged, bend = set(plan.legged_bars), list(plan.bend_axes[0])
     parent = world
     for j in range(n + 1):
         m_bar = bar_masses_kg(config, j in legged)
@@ -144,13 +145,13 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
         else:
             body = parent.add_body(name=names.bar(j), pos=[s0, 0.0, 0.0])
             body.add_joint(name=names.strut_hinge_posterior(j), type=_joint_type("hinge"),
-                           pos=[-s0, 0, 0], axis=[0, 1, 0], armature=st.hinge_armature_kg_m2)
+                           pos=[-s0, 0, 0], axis=bend, armature=st.hinge_armature_kg_m2)
             body.add_joint(name=names.strut_slide(j), type=_joint_type("slide"), axis=[1, 0, 0],
                            damping=0.0 if native else st.damping_n_s_m,
                            range=[-0.8 * s0, 1.0 * s0],
                            armature=1e-5)
             body.add_joint(name=names.strut_hinge_anterior(j), type=_joint_type("hinge"),
-                           axis=[0, 1, 0], armature=st.hinge_armature_kg_m2)
+                           axis=bend, armature=st.hinge_armature_kg_m2)
         body.mass = m_bar
         body.ipos = [0, 0, 0]
         body.inertia = [i_bar, i_bar, i_axial]
@@ -178,7 +179,7 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
                           name2=names.grip_anchor(j), active=False)
 
     for i in range(1, n + 1):
-        for side in names.CABLE_SIDES:
+        for side in plan.cable_sides:
             # The damping C v is part of the cable actuator(s) (both backends), so that the
             # tendon's actuator force range makes the whole cable force tension-only.
             t = spec.add_tendon(name=names.cable(i, side), rgba=list(_RGBA_CABLE))
@@ -265,7 +266,7 @@ def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
         _native_element_actuators(spec, config)
     else:
         _callback_element_actuators(spec, config)
-    for j in config.legs.bars_with_legs(n):
+    for j in config.plan.legged_bars:
         act = spec.add_actuator(name=names.leg_lift(j), target=names.leg_lift(j),
                                 trntype=mujoco.mjtTrn.mjTRN_JOINT,
                                 ctrlrange=[-legs.reach_m, 1.2 * legs.stroke_m])
@@ -281,13 +282,11 @@ def _callback_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
     ``actuatorfrcrange`` [-Tmax, 0] keeps the sum tension-only.
     """
     n, fmax = config.geometry.n_segments, config.cable.max_tension_n
-    for i in range(1, n + 1):
-        for side in names.CABLE_SIDES:
-            spec.add_actuator(name=names.cable(i, side), target=names.cable(i, side),
-                              trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[-fmax, 0.0],
-                              gaintype=mujoco.mjtGain.mjGAIN_FIXED, gainprm=[1.0] + [0.0] * 9,
-                              biastype=mujoco.mjtBias.mjBIAS_AFFINE,
-                              biasprm=[0.0, 0.0, -config.cable.damping_n_s_m] + [0.0] * 7)
+    for cable in config.plan.cable_names():
+        spec.add_actuator(name=cable, target=cable, trntype=mujoco.mjtTrn.mjTRN_TENDON,
+                          ctrlrange=[-fmax, 0.0], gaintype=mujoco.mjtGain.mjGAIN_FIXED,
+                          gainprm=[1.0] + [0.0] * 9, biastype=mujoco.mjtBias.mjBIAS_AFFINE,
+                          biasprm=[0.0, 0.0, -config.cable.damping_n_s_m] + [0.0] * 7)
     for i in range(1, n + 1):
         spec.add_actuator(name=names.strut_slide(i), target=names.strut_slide(i),
                           trntype=mujoco.mjtTrn.mjTRN_JOINT,
@@ -310,25 +309,22 @@ def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
     n, tau = config.geometry.n_segments, config.cable.filter_tau_s
     co = laws.cable_coefficients(laws.ElementLaw.from_config(config))
     A = mujoco.mjtGain, mujoco.mjtBias
-    for i in range(1, n + 1):
-        for side in names.CABLE_SIDES:
-            spec.add_actuator(name=names.cable(i, side), target=names.cable(i, side),
-                              trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[0.0, 1.0],
-                              dyntype=mujoco.mjtDyn.mjDYN_FILTEREXACT,
-                              dynprm=[config.cable.filter_tau_s] + [0.0] * 9,
-                              gaintype=A[0].mjGAIN_AFFINE,
-                              gainprm=[co.gain0_n, co.gain1_n_m, 0.0] + [0.0] * 7,
-                              biastype=A[1].mjBIAS_AFFINE,
-                              biasprm=[co.bias0_n, co.bias1_n_m, co.bias2_n_s_m] + [0.0] * 7)
+    plan = config.plan
+    for cable in plan.cable_names():
+        spec.add_actuator(name=cable, target=cable, trntype=mujoco.mjtTrn.mjTRN_TENDON,
+                          ctrlrange=[0.0, 1.0], dyntype=mujoco.mjtDyn.mjDYN_FILTEREXACT,
+                          dynprm=[config.cable.filter_tau_s] + [0.0] * 9,
+                          gaintype=A[0].mjGAIN_AFFINE,
+                          gainprm=[co.gain0_n, co.gain1_n_m, 0.0] + [0.0] * 7,
+                          biastype=A[1].mjBIAS_AFFINE,
+                          biasprm=[co.bias0_n, co.bias1_n_m, co.bias2_n_s_m] + [0.0] * 7)
     for speed, time_constant in (("slow", tau), ("fast", tau / 2)):
-        for i in range(1, n + 1):
-            for side in names.CABLE_SIDES:
-                spec.add_actuator(name=names.cable_quadratic(i, side, speed), target=names.cable(i, side),
-                                  trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrlrange=[0.0, 1.0],
-                                  dyntype=mujoco.mjtDyn.mjDYN_FILTEREXACT,
-                                  dynprm=[time_constant] + [0.0] * 9,
-                                  gaintype=A[0].mjGAIN_FIXED,
-                                  gainprm=[co.quadratic_n] + [0.0] * 9)
+        for i, side in plan.cables():
+            spec.add_actuator(name=names.cable_quadratic(i, side, speed),
+                              target=names.cable(i, side), trntype=mujoco.mjtTrn.mjTRN_TENDON,
+                              ctrlrange=[0.0, 1.0], dyntype=mujoco.mjtDyn.mjDYN_FILTEREXACT,
+                              dynprm=[time_constant] + [0.0] * 9, gaintype=A[0].mjGAIN_FIXED,
+                              gainprm=[co.quadratic_n] + [0.0] * 9)
     for i in range(1, n + 1):
         spec.add_actuator(name=names.strut_slide(i), target=names.strut_slide(i),
                           trntype=mujoco.mjtTrn.mjTRN_JOINT, ctrllimited=False,
@@ -345,12 +341,12 @@ def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: 
     n = config.geometry.n_segments
     S = mujoco.mjtSensor
     for i in range(1, n + 1):
-        for element in (names.cable(i, "top"), names.cable(i, "bottom"), names.strut_tendon(i)):
+        for element in [names.cable(i, side) for side in config.plan.cable_sides] + [names.strut_tendon(i)]:
             spec.add_sensor(name=names.length_sensor(element), type=S.mjSENS_TENDONPOS,
                             objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=element)
             spec.add_sensor(name=names.velocity_sensor(element), type=S.mjSENS_TENDONVEL,
                             objtype=mujoco.mjtObj.mjOBJ_TENDON, objname=element)
-    legged = config.legs.bars_with_legs(n)
+    legged = config.plan.legged_bars
     for j in range(n + 1):
         # Orientation relative to gravity (world z): the ganglia's terrain fitting reads it.
         spec.add_sensor(name=names.bar_axis_sensor(j), type=S.mjSENS_FRAMEZAXIS,

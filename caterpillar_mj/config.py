@@ -418,6 +418,13 @@ class Config:
     sim: SimParams
     controller: Controller
 
+
+    @property
+    def plan(self) -> "BodyPlan":
+        """The body's layout (:class:`caterpillar_mj.body.BodyPlan`)."""
+        from .body import BodyPlan
+        return BodyPlan.from_config(self)
+
     def __post_init__(self):
         _check_bar_inertia(self.geometry, self.masses)
         n = self.geometry.n_segments

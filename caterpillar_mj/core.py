@@ -503,7 +503,7 @@ class Core:
         self.engine_name = engine
         self._expand_model_fields()
         self.index = ix = views.ModelIndex.from_model(m0)
-        has_leg = ix.has_leg if ix.has_leg is not None else np.ones(ix.n_segments + 1, bool)
+        has_leg = ix.plan.has_leg
         self.legs = LegBank(self.nworld, has_leg, ix.leg_act, ix.grip_eq, ix.touch_adr)
         field = getattr(self.engine, "model_field", None)
         dynprm = field("actuator_dynprm") if field is not None else [None] * self.nworld

@@ -21,6 +21,7 @@ import mujoco
 import numpy as np
 
 from . import names
+from .body import BodyPlan
 
 
 def _id(model: mujoco.MjModel, kind: mujoco.mjtObj, name: str) -> int:
@@ -56,6 +57,7 @@ class ModelIndex:
     bar_bottom_site: np.ndarray    # (N+1,)
     bar_mid_site: np.ndarray       # (N+1,)
     has_leg: np.ndarray = None     # (N+1,) bool: bar j carries leg j
+    plan: BodyPlan = None          # the body's layout, as compiled
     gravity_adr: np.ndarray = None  # (N+1, 3) sensordata addresses of the gravity sensors, -1 where none
     com_velocity_adr: np.ndarray = None  # (3,) sensordata addresses of the body COM velocity
     tension_adr: np.ndarray = None  # (2N,) sensordata addresses of the cable tension sensors
@@ -72,9 +74,10 @@ class ModelIndex:
         ten = lambda nm: _id(model, O.mjOBJ_TENDON, nm)
         act = lambda nm: _id(model, O.mjOBJ_ACTUATOR, nm)
         site = lambda nm: _id(model, O.mjOBJ_SITE, nm)
-        cables = [names.cable(i, s) for i in seg for s in names.CABLE_SIDES]
-        arr = lambda xs: np.array(list(xs), dtype=np.int64)
         has = [mujoco.mj_name2id(model, O.mjOBJ_BODY, names.leg(j)) >= 0 for j in legs]
+        plan = BodyPlan(n, tuple(has))
+        cables = plan.cable_names()
+        arr = lambda xs: np.array(list(xs), dtype=np.int64)
         leg_or = lambda j, f: f() if has[j] else -1
         touch = lambda j: _id(model, O.mjOBJ_SENSOR, names.foot_touch(j) if has[j] else names.bar_touch(j))
         grav = [mujoco.mj_name2id(model, O.mjOBJ_SENSOR, names.gravity_sensor(j)) for j in legs]
@@ -104,7 +107,7 @@ class ModelIndex:
             bar_top_site=arr(site(names.bar_site(j, "top")) for j in legs),
             bar_bottom_site=arr(site(names.bar_site(j, "bottom")) for j in legs),
             bar_mid_site=arr(site(names.bar_site(j, "mid")) for j in legs),
-            has_leg=np.array(has, dtype=bool),
+            has_leg=plan.has_leg, plan=plan,
             gravity_adr=np.array([model.sensor_adr[k] + np.arange(3) if k >= 0 else [-1, -1, -1]
                                   for k in grav], dtype=np.int64).reshape(-1, 3),
             com_velocity_adr=model.sensor_adr[_id(model, O.mjOBJ_SENSOR,

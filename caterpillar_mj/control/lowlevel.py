@@ -100,16 +100,13 @@ class LowLevelController:
         self._n_cables = 2 * n
         # Leg paths and grips (control.legbank): kp * press ~ the body weight per leg.
         if legs is None:
-            legs = (LegBank(1, self._has_leg(index), index.leg_act, index.grip_eq,
+            legs = (LegBank(1, index.plan.has_leg, index.leg_act, index.grip_eq,
                             index.touch_adr), 0)
         self.bank, self.world = legs
         self._shear_gain = -2.0 * self.law.shear_stiffness_n_m_rad   # f = 2M = -2 K_M beta
         self._law_tendons = np.concatenate([index.cable_tendon, index.shear_tendon])
         self._law_acts = np.concatenate([index.cable_act, index.shear_act])
         self._n_law = len(self._law_tendons)
-        # Bars with a leg (legs.layout); a legless bar's lift command is kept (and recorded)
-        # but drives nothing, and its grip stays LIFTED.
-        self._legged = np.flatnonzero(self._has_leg(index)).tolist()
         self._bound = None   # the MjData whose views _bind cached
         self._base_law = self.law
         self.reset(0.0)
@@ -128,11 +125,6 @@ class LowLevelController:
     def rebind(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Forget the cached views of the old ``data`` (after a copy onto ``model`` / ``data``)."""
         self._bound = None
-
-    @staticmethod
-    def _has_leg(index: views.ModelIndex) -> np.ndarray:
-        n = index.n_segments
-        return index.has_leg if index.has_leg is not None else np.ones(n + 1, dtype=bool)
 
     @property
     def leg_lift(self) -> np.ndarray:

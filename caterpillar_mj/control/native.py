@@ -65,10 +65,9 @@ class NativeLowLevelController(LowLevelController):
         if np.any(self._act_adr < 0):
             raise ValueError("the model has no filter state on its cable actuators: build it "
                              "with controller.backend: native")
-        n = index.n_segments
         ids = {speed: np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR,
                                                   names.cable_quadratic(i, s, speed))
-                                for i in range(1, n + 1) for s in names.CABLE_SIDES])
+                                for i, s in index.plan.cables()])
                for speed in ("slow", "fast")}
         self._slow_act, self._fast_act = ids["slow"], ids["fast"]
         self._slow_adr = np.asarray(model.actuator_actadr[self._slow_act], dtype=np.int64)

@@ -134,9 +134,8 @@ class Caterpillar(base.Task):
             if self.action_mode == "hierarchy":
                 labels, lo, hi = ["frequency", "amplitude"], -1.0, 1.0
             else:
-                labels = [names.cable(i, side)
-                          for i in range(1, n + 1) for side in names.CABLE_SIDES]
-                labels += [names.leg_lift(j) for j in range(n + 1)]
+                plan = physics.core.index.plan
+                labels = plan.cable_names() + [names.leg_lift(j) for j in range(plan.n_bars)]
                 lo, hi = 0.0, 1.0
             shape = (len(labels),)
             # Full-shape bounds, like dm-control's MuJoCo action specs.
