@@ -77,7 +77,9 @@ class SimulationError(RuntimeError):
 
 @dataclasses.dataclass
 class State:
-    """A snapshot of the caterpillar (SI units). Cable arrays (2N,), segment arrays (N,), legs (N+1,).
+    """A snapshot of the caterpillar (SI units). Cable arrays (2N,), segment arrays (N,), legs (N+1,);
+    positions and directions are world 3-vectors, with x-z views (``foot_xz_m``, ...) for the
+    plane of today's bodies and surfaces.
 
     ``cable_tension_n`` is the tension each cable applied in the last physics step (as
     ``cable_length_m`` and ``cable_velocity_m_s``, read after ``mj_step``, are those the step
@@ -98,14 +100,22 @@ class State:
     grip_state: np.ndarray
     leg_lift_command: np.ndarray
     foot_contact: np.ndarray
-    foot_xz_m: np.ndarray
-    bar_mid_xz_m: np.ndarray
+    foot_pos_m: np.ndarray          # (N+1, 3) foot centres
+    bar_mid_pos_m: np.ndarray       # (N+1, 3) bar midpoints
     bar_pitch_rad: np.ndarray
-    com_xz_m: np.ndarray
+    com_pos_m: np.ndarray           # (3,) centre of mass
     area_m2: float
     gravity_m_s2: np.ndarray = None   # (N+1, 3) gravity sensors in their bars' frames (NaN: none)
-    bar_axis_xz: np.ndarray | None = None      # (N+1, 2) orientation sensors (world x, z)
-    grip_normal_xz: np.ndarray | None = None   # (N+1, 2) surface normal felt at each grip
+    bar_axis: np.ndarray | None = None     # (N+1, 3) orientation sensors (unit, world frame)
+    grip_normal: np.ndarray | None = None  # (N+1, 3) surface normal felt at each grip
+
+    foot_xz_m = property(lambda self: self.foot_pos_m[..., ::2], doc="(N+1, 2) x-z of foot_pos_m")
+    bar_mid_xz_m = property(lambda self: self.bar_mid_pos_m[..., ::2],
+                            doc="(N+1, 2) x-z of bar_mid_pos_m")
+    com_xz_m = property(lambda self: self.com_pos_m[..., ::2], doc="(2,) x-z of com_pos_m")
+    bar_axis_xz = property(lambda self: self.bar_axis[..., ::2], doc="(N+1, 2) x-z of bar_axis")
+    grip_normal_xz = property(lambda self: self.grip_normal[..., ::2],
+                              doc="(N+1, 2) x-z of grip_normal")
 
 
 def cable_tensions_n(index: views.ModelIndex, sensordata: np.ndarray, stepped,
@@ -147,12 +157,12 @@ def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelContro
         bending_rad=views.bending_angles_rad(ix, d), shear_rad=beta,
         internal_torque_n_m=laws.shear_torque_n_m(beta, law),
         grip_state=low.grip_states, leg_lift_command=low.leg_lift.copy(),
-        foot_contact=views.foot_contacts(ix, d), foot_xz_m=views.foot_positions_xz(ix, d),
-        bar_mid_xz_m=views.bar_mid_xz(ix, d), bar_pitch_rad=views.bar_pitch_rad(ix, d),
-        com_xz_m=views.centre_of_mass_xz(ix, d),
+        foot_contact=views.foot_contacts(ix, d), foot_pos_m=views.foot_positions_m(ix, d),
+        bar_mid_pos_m=d.site_xpos[ix.bar_mid_site], bar_pitch_rad=views.bar_pitch_rad(ix, d),
+        com_pos_m=views.centre_of_mass_m(ix, d),
         area_m2=float(views.segment_areas_m2(ix, d).sum()),
-        gravity_m_s2=views.gravity_in_bars(ix, d),
-        bar_axis_xz=views.bar_axis_xz(ix, d), grip_normal_xz=low.grip_normal.copy(),
+        gravity_m_s2=views.gravity_in_bars(ix, d), bar_axis=views.bar_axes(ix, d),
+        grip_normal=np.insert(low.grip_normal, 1, 0.0, axis=-1),
     )
 
 

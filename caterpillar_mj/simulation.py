@@ -63,8 +63,8 @@ class Trajectory:
     grip_state: np.ndarray
     leg_lift_command: np.ndarray
     foot_contact: np.ndarray
-    foot_xz_m: np.ndarray
-    com_xz_m: np.ndarray
+    foot_pos_m: np.ndarray      # (T, N+1, 3) foot centres, world frame
+    com_pos_m: np.ndarray       # (T, 3) centre of mass, world frame
     area_m2: np.ndarray
     cpg_step: np.ndarray
     stride: np.ndarray
@@ -80,6 +80,16 @@ class Trajectory:
     @property
     def n_segments(self) -> int:
         return self.strut_length_m.shape[1]
+
+    @property
+    def foot_xz_m(self) -> np.ndarray:
+        """(T, N+1, 2) world x-z of ``foot_pos_m`` (the plane of today's surfaces)."""
+        return self.foot_pos_m[..., ::2]
+
+    @property
+    def com_xz_m(self) -> np.ndarray:
+        """(T, 2) world x-z of ``com_pos_m``."""
+        return self.com_pos_m[..., ::2]
 
     def save(self, path: str | pathlib.Path) -> None:
         """Write an ``.npz`` file atomically (:func:`caterpillar_mj.fileio.atomic_path`)."""
@@ -101,6 +111,9 @@ class Trajectory:
             meta = json.loads(str(z["meta"]))
             arrays = {k: z[k] for k in z.files if k != "meta"}
         meta["events"] = [tuple(e) for e in meta["events"]]
+        for old, new in (("foot_xz_m", "foot_pos_m"), ("com_xz_m", "com_pos_m")):
+            if old in arrays:   # saved before positions were 3-vectors: planar, y = 0
+                arrays[new] = np.insert(arrays.pop(old), 1, 0.0, axis=-1)
         return cls(**arrays, **meta)
 
 
@@ -352,9 +365,9 @@ class _Recorder:
             "state": (e.field("time")[:, None], e.field("qpos"), e.field("qvel"),
                       e.field("eq_active"), e.field("mocap_pos").reshape(W, -1)),
             "ten_length": e.field("ten_length")[:, self._tendons],
-            "site_xz": e.field("site_xpos")[:, self._sites][:, :, ::2],
+            "site_pos": e.field("site_xpos")[:, self._sites],
             "sensordata": e.field("sensordata")[:, ix.touch_adr],
-            "com_xz_m": e.field("subtree_com")[:, ix.bar_body[0], ::2],
+            "com_pos_m": e.field("subtree_com")[:, ix.bar_body[0]],
             "grip_state": core.legs.grip,
             "leg_lift_command": core.legs.lift,
             # the tension sensors (a world at its reset state: see record)
@@ -429,18 +442,18 @@ def assemble(raw: dict[str, np.ndarray], ix: views.ModelIndex, law: laws.Element
     time, qpos, qvel, eq, mocap = np.split(state, bounds, axis=1)
     raw.update(time_s=time[:, 0], qpos=qpos, eq_active=eq.astype(bool),
                mocap_pos=mocap.reshape(len(state), m.nmocap, 3))
-    ten, sites = raw.pop("ten_length"), raw.pop("site_xz")
+    ten, sites = raw.pop("ten_length"), raw.pop("site_pos")
     L, strut, shear = ten[:, :2 * n], ten[:, 2 * n:3 * n], ten[:, 3 * n:]
-    feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2], sites[:, 2 * n + 2:]
+    feet, top, bottom = sites[:, :n + 1], sites[:, n + 1:2 * n + 2, ::2], sites[:, 2 * n + 2:, ::2]
     vs = qvel[:, ix.slide_dof]
     out = {k: raw[k] for k in ("time_s", "qpos", "mocap_pos", "eq_active", "cable_command",
-                               "grip_state", "leg_lift_command", "com_xz_m", "cpg_step", "stride",
+                               "grip_state", "leg_lift_command", "com_pos_m", "cpg_step", "stride",
                                "cable_tension_n", "cable_tension_max_n", "cable_tension_min_n")}
     out.update(
         cable_length_m=L,
         strut_length_m=strut, strut_force_n=laws.strut_force_n(vs, law),
         bending_rad=qpos[:, ix.hinge_post_qpos] + qpos[:, ix.hinge_ant_qpos], shear_rad=shear,
-        foot_contact=raw["sensordata"] > 0, foot_xz_m=feet,
+        foot_contact=raw["sensordata"] > 0, foot_pos_m=feet,
         area_m2=views.quad_areas_m2(top, bottom).sum(-1))
     return out
 

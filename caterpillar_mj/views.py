@@ -207,9 +207,9 @@ def gravity_rows(ix: ModelIndex, sensordata: np.ndarray) -> np.ndarray:
     return out
 
 
-def foot_positions_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
-    """(N+1, 2) foot contact points in world x-z (m)."""
-    return data.site_xpos[ix.foot_site][:, [0, 2]]
+def foot_positions_m(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """(N+1, 3) foot centres (a legless bar: its bottom end) in the world frame (m)."""
+    return data.site_xpos[ix.foot_site]
 
 
 def bar_ends_xz(ix: ModelIndex, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
@@ -218,6 +218,7 @@ def bar_ends_xz(ix: ModelIndex, data: mujoco.MjData) -> tuple[np.ndarray, np.nda
 
 
 def bar_mid_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """(N+1, 2) bar midpoints in world x-z (m): the plane of today's surfaces."""
     return data.site_xpos[ix.bar_mid_site][:, [0, 2]]
 
 
@@ -227,9 +228,14 @@ def bar_pitch_rad(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
     return np.arctan2(xmat[:, 0, 2], xmat[:, 0, 0])
 
 
+def bar_axes(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """(N+1, 3) every bar's axis (bottom to top, unit) in the world frame, from the
+    ``bar_j_zaxis`` orientation sensors: (0, 0, 1) is upright against gravity."""
+    return data.sensordata[ix.bar_axis_adr[:, None] + np.arange(3)]
+
+
 def bar_axis_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
-    """(N+1, 2) x and z of every bar's axis (bottom to top, unit) in the world frame, from
-    the ``bar_j_zaxis`` orientation sensors: (0, 1) is upright against gravity."""
+    """(N+1, 2) x and z of :func:`bar_axes` (the planar body's fitting reads them)."""
     adr = ix.bar_axis_adr
     return np.stack([data.sensordata[adr], data.sensordata[adr + 2]], -1)
 
@@ -251,6 +257,6 @@ def quad_areas_m2(top: np.ndarray, bot: np.ndarray) -> np.ndarray:
     return 0.5 * np.abs(d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0])
 
 
-def centre_of_mass_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
-    """Centre of mass of the whole caterpillar (subtree of bar_0), world x-z (m)."""
-    return data.subtree_com[ix.bar_body[0]][[0, 2]].copy()
+def centre_of_mass_m(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
+    """(3,) centre of mass of the whole caterpillar (subtree of bar_0), world frame (m)."""
+    return data.subtree_com[ix.bar_body[0]].copy()

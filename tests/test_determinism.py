@@ -137,3 +137,25 @@ def test_suite_model_is_the_simulation_model():
             np.testing.assert_array_equal(getattr(physics.model, field), getattr(sim.model, field),
                                           err_msg=field)
     physics.free()
+
+
+def test_a_trajectory_saved_with_x_z_positions_loads_as_3_vectors(api_crawl, tmp_path):
+    """A file written before positions were 3-vectors (``foot_xz_m``, ``com_xz_m`` arrays)
+    loads with y = 0 (the planar body), its x-z views the saved arrays, everything else as
+    saved; a file of today round-trips exactly."""
+    tr = api_crawl.trajectory
+    path = tmp_path / "new.npz"
+    tr.save(path)
+    assert_identical(tr, Trajectory.load(path))
+    with np.load(path) as z:
+        arrays = {k: z[k] for k in z.files}
+    arrays["foot_xz_m"] = arrays.pop("foot_pos_m")[..., ::2]
+    arrays["com_xz_m"] = arrays.pop("com_pos_m")[..., ::2]
+    old = tmp_path / "old.npz"
+    np.savez(old, **arrays)
+    loaded = Trajectory.load(old)
+    assert loaded.foot_pos_m.shape == tr.foot_pos_m.shape and loaded.com_pos_m.shape == (len(tr.time_s), 3)
+    np.testing.assert_array_equal(loaded.foot_xz_m, tr.foot_xz_m)
+    np.testing.assert_array_equal(loaded.com_xz_m, tr.com_xz_m)
+    assert not loaded.foot_pos_m[..., 1].any() and not loaded.com_pos_m[..., 1].any()
+    np.testing.assert_array_equal(loaded.qpos, tr.qpos)

@@ -22,7 +22,7 @@ def config():
 
 def _foot_gap_m(sim, j):
     """Distance of foot j's sphere from the terrain surface (m)."""
-    centre = views.foot_positions_xz(sim.index, sim.data)[j]
+    centre = views.foot_positions_m(sim.index, sim.data)[j, ::2]
     _, _, dist = sim.terrain.project(centre[None, :])
     return float(dist[0]) - sim.config.geometry.foot_radius_m
 
