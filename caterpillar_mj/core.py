@@ -267,12 +267,9 @@ class World:
 
     def cable_tensions_n(self) -> np.ndarray:
         """(2N,) tension (N) each cable applied in the last physics step (:func:`cable_tensions_n`)."""
-        ix, d, low = self.index, self.data, self.low
         if self.step_count > 0:   # the common case (every recorded sample): the sensors alone
-            return views.applied_cable_tensions_n(ix, d.sensordata)
-        return cable_tensions_n(ix, d.sensordata, False, views.cable_lengths_m(ix, d),
-                                views.cable_velocities_m_s(ix, d), low.filtered_commands(d.time),
-                                low.law)
+            return views.applied_cable_tensions_n(self.index, self.data.sensordata)
+        return self.state().cable_tension_n
 
     # --- commands ----------------------------------------------------------------------------
     def apply(self, cables, legs, lifts: list | None = None) -> None:

@@ -188,7 +188,9 @@ class Runs:
         per_sample = sim.steps_per_record
         n_samples = int(round(duration_s / sim.timestep_s)) // per_sample
         rows = _Recorder(self, n_samples + 1)
-        bar = _progress(n_samples, progress, desc)
+        from tqdm import tqdm
+
+        bar = tqdm(total=n_samples, desc=desc, unit="sample", leave=False, disable=not progress)
         # The callback law's dispatcher stays installed for the whole run (nothing here
         # compiles a model, which a Python callback would forbid).
         try:
@@ -456,19 +458,3 @@ def assemble(raw: dict[str, np.ndarray], ix: views.ModelIndex, law: laws.Element
         foot_contact=raw["sensordata"] > 0, foot_pos_m=feet,
         area_m2=views.quad_areas_m2(top, bottom).sum(-1))
     return out
-
-
-class _NoBar:
-    def update(self, n):
-        pass
-
-    def close(self):
-        pass
-
-
-def _progress(total: int, enabled: bool, desc: str):
-    if not enabled:
-        return _NoBar()
-    from tqdm import tqdm
-
-    return tqdm(total=total, desc=desc, unit="sample", leave=False)

@@ -2,9 +2,8 @@
 
 An engine holds ``nworld`` simulations of one compiled model and exposes their MjData
 fields as host (numpy) arrays with a leading world axis, ``engine.field(name)`` of shape
-``(nworld, ...)``. The controller of :class:`caterpillar_mj.batch.BatchSimulation` reads and
-writes those arrays between calls to :meth:`Engine.step`; nothing else moves state in or
-out. Two kinds of field:
+``(nworld, ...)``. The core (:class:`caterpillar_mj.core.Core`) reads and writes those
+arrays between calls to :meth:`Engine.step`; nothing else moves state in or out. Two kinds of field:
 
 * **state** (:data:`STATE_FIELDS`): ``time``, ``qpos``, ``qvel``, ``act``, ``ctrl``,
   ``mocap_pos``, ``eq_active``. Writable; a write is the world's state at its next call.
@@ -45,7 +44,8 @@ class EngineError(RuntimeError):
 
 
 class Engine(Protocol):
-    """What :class:`caterpillar_mj.batch.BatchSimulation` needs of an engine."""
+    """What the core (:class:`caterpillar_mj.core.Core`) needs of an engine (optionally also
+    ``warnings()``: MuJoCo's warning counts, which the core's screen then reads)."""
 
     nworld: int
 
