@@ -3,7 +3,8 @@
 An engine holds ``nworld`` simulations of one compiled model and exposes their MjData
 fields as host (numpy) arrays with a leading world axis, ``engine.field(name)`` of shape
 ``(nworld, ...)``. The core (:class:`caterpillar_mj.core.Core`) reads and writes those
-arrays between calls to :meth:`Engine.step`; nothing else moves state in or out. Two kinds of field:
+arrays between calls to :meth:`Engine.step`; nothing else moves state in or out. Two
+kinds of field:
 
 * **state** (:data:`STATE_FIELDS`): ``time``, ``qpos``, ``qvel``, ``act``, ``ctrl``,
   ``mocap_pos``, ``eq_active``. Writable; a write is the world's state at its next call.
