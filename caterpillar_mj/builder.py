@@ -374,9 +374,9 @@ def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: 
     # subtree of bar 0, computed by MuJoCo at the velocity stage of every step.
     spec.add_sensor(name=names.COM_VELOCITY_SENSOR, type=S.mjSENS_SUBTREELINVEL,
                     objtype=mujoco.mjtObj.mjOBJ_BODY, objname=names.bar(0))
-    if config.cpg.gait == "wave":
-        # Gravity / orientation sense of the wave gait: the proper acceleration of every bar
-        # with a leg, in its own frame (at rest: g, pointing away from the ground).
+    if config.posture is not None:
+        # Gravity sense of the posture reflex: the proper acceleration of every bar with a
+        # leg, in its own frame (at rest: g, pointing away from the ground).
         for j in legged:
             spec.add_sensor(name=names.gravity_sensor(j), type=S.mjSENS_ACCELEROMETER,
                             objtype=mujoco.mjtObj.mjOBJ_SITE, objname=names.bar_site(j, "mid"))

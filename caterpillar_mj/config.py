@@ -235,8 +235,8 @@ class Cpg(_Section):
     lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
                                                               # step, N+1
     watchdog_s: float = _pos()                # a step longer than this is reported
-    # Which level-1 generator runs: "thesis" (the 9-step table of thesis 7.3.1) or "wave"
-    # (control.wave: a contraction wave generated from the body and its leg layout).
+    # Which stride runs: "thesis" (the 9-step table of thesis 7.3.1) or "wave" (a contraction
+    # wave generated from the body and its leg layout, with the posture reflex).
     gait: str = _f(choices=("thesis", "wave"), kind=str, default="thesis")
 
     def __post_init__(self):
@@ -257,10 +257,9 @@ class ThesisCpg(Cpg):
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class WaveCpg(Cpg):
-    """``cpg`` of the wave gait (``gait: wave``, :mod:`.control.wave`). Gravity loads the body
-    in two ways (:func:`.control.gravity.pull_and_tip`): *axially*, along the body, tipping
-    an end over (a wall), and *pulling it off* the surface (past a wall, a ceiling); the keys
-    ending in ``_axial`` and ``_pull_off`` act where most legs that are down sense that load."""
+    """``cpg`` of the wave gait (``gait: wave``, :mod:`.control.cpg`). The keys ending in
+    ``_axial`` and ``_pull_off`` act where the posture reflex (:class:`Posture`) finds the body
+    loaded along it, tipping an end over (a wall), or pulled off the surface (a ceiling)."""
     wave_segments: int = _f(1, 16, kind=int, default=3)       # segments contracted at once
     wave_segments_pull_off: int = _f(0, 16, kind=int, default=0)  # the same where pulled off
                                                               # (0: wave_segments)
@@ -273,35 +272,45 @@ class WaveCpg(Cpg):
                                                               # this fraction of its length
     arrival_fraction_axial: float = _f(0.0, 1.0, default=0.0)  # the same where axially loaded
                                                               # (0: arrival_fraction)
-    legless_stance_reset_axial: bool = _f(kind=bool, default=False)  # where axially loaded a
-                                                              # legless bar's arrival resets its
-                                                              # segments to stance_command, not
-                                                              # a length fit
     lower_advance_pull_off_s: float = _f(0.0, 1.0, default=0.0)  # strides started pulled off
                                                               # lower their legs this much earlier
-    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # gravity reflex, command
-                                                              # difference per gravity moment of
-                                                              # a hanging 6-segment end (wave.py)
+
+
+#: The ``cpg`` section of each gait, by ``cpg.gait``: each holds exactly the keys its gait reads.
+CPG_GAITS: dict[str, type[Cpg]] = {"thesis": ThesisCpg, "wave": WaveCpg}
+#: Former keys, as dotted keys, by the key that replaced them (in their section or another).
+_RENAMED = {f"cpg.{old}": new for old, new in (
+    ("wall_overlap_steps", "cpg.wave_overlap_steps_axial"),
+    ("wall_arrival_fraction", "cpg.arrival_fraction_axial"),
+    ("wave_segments_hanging", "cpg.wave_segments_pull_off"),
+    ("hanging_lower_advance_s", "cpg.lower_advance_pull_off_s"),
+    ("wall_legless_stance", "posture.legless_stance_reset_axial"),
+    ("wall_buckle_factor", "posture.span_buckle_factor"),
+    ("gravity_sag_factor", "posture.span_sag_factor"),
+    *((key, f"posture.{key}") for key in ("legless_stance_reset_axial", "gravity_bend_command",
+                                          "span_sag_factor", "span_buckle_factor",
+                                          "search_unheld_s")))}
+
+
+@dataclasses.dataclass(frozen=True)
+class Posture(_Section):
+    """Level-2 posture reflex (:mod:`.control.posture`): the body's response to gravity, sensed
+    by accelerometers on the legged bars. The wave gait's: with ``cpg.gait: thesis`` the
+    config has none (``Config.posture`` is None) and a key of it is refused."""
+    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # command difference of the bend of
+                                                              # a hanging part per gravity moment
+                                                              # of a hanging 6-segment end
     span_sag_factor: float = _f(0.0, 10.0, default=1.0)       # x gravity_bend_command for a span
                                                               # between held bars pulled off
     span_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # x gravity_bend_command for a span
                                                               # between held bars loaded axially
     search_unheld_s: float = _f(0.0, 5.0, default=0.0)        # a lowered leg not down after this
-                                                              # long holds nothing in the gravity
-                                                              # reflex (0: off)
-
-
-#: The ``cpg`` section of each gait, by ``cpg.gait``: each holds exactly the keys its gait reads.
-CPG_GAITS: dict[str, type[Cpg]] = {"thesis": ThesisCpg, "wave": WaveCpg}
-#: Former keys, as dotted keys, by the key that replaced them.
-_RENAMED = {f"cpg.{old}": f"cpg.{new}" for old, new in (
-    ("wall_overlap_steps", "wave_overlap_steps_axial"),
-    ("wall_arrival_fraction", "arrival_fraction_axial"),
-    ("wall_legless_stance", "legless_stance_reset_axial"),
-    ("wall_buckle_factor", "span_buckle_factor"),
-    ("gravity_sag_factor", "span_sag_factor"),
-    ("wave_segments_hanging", "wave_segments_pull_off"),
-    ("hanging_lower_advance_s", "lower_advance_pull_off_s"))}
+                                                              # long holds nothing in the bend
+                                                              # (0: off)
+    legless_stance_reset_axial: bool = _f(kind=bool, default=False)  # axially loaded, a legless
+                                                              # bar's arrival resets its segments
+                                                              # to cpg.stance_command, not a
+                                                              # length fit
 
 
 @dataclasses.dataclass(frozen=True)
@@ -393,9 +402,12 @@ def _check_bar_inertia(g: Geometry, m: Masses) -> None:
 
 _SECTIONS: dict[str, type] = {
     "geometry": Geometry, "masses": Masses, "cable": Cable, "strut": Strut,
-    "shear": ShearTorque, "legs": Legs, "cpg": Cpg, "ganglia": Ganglia, "fitting": Fitting,
-    "sim": SimParams, "controller": Controller,
+    "shear": ShearTorque, "legs": Legs, "cpg": Cpg, "posture": Posture, "ganglia": Ganglia,
+    "fitting": Fitting, "sim": SimParams, "controller": Controller,
 }
+#: The sections that depend on the gait: their class by ``cpg.gait`` (None: the gait has none).
+_BY_GAIT: dict[str, dict[str, type | None]] = {"cpg": CPG_GAITS,
+                                               "posture": {"thesis": None, "wave": Posture}}
 _SECTION_NAMES = {cls: name for name, cls in _SECTIONS.items()}
 _SECTION_NAMES.update({cls: "cpg" for cls in CPG_GAITS.values()})
 _SECTION_NAMES[Randomize] = "sim.randomize"
@@ -413,6 +425,7 @@ class Config:
     shear: ShearTorque
     legs: Legs
     cpg: ThesisCpg | WaveCpg
+    posture: Posture | None   # the wave gait's posture reflex (None: the thesis gait)
     ganglia: Ganglia
     fitting: Fitting
     sim: SimParams
@@ -442,7 +455,8 @@ class Config:
 
     def to_dict(self) -> dict[str, dict[str, Any]]:
         """Plain nested dict (for JSON output and hashing)."""
-        return {name: dataclasses.asdict(getattr(self, name)) for name in _SECTIONS}
+        return {name: dataclasses.asdict(getattr(self, name)) for name in _SECTIONS
+                if getattr(self, name) is not None}
 
     def replace(self, **dotted: Any) -> "Config":
         """A copy with dotted keys replaced, e.g. ``cfg.replace(**{"strut.force_n": 0.1})``.
@@ -477,27 +491,29 @@ def _builtin_name(path: str | pathlib.Path) -> str | None:
 
 
 def _known_keys(section: str) -> set[str]:
-    """The keys that ``section`` accepts in a file or an override (``cpg``: those of every
-    gait; :func:`_gait_section` then refuses those of another gait)."""
-    classes = CPG_GAITS.values() if section == "cpg" else (_SECTIONS[section],)
+    """The keys that ``section`` accepts in a file or an override (``cpg``, ``posture``: those
+    of every gait; :func:`_gait_section` then refuses those of another gait)."""
+    classes = [c for c in _BY_GAIT.get(section, {section: _SECTIONS[section]}).values() if c]
     return {f.name for cls in classes for f in dataclasses.fields(cls)}
 
 
-def _gait_section(values: Mapping[str, Any], given: Mapping[str, Any]) -> tuple[type, dict]:
-    """The ``cpg`` class of the configured gait (:data:`CPG_GAITS`) and the ``values`` it
-    reads. A key that the gait does not read is refused where it is ``given`` (set by a file
-    or an override) and dropped where it is a default (of the other gait)."""
-    gait = values.get("gait", "thesis")
+def _gait_section(name: str, values: Mapping[str, Any], given: Mapping[str, Any],
+                  gait: Any) -> tuple[type | None, dict]:
+    """The class of section ``name`` for ``gait`` (:data:`_BY_GAIT`; None: that gait has no
+    such section) and the ``values`` it reads. A key that the gait does not read is refused
+    where it is ``given`` (set by a file or an override) and dropped where it is a default (of
+    the other gait)."""
     if not isinstance(gait, str) or gait not in CPG_GAITS:
         raise ConfigError("cpg.gait", f"{gait!r} is not one of {', '.join(CPG_GAITS)}")
-    reads = {f.name for f in dataclasses.fields(CPG_GAITS[gait])}
+    cls = _BY_GAIT[name][gait]
+    reads = {f.name for f in dataclasses.fields(cls)} if cls else set()
     for key in values:
         if key not in reads and key in given:
-            owners = [g for g, cls in CPG_GAITS.items()
-                      if key in {f.name for f in dataclasses.fields(cls)}]
-            raise ConfigError(f"cpg.{key}", f"not read by the {gait} gait (cpg.gait: {gait}); "
+            owners = [g for g, c in _BY_GAIT[name].items()
+                      if c and key in {f.name for f in dataclasses.fields(c)}]
+            raise ConfigError(f"{name}.{key}", f"not read by the {gait} gait (cpg.gait: {gait}); "
                               f"only the {' and '.join(owners)} gait reads it")
-    return CPG_GAITS[gait], {k: v for k, v in values.items() if k in reads}
+    return cls, {k: v for k, v in values.items() if k in reads}
 
 
 def _merge(base: dict, top: Mapping) -> dict:
@@ -510,8 +526,10 @@ def _merge(base: dict, top: Mapping) -> dict:
         section = dict(out.get(key, {}))
         known = _known_keys(key)
         for sub, v in value.items():
-            if f"{key}.{sub}" in _RENAMED:
-                raise ConfigError(f"{key}.{sub}", f"renamed {_RENAMED[f'{key}.{sub}']}")
+            new = _RENAMED.get(f"{key}.{sub}")
+            if new is not None:
+                moved = "renamed" if new.startswith(f"{key}.") else "moved to"
+                raise ConfigError(f"{key}.{sub}", f"{moved} {new}")
             if sub not in known:
                 raise ConfigError(f"{key}.{sub}", f"unknown key; allowed: {', '.join(sorted(known))}")
             if (key, sub) in _NESTED and isinstance(v, Mapping) and isinstance(section.get(sub), Mapping):
@@ -596,8 +614,8 @@ def from_dict(data: Mapping[str, Mapping[str, Any]],
     """Build a :class:`Config` from a complete nested dict, validating every field.
 
     ``given``: the part of ``data`` set by the user (a file, overrides; None: all of it). A
-    ``cpg`` key that the configured gait does not read is a :class:`ConfigError` there and
-    dropped elsewhere (a default of the other gait).
+    ``cpg`` or ``posture`` key that the configured gait does not read is a
+    :class:`ConfigError` there and dropped elsewhere (a default of the other gait).
 
     A ``geometry.scale`` k other than 1 is applied first (:func:`apply_scale`): the config
     then holds the scaled values and scale 1, so that ``to_dict`` / ``replace`` round-trip.
@@ -616,8 +634,12 @@ def _build(data: Mapping[str, Mapping[str, Any]], given: Mapping[str, Mapping[st
     sections = {}
     for name, cls in _SECTIONS.items():
         values = dict(data.get(name, {}))
-        if name == "cpg":
-            cls, values = _gait_section(values, given.get("cpg", {}))
+        if name in _BY_GAIT:
+            cls, values = _gait_section(name, values, given.get(name, {}),
+                                        data.get("cpg", {}).get("gait", "thesis"))
+            if cls is None:
+                sections[name] = None
+                continue
         missing = [f.name for f in dataclasses.fields(cls)
                    if f.name not in values and f.default is dataclasses.MISSING]
         if missing:
@@ -641,8 +663,9 @@ def load_config(path: str | pathlib.Path | None = None,
         A validated, frozen :class:`Config`.
 
     Raises:
-        ConfigError: naming the field, the value and the allowed range; or a ``cpg`` key
-            that the configured gait does not read, set by the file or an override.
+        ConfigError: naming the field, the value and the allowed range; or a ``cpg`` or
+            ``posture`` key that the configured gait does not read, set by the file or an
+            override.
     """
     given: dict = {}
     if path is not None:

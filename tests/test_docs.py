@@ -185,7 +185,7 @@ def _config_keys(obj, prefix=""):
         value = getattr(obj, f.name)
         if dataclasses.is_dataclass(value):
             yield from _config_keys(value, f"{prefix}{f.name}.")
-        else:
+        elif value is not None:   # (a section the gait has none of)
             yield f"{prefix}{f.name}"
 
 

@@ -10,7 +10,7 @@ import pytest
 import caterpillar_mj as cm
 from caterpillar_mj import geometry
 from caterpillar_mj import laws
-from caterpillar_mj.control.cpg import CentralPatternGenerator, Kind, end_leg, step_table
+from caterpillar_mj.control.cpg import StrideGenerator, Kind, end_leg, step_table
 from caterpillar_mj.control.ganglia import Ganglia, stance_commands, swing_commands
 
 CFG = cm.load_config()
@@ -47,7 +47,7 @@ def test_step_table_is_the_thesis_stride():
 
 def test_transitions_only_on_touchdown():
     """Thesis 7.3.1: the step ends when its leg touches the ground, never after a time."""
-    cpg = CentralPatternGenerator(8, CFG.cpg, start_s=0.0)
+    cpg = StrideGenerator(CFG, start_s=0.0)
     cpg.update(0.0, [])
     assert cpg.phase() == (1, 1)
     for t in np.arange(0.0, 30.0, 0.01):   # a long time without touchdowns: still step 1
@@ -70,7 +70,7 @@ def test_transitions_only_on_touchdown():
 
 def test_commands_within_a_step_are_cut_short():
     """Thesis 7.3.1: if L0 lands early, the rest of step 1's commands are not executed."""
-    cpg = CentralPatternGenerator(8, CFG.cpg, start_s=0.0)
+    cpg = StrideGenerator(CFG, start_s=0.0)
     cpg.update(0.0, [])
     assert cpg.leg_lift[0] and not cpg.leg_lift[2]   # L2 lifts only after 2 x lift_delay_s
     cpg.update(0.001, [0])                             # L0 lands at once: step 2

@@ -8,6 +8,7 @@ import json
 import pathlib
 import subprocess
 import sys
+import types
 
 import caterpillar_mj  # noqa: F401  (sets MUJOCO_GL first)
 import mujoco
@@ -18,8 +19,8 @@ from caterpillar_mj import crawl, load_config, names
 from caterpillar_mj.builder import build_model, build_xml
 from caterpillar_mj.config import ConfigError, default_config
 from caterpillar_mj.control import gravity
-from caterpillar_mj.control.cpg import step_table, wave_table
-from caterpillar_mj.control.wave import WaveGenerator
+from caterpillar_mj.control.cpg import StrideGenerator, step_table, wave_table
+from caterpillar_mj.control.posture import PostureReflex
 
 from shared_runs import shared
 
@@ -138,7 +139,7 @@ def test_thesis_gait_needs_a_leg_on_every_bar(config):
                                         ("cpg.wave_overlap_steps_axial", -2),
                                         ("cpg.wave_overlap_steps_axial", 9),
                                         ("cpg.lower_advance_pull_off_s", -0.1),
-                                        ("cpg.span_sag_factor", -1.0)])
+                                        ("posture.span_sag_factor", -1.0)])
 def test_gravity_keys_out_of_range_name_the_field(config, key, value):
     with pytest.raises(ConfigError, match=key.replace(".", r"\.")):
         config.replace(**{key: value})
@@ -292,7 +293,7 @@ def test_wall_crawls_without_stalling(flat):
     m = _terrain_run("vertical")["metrics"]
     assert m["strides"] >= 15
     assert m["velocity_m_s"] >= 0.8 * flat["metrics"]["velocity_m_s"]
-    off = _crawl_metrics("vertical", 60.0, (("cpg.legless_stance_reset_axial", False),))
+    off = _crawl_metrics("vertical", 60.0, (("posture.legless_stance_reset_axial", False),))
     assert off["velocity_m_s"] < 0.75 * flat["metrics"]["velocity_m_s"]
 
 
@@ -319,7 +320,7 @@ def test_gravity_sense_keeps_it_on_the_ceiling(config):
     without lowering the hanging legs early it stalls within a few strides."""
     on = crawl("upside_down", 20.0, config=config).metrics
     off = crawl("upside_down", 20.0, config=config.replace(
-        **{"cpg.gravity_bend_command": 0.0, "cpg.wave_segments_pull_off": 0})).metrics
+        **{"posture.gravity_bend_command": 0.0, "cpg.wave_segments_pull_off": 0})).metrics
     late = crawl("upside_down", 20.0, config=config.replace(
         **{"cpg.lower_advance_pull_off_s": 0.0})).metrics
     assert on["distance_m"] > 0.04 and on["strides"] >= 5
@@ -345,20 +346,33 @@ def test_hanging_table_lowers_only_legged_bars_earlier(config):
             (x for x in b if x.kind.value != "lower"), key=repr)
 
 
+def _generator(config, up=None):
+    """The stride generator of ``config`` with its posture reflex, gravity sensed as ``up``
+    (the direction of g away from the ground, in every bar's frame) where given."""
+    posture = PostureReflex(config)
+    if up is not None:
+        _sense(posture, up)
+    return StrideGenerator(config, posture), posture
+
+
+def _sense(posture, up):
+    posture.sense(types.SimpleNamespace(gravity_m_s2=np.tile(np.array(up) * 9.81, (12, 1))))
+
+
 @pytest.mark.parametrize("up, legless_reset", [
     ((0.0, 0.0, 1.0), False),    # flat ground: g away from the ground
     ((1.0, 0.0, 0.0), True),     # a wall, head up: g along the body
     ((0.0, 0.0, -1.0), False),   # a ceiling: g pulls off, not along
 ])
 def test_legless_stance_reset_only_on_a_wall(config, up, legless_reset):
-    gen = WaveGenerator(config)
-    g = np.tile(np.array(up) * 9.81, (12, 1))
-    gen.sense(np.full(22, 5.5e-3), g)
-    assert gen.axially_loaded() is legless_reset
-    assert gen.keeps_stance(6) is legless_reset and gen.keeps_stance(7) is legless_reset
-    assert gen.keeps_stance(5) is False                            # a legged bar: fitted
-    off = config.replace(**{"cpg.legless_stance_reset_axial": False})
-    assert WaveGenerator(off).keeps_stance(6) is False
+    gen, posture = _generator(config, up)
+    held = gen.held()
+    assert posture.axially_loaded(held) is legless_reset
+    assert posture.resets_stance(6, held) is legless_reset
+    assert posture.resets_stance(7, held) is legless_reset
+    assert posture.resets_stance(5, held) is False                  # a legged bar: fitted
+    off = config.replace(**{"posture.legless_stance_reset_axial": False})
+    assert _generator(off, up)[1].resets_stance(6, held) is False
 
 
 @pytest.mark.parametrize("up, overlap", [((0.0, 0.0, 1.0), 1), ((1.0, 0.0, 0.0), 2),
@@ -366,12 +380,9 @@ def test_legless_stance_reset_only_on_a_wall(config, up, legless_reset):
 def test_wall_overlap_only_on_a_wall(config, up, overlap):
     """The next stride starts ``wave_overlap_steps_axial`` (2) steps before the end on a wall
     only; flat ground and the ceiling keep ``wave_overlap_steps`` (1); -1 means the same."""
-    gen = WaveGenerator(config)
-    gen.sense(np.full(22, 5.5e-3), np.tile(np.array(up) * 9.81, (12, 1)))
-    assert gen._overlap_steps() == overlap
-    same = WaveGenerator(config.replace(**{"cpg.wave_overlap_steps_axial": -1}))
-    same.sense(np.full(22, 5.5e-3), np.tile(np.array(up) * 9.81, (12, 1)))
-    assert same._overlap_steps() == 1
+    assert _generator(config, up)[0]._overlap_steps() == overlap
+    same = config.replace(**{"cpg.wave_overlap_steps_axial": -1})
+    assert _generator(same, up)[0]._overlap_steps() == 1
 
 
 @pytest.mark.parametrize("before, after", [((0.0, 0.0, 1.0), (1.0, 0.0, 0.0)),   # onto a wall
@@ -381,16 +392,14 @@ def test_next_stride_starts_once_when_the_overlap_changes(config, before, after)
     between steps 11 and 12 (after the flat start step, before the wall start step) once
     started no next stride at all, and the gait stopped: 2 of 6 wall climbs with 0.01 mm
     initial noise stalled after 7 strides. Leaving it started two. Exactly one, either way."""
-    gen = WaveGenerator(config)
-    cables = np.full(22, 5.5e-3)
-    gen.sense(cables, np.tile(np.array(before) * 9.81, (12, 1)))
+    gen, posture = _generator(config, before)
     t = gen.start_s
     gen.update(t, [])
     for bar in range(10):               # steps 1 .. 10 end: stride 1 in step 11
         t += 0.25
         gen.update(t, [bar])
     assert [s.step for s in gen.strides] == [11] + ([1] if before[0] else [])
-    gen.sense(cables, np.tile(np.array(after) * 9.81, (12, 1)))
+    _sense(posture, after)
     t += 0.25
     gen.update(t, [10])                 # step 11 ends: stride 1 in step 12
     assert [(s.number, s.step) for s in gen.strides][0] == (1, 12)
@@ -407,32 +416,32 @@ def test_a_leg_that_finds_no_ceiling_stops_holding_and_the_front_is_curled_back(
     with the strut damping of then, 0.5 N s/m; with 0.1 the same draw keeps its front.)"""
     drawn = config.replace(**{"sim.randomize.enabled": True, "strut.damping_n_s_m": 0.5})
     on = crawl("upside_down", 40.0, config=drawn, seed=2).metrics
-    off = crawl("upside_down", 40.0, config=drawn.replace(**{"cpg.search_unheld_s": 0.0}),
+    off = crawl("upside_down", 40.0, config=drawn.replace(**{"posture.search_unheld_s": 0.0}),
                 seed=2).metrics
     assert on["strides"] >= 10 and not on["detached"] and on["velocity_m_s"] > 2.5e-3
     assert off["strides"] == 0 and abs(off["distance_m"]) < 0.01   # waits for T3 for ever
 
 
-def _gravity_bend(gen: WaveGenerator, commands: np.ndarray) -> np.ndarray:
-    """``commands`` bent by the generator's gravity reflex now (unchanged without one)."""
-    reflex = gen.reflex()
+def _gravity_bend(gen: StrideGenerator, posture: PostureReflex, time_s: float,
+                  commands: np.ndarray) -> np.ndarray:
+    """``commands`` bent by the posture reflex at ``time_s`` (unchanged without a bend)."""
+    reflex = posture.reflex(gen, time_s)
     return commands if reflex is None else gravity.bend_many([reflex], commands[None])[0]
 
 
 def test_searching_leg_holds_nothing_only_after_the_search_time(config):
-    gen = WaveGenerator(config)
-    g = np.tile(np.array((0.0, 0.0, -1.0)) * 9.81, (12, 1))   # a ceiling
-    gen.sense(np.full(22, 5.5e-3), g)
-    gen.update(gen.start_s, [])
+    gen, posture = _generator(config, (0.0, 0.0, -1.0))   # a ceiling
+    t0 = gen.start_s
+    gen.update(t0, [])
     gen.leg_lift[:] = False
     gen.leg_lift[9:] = True                          # T2, T1 up: T3 holds the front end
-    gen._lowered_at[8] = gen.start_s                 # T3 lowered at the start
+    gen.lowered_s[8] = t0                            # T3 lowered at the start
     cmds = np.full(22, 0.3)
-    before = _gravity_bend(gen, cmds)
-    gen.update(gen.start_s + 0.49, [])
-    assert np.array_equal(_gravity_bend(gen, cmds), before)        # still searching: holds
-    assert gen.quiet_until_s() <= gen.start_s + 0.5               # the high level looks then
-    gen.update(gen.start_s + 0.5, [])
-    assert not np.array_equal(_gravity_bend(gen, cmds), before)     # unheld: a longer end hangs
-    gen.update(gen.start_s + 0.6, [8])                            # it touched down: holds again
-    assert np.array_equal(_gravity_bend(gen, cmds), before)
+    before = _gravity_bend(gen, posture, t0, cmds)
+    gen.update(t0 + 0.49, [])
+    assert np.array_equal(_gravity_bend(gen, posture, t0 + 0.49, cmds), before)  # still searching
+    assert posture.quiet_until_s(gen.lowered_s, t0 + 0.49) <= t0 + 0.5   # the high level looks then
+    gen.update(t0 + 0.5, [])
+    assert not np.array_equal(_gravity_bend(gen, posture, t0 + 0.5, cmds), before)  # unheld
+    gen.update(t0 + 0.6, [8])                                    # it touched down: holds again
+    assert np.array_equal(_gravity_bend(gen, posture, t0 + 0.6, cmds), before)

@@ -259,7 +259,7 @@ def test_healthy_crawl_exits_0_and_is_not_failed(tmp_path, capsys):
 # --- bad input: config values (property-based) ---------------------------------------------------
 
 BASE = CONFIG.to_dict()
-FIELDS = [(section, f.name, f.metadata.get("kind", float)) for section in config_module._SECTIONS
+FIELDS = [(section, f.name, f.metadata.get("kind", float)) for section in BASE
           for f in dataclasses.fields(getattr(CONFIG, section))]
 JUNK = st.one_of(st.none(), st.text(max_size=6), st.booleans(),
                  st.lists(st.integers(), max_size=2), st.dictionaries(st.text(max_size=2),

@@ -6,7 +6,7 @@ import pytest
 import caterpillar_mj as cm
 from caterpillar_mj.cli import main
 from caterpillar_mj.config import ConfigError
-from caterpillar_mj.control.cpg import CentralPatternGenerator, Kind, end_leg, step_table
+from caterpillar_mj.control.cpg import StrideGenerator, Kind, end_leg, step_table
 
 BASE = cm.load_config()
 
@@ -50,9 +50,8 @@ def test_bad_scale_on_the_command_line_exits_2(capsys):
 
 
 def _open_loop_cpg(margin_s=0.08):
-    params = BASE.replace(**{"cpg.contact_feedback": False,
-                             "cpg.open_loop_margin_s": margin_s}).cpg
-    return CentralPatternGenerator(8, params, start_s=0.0), params
+    config = BASE.replace(**{"cpg.contact_feedback": False, "cpg.open_loop_margin_s": margin_s})
+    return StrideGenerator(config, start_s=0.0), config.cpg
 
 
 def _lower_time(params, step):
@@ -86,7 +85,7 @@ def test_open_loop_stride_period_is_the_sum_of_timers():
 
 def test_closed_loop_ignores_timers():
     """Default (contact feedback): no touchdown, no transition, however long."""
-    cpg = CentralPatternGenerator(8, BASE.cpg, start_s=0.0)
+    cpg = StrideGenerator(BASE, start_s=0.0)
     for i in range(500):
         cpg.update(i * 0.01, [])
     assert cpg.phase() == (1, 1)

@@ -30,7 +30,7 @@ legs:
                              #     legs pushed the body off the concave foot of the wall
   search_speed_m_s: 0.03     # [T] upside down: period 4.4 s at 0.01 m/s, 3.5 s at 0.03
 cpg:
-  gait: wave                 # control.wave: the stride generated from the body and its legs
+  gait: wave                 # control.cpg: the stride generated from the body and its legs
   wave_segments: 5           # [B/T] 5 segments at ~33 %: 8.59 mm stride (4 reach 8.0 mm only
                              #     at 42 %, beyond the 40 % the thesis reports; docs/manduca.md)
   wave_segments_pull_off: 4  # [T] gravity pulling off (ceiling): a 5-segment tail end hangs
@@ -43,24 +43,25 @@ cpg:
   stance_command: 0.3        # the former thesis-model defaults, which this model was tuned with
   lift_delay_s: 0.05
   lower_delay_last_s: 0.2
-  gravity_bend_command: 0.3  # [T] gravity reflex gain: 0.2 loses the ceiling, 0.4 slows it
+  wave_overlap_steps_axial: 2  # [T] on a wall the next stride starts one step earlier: 2.64 mm/s
+                             #     (1, as on flat: 2.47; 3: 2.75; 4: 2.93); flat would crawl 3.34
+                             #     mm/s at a 2.57 s period with 2, beyond the animal's 2.81 s
+  arrival_fraction_axial: 0.8  # [T] on the wall A1, A2 took 0.37-0.43 s to regain 95 %: 2.18 mm/s;
+                             #     0.9: 2.23, 0.85: 2.28, 0.8 (and 0.7, 0.6: the step then ends
+                             #     when the bar is lowered): 2.32
+  lower_advance_pull_off_s: 0.13  # [T] hanging legs are lowered 0.07 s into the step, not 0.2: they
+                                 #     touched the ceiling 0.13-0.19 s after lowering (flat: 0.01-0.06);
+                                 #     0: 0.31 mm/s (stalls), 0.05: 2.47, 0.1: 2.61, 0.13: 2.69, 0.15: 2.73
+posture:                     # the posture reflex (control.posture): the response to gravity
+  gravity_bend_command: 0.3  # [T] gravity bend gain: 0.2 loses the ceiling, 0.4 slows it
   span_sag_factor: 0.0       # [T] no span reflex on the ceiling once hanging legs are lowered early:
                              #     2.69 mm/s (0.25: 2.60, 0.5: 2.50, 1 (the reflex as on walls): 2.30)
   legless_stance_reset_axial: true  # [T] on the wall A1-A2 and A7 stayed at 3.9-4.1 mm
                              #     (stance 5.5 mm): the stance fit kept what the weight above
                              #     compressed; without the reset the wall climbs 2.01 mm/s, with it 2.64
-  wave_overlap_steps_axial: 2  # [T] on a wall the next stride starts one step earlier: 2.64 mm/s
-                             #     (1, as on flat: 2.47; 3: 2.75; 4: 2.93); flat would crawl 3.34
-                             #     mm/s at a 2.57 s period with 2, beyond the animal's 2.81 s
   span_buckle_factor: 0.0    # [T] no span reflex on the wall: 2.64 mm/s (0.3: 2.56, 0.6: 2.50,
                              #     1, the reflex as on the ceiling: 2.44)
-  arrival_fraction_axial: 0.8  # [T] on the wall A1, A2 took 0.37-0.43 s to regain 95 %: 2.18 mm/s;
-                             #     0.9: 2.23, 0.85: 2.28, 0.8 (and 0.7, 0.6: the step then ends
-                             #     when the bar is lowered): 2.32
   search_unheld_s: 0.5       # [T] a leg lowered 0.5 s without touching holds nothing in the reflex:
                              #     1 of 16 randomized ceiling crawls lost its front (T3 never
                              #     reached the ceiling) without; every lowered leg of the nominal
                              #     runs touches within 0.2 s, so they are unchanged
-  lower_advance_pull_off_s: 0.13  # [T] hanging legs are lowered 0.07 s into the step, not 0.2: they
-                                 #     touched the ceiling 0.13-0.19 s after lowering (flat: 0.01-0.06);
-                                 #     0: 0.31 mm/s (stalls), 0.05: 2.47, 0.1: 2.61, 0.13: 2.69, 0.15: 2.73

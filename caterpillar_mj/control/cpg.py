@@ -1,16 +1,23 @@
-"""Level 1: the central pattern generator (thesis 7.3.1, docs/equations.md section 8).
+"""Level 1: the stride generator (thesis 7.3.1, docs/equations.md section 8).
 
-A stride is 9 steps (N + 1 for N segments). Step k ends when its leg touches down
-(step 1: L0; step k: L(k-1)) and the next step begins at once: transitions are
-triggered by touchdown, never by a clock. (Ablation of thesis 9.2: with
-``cpg.contact_feedback`` false each step instead ends ``open_loop_margin_s`` after its
-leg is commanded down, whether or not it has landed.) Within a step, commands are timed from
-the step's start and cut short when the step ends. The next stride begins when
-L(N-2) touches down (L6 for 8 segments), so consecutive strides overlap.
+A stride is N + 1 steps for N segments, written as data: :func:`wave_table` lists, per step,
+the timed :class:`Action` rows of a contraction wave of W segments. Step k ends when bar k-1
+arrives: at the touchdown of its leg (step 1: L0; step k: L(k-1)) or, for a bar without a
+leg, when the segment behind it is lengthened back to ``arrival_fraction`` of its length
+before its swing (a stretch-receptor event, from the cable lengths); never on a clock. The
+next step begins at once; within a step, commands are timed from its start and cut short
+when it ends. The next stride begins with step N + 2 - (overlap) of the current one.
 
-The step table is data: :func:`step_table` returns, per step, a tuple of
-:class:`Action` rows. The CPG emits a *level-1 command* per segment (the same for
-both cables; ``None`` while the segment is in stance) and a lift command per leg.
+:class:`StrideGenerator` runs either gait (``cpg.gait``): ``thesis``, the thesis table
+(:func:`step_table`, the wave of 3 with a later step N-1), a leg on every bar and an overlap
+of 2 (the next stride begins when L(N-2) lands), where ``contact_feedback`` false (the
+ablation of thesis 9.2) ends each step ``open_loop_margin_s`` after its leg is commanded
+down instead; or ``wave``, the table of ``wave_segments`` for any body and leg layout, whose
+strides follow the decisions of the posture reflex (:mod:`.posture`: the ``_pull_off`` and
+``_axial`` keys). Each bar advances W segment shortenings per stride.
+
+It emits a *level-1 command* per segment (the same for both cables; ``None`` while the
+segment is in stance) and a lift command per bar (a legless bar's drives nothing).
 """
 
 from __future__ import annotations
@@ -22,7 +29,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ..config import ConfigError, Cpg, ThesisCpg
+from ..config import Config, ConfigError, Cpg, ThesisCpg
 
 
 class Kind(enum.Enum):
@@ -113,7 +120,10 @@ class _Stride:
     number: int
     step: int
     start_s: float
+    table: tuple[tuple[Action, ...], ...]   # the steps this stride runs
+    width: int                      # segments contracted at once
     done: set[int] = dataclasses.field(default_factory=set)   # indices of executed actions
+    spawned: bool = False           # the next stride has been started from this one
 
 
 class Modulation:
@@ -143,22 +153,52 @@ class Modulation:
         self._frequency = float(value)
 
 
-class StrideBook:
-    """Stride bookkeeping shared by the thesis CPG and the wave generator (:mod:`.wave`):
-    the active strides, their phase, the watchdog, and how a timed action is applied.
+class StrideGenerator:
+    """Level 1: contact-triggered strides from a step table (see the module docstring).
 
-    Subclasses set ``n``, ``params`` (the ``cpg`` section) and ``modulation``.
+    Args:
+        config: the model (geometry, ``legs.layout``, ``cpg``).
+        posture: the posture reflex whose decisions shape the wave gait's strides
+            (:class:`.posture.PostureReflex`; None: the body is never pulled off nor
+            axially loaded).
+        start_s: time of the first stride's start (s).
     """
 
-    def _reset_strides(self) -> None:
-        self.strides: list = []
+    def __init__(self, config: Config, posture=None, start_s: float = 0.2):
+        self.n = n = config.geometry.n_segments
+        self.params = p = config.cpg
+        self.posture, self.start_s, self.modulation = posture, start_s, Modulation()
+        self.has_leg = np.zeros(n + 1, dtype=bool)
+        self.has_leg[list(config.legs.bars_with_legs(n))] = True
+        # (width, table) of a stride, by whether it starts pulled off; the overlap (steps) and
+        # where axially loaded (-1: the same); open loop: the margin (s), else None
+        if p.gait == "thesis":
+            self.tables = {False: (3, step_table(n, p))}
+            self.overlap, self.overlap_axial = 2, -1
+            self.open_loop_margin_s = None if p.contact_feedback else p.open_loop_margin_s
+        else:
+            pull = p.wave_segments_pull_off or p.wave_segments
+            self.tables = {False: (p.wave_segments, wave_table(n, p.wave_segments, p)),
+                           True: (pull, wave_table(n, pull, p, p.lower_advance_pull_off_s,
+                                                   self.has_leg))}
+            self.overlap, self.overlap_axial = p.wave_overlap_steps, p.wave_overlap_steps_axial
+            self.open_loop_margin_s = None
+        self.reset()
+
+    def reset(self) -> None:
+        self.strides: list[_Stride] = []
         self.started = False
         self.completed_strides = 0
         self.segment_command: list[float | None] = [None] * (self.n + 1)   # index 1..N
         self.leg_lift = np.zeros(self.n + 1, dtype=bool)
+        self.lowered_s = np.full(self.n + 1, np.inf)   # lowering not yet touched down (s)
         self.stalled: list[tuple[float, int, int]] = []   # (time, stride, step) watchdog reports
         self.step_starts: list[tuple[float, int, int]] = []  # (time, stride, step)
+        self._ref_length = np.full(self.n + 1, np.nan)   # mean cable length before each swing
+        self._lengths: np.ndarray | None = None          # mean cable lengths, now
+        self._previous: np.ndarray | None = None         # at the previous reading
 
+    # --- what the hierarchy calls --------------------------------------------------------
     def phase(self) -> tuple[int, int]:
         """(step, stride number) of the newest stride; (0, completed strides) before one."""
         if not self.strides:
@@ -170,79 +210,58 @@ class StrideBook:
         """Segment ``segment`` entered stance (its anterior leg touched down)."""
         self.segment_command[segment] = None
 
-    def _begin(self, time_s: float) -> bool:
-        """Start the first stride once ``start_s`` is reached; False before that."""
-        if not self.started:
+    def held(self) -> np.ndarray:
+        """(N+1,) bool: the bars held by a leg that is down."""
+        return self.has_leg & ~self.leg_lift
+
+    def held_ahead(self) -> np.ndarray:
+        """:meth:`held` less the bars that the next step of a stride lifts (with a next
+        stride that starts at the next step, its first step's)."""
+        held = self.held()
+        for stride in self.strides:
+            if stride.step + stride.width - 1 <= self.n:
+                held[stride.step + stride.width - 1] = False
+            if not stride.spawned and stride.step >= self.n + 1 - self._overlap_steps():
+                held[:self.tables[self._pulled_off()][0]] = False
+        return held
+
+    def arrivals(self, state) -> list[int]:
+        """Legless bars that arrive now, from the cable lengths of ``state`` (the stretch
+        receptors, read each period): in the step that lowers them, once lowered, the
+        segment behind is back to ``arrival_fraction`` (axially loaded:
+        ``arrival_fraction_axial`` where set) of its length before its swing or has stopped
+        lengthening (shorter than one control period before)."""
+        if self.has_leg.all():
+            return []
+        self._previous = self._lengths
+        self._lengths = np.asarray(state.cable_length_m).reshape(self.n, 2).mean(1)
+        frac = self.params.arrival_fraction
+        if self.params.arrival_fraction_axial and self.strides and self._axially_loaded():
+            frac = self.params.arrival_fraction_axial   # the weight above slows the last part
+        out = []
+        for stride in self.strides:
+            bar = stride.step - 1
+            if bar < 1 or self.has_leg[bar] or self.leg_lift[bar]:
+                continue   # a legged bar, or not lowered yet
+            ref, now = self._ref_length[bar], self._lengths[bar - 1]
+            stopped = self._previous is not None and now <= self._previous[bar - 1]
+            if not math.isfinite(ref) or now >= frac * ref or stopped:
+                out.append(bar)
+        return out
+
+    def update(self, time_s: float, arrivals: Sequence[int]) -> None:
+        """Advance the steps whose bars arrived (open loop: whose timers ran out), then
+        execute the due actions of every active stride."""
+        self.lowered_s[list(arrivals)] = np.inf
+        if not self.started:   # the first stride starts at start_s
             if time_s + 1e-12 < self.start_s:
-                return False
+                return
             self.started = True
             self._new_stride(time_s)
-        return True
-
-    def _watch(self, stride, time_s: float) -> None:
-        """The watchdog: report ``stride``'s step once it lasts longer than ``watchdog_s``."""
-        if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
-            self.stalled.append((time_s, stride.number, stride.step))
-
-    def _reported(self, stride) -> bool:
-        """The watchdog already reported this stride's current step."""
-        return bool(self.stalled) and self.stalled[-1][1:] == (stride.number, stride.step)
-
-    def _timed_until_s(self, stride, step_actions) -> float:
-        """The earliest time (s) at which ``stride``'s pending actions of its current step
-        (``step_actions``) or its watchdog can change anything (conservative by 2 ns)."""
-        until, freq = math.inf, self.modulation.frequency_scale
-        pending = [act.time_s for k, act in enumerate(step_actions) if k not in stride.done]
-        if pending:
-            until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
-        if not self._reported(stride):
-            until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
-        return until
-
-    def _apply(self, act: Action) -> None:
-        """Carry out one timed action: a leg lift / lowering or a segment command (shrink and
-        hold scaled by the amplitude modulation, clipped to [0, 1])."""
-        p = self.params
-        if act.kind is Kind.LIFT:
-            self.leg_lift[act.index] = True
-        elif act.kind is Kind.LOWER:
-            self.leg_lift[act.index] = False
-        elif act.kind is Kind.RELAX:
-            self.segment_command[act.index] = p.relax_command
-        else:
-            value = p.shrink_command if act.kind is Kind.SHRINK else p.hold_command
-            self.segment_command[act.index] = min(max(value * self.modulation.amplitude_scale,
-                                                      0.0), 1.0)
-
-
-class CentralPatternGenerator(StrideBook):
-    """Level 1: contact-triggered strides.
-
-    Args:
-        n_segments: N (>= 4).
-        params: the ``cpg`` config section of the thesis gait.
-        start_s: time of the first stride's start (s).
-    """
-
-    def __init__(self, n_segments: int, params: ThesisCpg, start_s: float = 0.2):
-        self.n = n_segments
-        self.params = params
-        self.table = step_table(n_segments, params)
-        self.start_s = start_s
-        self.modulation = Modulation()
-        self.reset()
-
-    def reset(self) -> None:
-        self._reset_strides()
-
-    def update(self, time_s: float, touchdowns: Sequence[int]) -> None:
-        """Advance steps on touchdown, then execute the due actions of every active stride."""
-        if not self._begin(time_s):
-            return
-        if self.params.contact_feedback:
-            for leg in touchdowns:
+        if self.open_loop_margin_s is None:
+            for bar in arrivals:
                 for stride in list(self.strides):
-                    if end_leg(stride.step) == leg:
+                    if end_leg(stride.step) == bar:
                         self._advance(stride, time_s)
         else:   # ablation: each step ends on a timer (its lowering time + a margin)
             for stride in list(self.strides):
@@ -250,48 +269,98 @@ class CentralPatternGenerator(StrideBook):
                     self._advance(stride, self._timer_end_s(stride))
         for stride in self.strides:
             self._execute(stride, time_s)
-            self._watch(stride, time_s)
+            if time_s - stride.start_s > self.params.watchdog_s and not self._reported(stride):
+                self.stalled.append((time_s, stride.number, stride.step))
 
     def quiet_until_s(self) -> float:
-        """A time (s) before which :meth:`update` without touchdowns changes nothing: no timed
-        action falls due, no watchdog report, no first stride (conservative by 2 ns)."""
+        """A time (s) before which :meth:`update` without arrivals changes nothing: no timed
+        action falls due, no watchdog report, no first stride, no legless bar awaited
+        (conservative by 2 ns)."""
         if not self.started:
             return self.start_s - 1e-12 - 1e-9
-        until = math.inf
+        if any(s.step >= 2 and not self.has_leg[s.step - 1] for s in self.strides):
+            return -math.inf   # a legless bar's arrival is looked for every period
+        until, freq = math.inf, self.modulation.frequency_scale
         for stride in self.strides:
-            until = min(until, self._timed_until_s(stride, self.table[stride.step - 1]))
-            if not self.params.contact_feedback:
+            pending = [a.time_s for k, a in enumerate(stride.table[stride.step - 1])
+                       if k not in stride.done]
+            if pending:
+                until = min(until, stride.start_s + (min(pending) - 1e-9) / freq - 1e-9)
+            if not self._reported(stride):
+                until = min(until, stride.start_s + self.params.watchdog_s - 1e-9)
+            if self.open_loop_margin_s is not None:
                 until = min(until, self._timer_end_s(stride) - 2e-9)
         return until
+
+    # --- internals -------------------------------------------------------------------------
+    def _pulled_off(self) -> bool:
+        return self.posture is not None and self.posture.pulled_off(self.held())
+
+    def _axially_loaded(self) -> bool:
+        return self.posture is not None and self.posture.axially_loaded(self.held())
+
+    def _overlap_steps(self) -> int:
+        """Steps of a stride that run with the next stride's first steps: the overlap, or
+        axially loaded the axial one where that is set (>= 0) and differs."""
+        if self.overlap_axial >= 0 and self.overlap_axial != self.overlap \
+                and self._axially_loaded():
+            return self.overlap_axial
+        return self.overlap
+
+    def _reported(self, stride: _Stride) -> bool:
+        """The watchdog already reported this stride's current step."""
+        return bool(self.stalled) and self.stalled[-1][1:] == (stride.number, stride.step)
 
     def _timer_end_s(self, stride: _Stride) -> float:
         """Open loop: when ``stride``'s current step ends (s), its lowering time plus
         ``open_loop_margin_s`` after the step's start (scaled by the frequency modulation)."""
-        lower = max(a.time_s for a in self.table[stride.step - 1] if a.kind is Kind.LOWER)
-        return stride.start_s + (lower + self.params.open_loop_margin_s) / self.modulation.frequency_scale
+        lower = max(a.time_s for a in stride.table[stride.step - 1] if a.kind is Kind.LOWER)
+        return stride.start_s + (lower + self.open_loop_margin_s) / self.modulation.frequency_scale
 
     def _new_stride(self, time_s: float) -> None:
         number = (self.strides[-1].number + 1) if self.strides else self.completed_strides + 1
-        stride = _Stride(number, 1, time_s)
-        self.strides.append(stride)
+        width, table = self.tables[self._pulled_off()]
+        self.strides.append(_Stride(number, 1, time_s, table, width))
         self.step_starts.append((time_s, number, 1))
 
     def _advance(self, stride: _Stride, time_s: float) -> None:
         if stride.step == self.n + 1:
             self.strides.remove(stride)
             self.completed_strides = max(self.completed_strides, stride.number)
+            if not stride.spawned:   # no overlap (or none decided in time): start it now
+                self._new_stride(time_s)
             return
         stride.step += 1
         stride.start_s = time_s
         stride.done = set()
         self.step_starts.append((time_s, stride.number, stride.step))
-        if stride.step == self.n:   # L(N-2) touched down: the next stride begins
+        # The overlap can change between steps (axial load on and off): the next stride starts
+        # at the first step that reaches it, exactly once (checking for equality skipped it
+        # when the overlap grew between two steps, and the gait stopped).
+        if not stride.spawned and stride.step >= self.n + 2 - self._overlap_steps():
+            stride.spawned = True
             self._new_stride(time_s)
 
     def _execute(self, stride: _Stride, time_s: float) -> None:
-        elapsed = (time_s - stride.start_s) * self.modulation.frequency_scale
-        for k, act in enumerate(self.table[stride.step - 1]):
+        """Carry out ``stride``'s due actions: a leg lift / lowering or a segment command
+        (shrink and hold scaled by the amplitude modulation, clipped to [0, 1])."""
+        p, elapsed = self.params, (time_s - stride.start_s) * self.modulation.frequency_scale
+        for k, act in enumerate(stride.table[stride.step - 1]):
             if k in stride.done or act.time_s > elapsed + 1e-9:
                 continue
             stride.done.add(k)
-            self._apply(act)
+            i = act.index
+            if act.kind is Kind.LIFT:
+                self.leg_lift[i], self.lowered_s[i] = True, np.inf
+            elif act.kind is Kind.LOWER:
+                self.leg_lift[i] = False
+                if self.has_leg[i]:
+                    self.lowered_s[i] = time_s
+            elif act.kind is Kind.RELAX:
+                self.segment_command[i] = p.relax_command
+            else:
+                if act.kind is Kind.SHRINK and self._lengths is not None:
+                    self._ref_length[i] = self._lengths[i - 1]   # the length before the swing
+                value = p.shrink_command if act.kind is Kind.SHRINK else p.hold_command
+                self.segment_command[i] = min(max(value * self.modulation.amplitude_scale,
+                                                  0.0), 1.0)

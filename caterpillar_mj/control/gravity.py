@@ -1,16 +1,17 @@
-"""Gravity sense of the wave gait, as array functions with any leading axes (worlds, ...).
+"""The posture reflex's gravity sense and bend, as array functions with any leading axes
+(worlds, ...).
 
 The accelerometers ``bar_j_gravity`` (builder) read, at rest, g pointing away from the
 ground in their bars' frames: +z of the bar on flat ground, 0 on a wall, -z on a ceiling.
-From each bar's reading the wave gait takes two shares of g (:func:`pull_and_tip`): how much
-of it pulls the body off the surface, and how much tips an end above the bar over. The
-reflex that bends a hanging part back toward the surface weighs them with the gravity
-moments the segments carry (:func:`hanging_moments`) and shifts the cable commands
+From each bar's reading the posture reflex takes two shares of g (:func:`pull_and_tip`): how
+much of it pulls the body off the surface, and how much tips an end above the bar over. The
+bend of a hanging part back toward the surface weighs them with the gravity moments the
+segments carry (:func:`hanging_moments`) and shifts the cable commands
 (:func:`bend_commands`).
 
 Every function takes arrays whose last axis runs over bars (N+1) or segments (N) and any
-leading axes, so one call serves one world or a batch of them; :class:`.wave.WaveGenerator`
-calls them for its world.
+leading axes, so one call serves one world or a batch of them;
+:class:`.posture.PostureReflex` calls them for its world.
 """
 
 from __future__ import annotations
@@ -103,8 +104,8 @@ def _moments(held: np.ndarray, before: np.ndarray, after: np.ndarray
 
 def bend_commands(commands: np.ndarray, held: np.ndarray, pull: np.ndarray, tip: np.ndarray,
                   gain, sag_factor, buckle_factor) -> np.ndarray:
-    """Cable commands (..., 2N) with the gravity reflex (see
-    :meth:`.wave.WaveGenerator.reflex`) for the bars ``held`` (..., N+1) bool and the
+    """Cable commands (..., 2N) with the gravity bend (see
+    :meth:`.posture.PostureReflex.reflex`) for the bars ``held`` (..., N+1) bool and the
     shares ``pull`` / ``tip`` (..., N+1) of :func:`pull_and_tip`.
 
     At a free end (a cantilever, convex on its ventral side) the ventral (bottom) cable

@@ -1,7 +1,11 @@
-"""The high level: CPG (level 1) composed with the segmental ganglia (level 2).
+"""The high level: the stride generator (level 1) composed with level 2, the segmental
+ganglia and the body's response to the terrain: the whole-body fitting
+(:mod:`.fitting`) or, where the config has one (the wave gait), the posture reflex
+(:mod:`.posture`).
 
-The low level only sees what this emits: 2N cable commands in [0, 1] and N+1 leg
-lift commands. Touchdown events (from the grip state machines) drive both levels.
+The low level only sees what this emits: 2N cable commands in [0, 1] and N+1 leg lift
+commands. Arrivals (touchdowns from the grip state machines, and the legless bars'
+stretch-receptor events) drive both levels.
 """
 
 from __future__ import annotations
@@ -14,10 +18,11 @@ import numpy as np
 
 from ..config import Config
 from .. import laws
-from .cpg import CentralPatternGenerator
+from .cpg import StrideGenerator
 from .fitting import BodyFitting, NoGroundWatch
 from . import gravity
 from .ganglia import Ganglia, commands_rows, level1_row
+from .posture import PostureReflex
 
 
 @dataclasses.dataclass(frozen=True)
@@ -27,13 +32,13 @@ class PendingCommands:
     level1: np.ndarray                 # (N,) level-1 commands, NaN for a segment in stance
     stance: np.ndarray                 # (N, 2) stored stance commands (top, bottom)
     ganglia_enabled: bool
-    reflex: gravity.Reflex | None      # the wave gait's gravity reflex (None: no bend)
+    reflex: gravity.Reflex | None      # the posture reflex's gravity bend (None: no bend)
 
 
 def cable_commands(pending: Sequence[PendingCommands]) -> np.ndarray:
     """The cable commands (k, 2N) of k worlds in one pass: the ganglia's Mode II of every
-    world (:func:`.ganglia.commands_rows`), then the gravity reflex of those that have one
-    (:func:`.gravity.bend_many`)."""
+    world (:func:`.ganglia.commands_rows`), then the posture reflex's gravity bend of those that
+    have one (:func:`.gravity.bend_many`)."""
     out = commands_rows(np.stack([p.level1 for p in pending]),
                         np.stack([p.stance for p in pending]),
                         np.array([[p.ganglia_enabled] for p in pending]))
@@ -44,42 +49,31 @@ def cable_commands(pending: Sequence[PendingCommands]) -> np.ndarray:
 
 
 class HighLevelController:
-    """CPG + ganglia.
+    """The stride generator, the ganglia, and the fitting or the posture reflex.
 
     Args:
-        config: model parameters (``cpg`` and ``ganglia`` sections, geometry).
+        config: model parameters (``cpg``, ``ganglia``, ``fitting``, ``posture`` sections,
+            geometry).
         start_s: time of the first stride (s).
     """
 
     def __init__(self, config: Config, start_s: float = 0.2):
-        g = config.geometry
-        self.config = config
-        if config.cpg.gait == "wave":   # generated from the body and its legs (control.wave)
-            from .wave import WaveGenerator
-            self.cpg = WaveGenerator(config, start_s)
-        else:
-            self.cpg = CentralPatternGenerator(g.n_segments, config.cpg, start_s)
-        self._wave = config.cpg.gait == "wave"
-        self.ganglia = Ganglia(g.n_segments, g.bar_length_m, g.pin_offset_m,
-                               laws.ElementLaw.from_config(config),
+        g, f = config.geometry, config.fitting
+        law = laws.ElementLaw.from_config(config)
+        self.posture = PostureReflex(config) if config.posture is not None else None
+        self.cpg = StrideGenerator(config, self.posture, start_s)
+        self.ganglia = Ganglia(g.n_segments, g.bar_length_m, g.pin_offset_m, law,
                                config.ganglia.stance_angle_deg, config.cpg.stance_command,
                                config.ganglia.enabled)
-        f = config.fitting
+        # The fitting and its no-ground rule fit the body to the terrain where no posture
+        # reflex does (that one has its own response to gravity and legless arrivals).
+        fits = f.enabled and self.posture is None
         self.fitting = (BodyFitting(f.max_bend_deg, f.trigger_deg, g.bar_length_m, g.pin_offset_m,
-                                    laws.ElementLaw.from_config(config), f.level_deg)
-                        if f.enabled and config.ganglia.enabled and not self._wave else None)
-        # (the wave gait has its own gravity reflex and arrival rule: neither applies there)
-        self.no_ground = (NoGroundWatch(g.n_segments + 1, f.no_ground_s)
-                          if f.enabled and not self._wave else None)
+                                    law, f.level_deg) if fits and config.ganglia.enabled else None)
+        self.no_ground = NoGroundWatch(g.n_segments + 1, f.no_ground_s) if fits else None
         self._last = None   # (modulation, quiet-until time, output) of the last update
         # of the update in progress (begin_update -> finish_update): modulation, time (s), events
         self._mod, self._now_s, self._touchdowns = None, 0.0, []
-
-    @property
-    def senses_gravity(self) -> bool:
-        """The gait reads the gravity sensors (the wave gait): its update takes
-        ``state.gravity_shares``."""
-        return self._wave
 
     @property
     def modulation(self):
@@ -88,6 +82,8 @@ class HighLevelController:
     def reset(self, state) -> tuple[np.ndarray, np.ndarray]:
         self.cpg.reset()
         self.ganglia.reset()
+        if self.posture is not None:
+            self.posture.reset()
         if self.no_ground is not None:
             self.no_ground.reset()
         self._last = None
@@ -115,13 +111,9 @@ class HighLevelController:
         :meth:`finish_update` of their :func:`cable_commands`."""
         self._mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
         self._now_s = state.time_s
-        if self._wave:   # proprioception and gravity; legless bars arrive by stretch
-            # (a TickState has the shares, computed by the batch for every world; any other
-            # state object gives the raw readings)
-            shares = getattr(state, "gravity_shares", None)
-            self.cpg.sense(state.cable_length_m, state.gravity_m_s2 if shares is None else None,
-                           shares)
-            touchdowns = list(touchdowns) + self.cpg.arrivals(state.time_s)
+        if self.posture is not None:
+            self.posture.sense(state)
+        touchdowns = list(touchdowns) + self.cpg.arrivals(state)   # legless bars by stretch
         missing = self.no_ground.due(state.time_s) if self.no_ground is not None else []
         if self.no_ground is not None:   # touched legs are supported again
             self.no_ground.unsupported.difference_update(touchdowns)
@@ -134,15 +126,16 @@ class HighLevelController:
             if self.fitting is None or self.fitting.refit(
                     self.ganglia.stance, state, lambda i: self.cpg.segment_command[i] is not None,
                     self.no_ground.unsupported) is None:
-                if leg in touchdowns and self._wave and self.cpg.keeps_stance(leg):
-                    # a legless bar, axially loaded: its segments back to the stance command
+                if leg in touchdowns and self.posture is not None \
+                        and self.posture.resets_stance(leg, self.cpg.held()):
                     self.ganglia.reset_stance(leg)
                 elif leg in touchdowns:
                     self.ganglia.on_touchdown(leg, state.cable_length_m)
         self.cpg.update(state.time_s, list(touchdowns) + missing)
         self._touchdowns = touchdowns
         return PendingCommands(level1_row(self.cpg.segment_command), self.ganglia.stance[1:].copy(),
-                               self.ganglia.enabled, self.cpg.reflex() if self._wave else None)
+                               self.ganglia.enabled, None if self.posture is None
+                               else self.posture.reflex(self.cpg, state.time_s))
 
     def finish_update(self, cables: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The rest of :meth:`update` once ``cables`` (2N,), the :func:`cable_commands` of
@@ -150,6 +143,8 @@ class HighLevelController:
         commands), remembered with its quiet time."""
         out = cables, self.cpg.leg_lift.copy()
         quiet = self.cpg.quiet_until_s()
+        if self.posture is not None:   # a searching leg stops holding then
+            quiet = min(quiet, self.posture.quiet_until_s(self.cpg.lowered_s, self._now_s))
         if self.no_ground is not None:
             self.no_ground.track(self._now_s, self.cpg.leg_lift, self._touchdowns)
             quiet = min(quiet, self.no_ground.next_deadline_s() - 1e-9)

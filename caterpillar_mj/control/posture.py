@@ -1,0 +1,118 @@
+"""Level 2: the posture reflex, the body's response to gravity (``posture`` section; the
+wave gait's: ``Config.posture`` is None for the thesis gait).
+
+The accelerometers ``bar_j_gravity`` on the legged bars (builder) read, at rest, g pointing
+away from the ground in each bar's frame. At each update the reflex takes from them the
+shares of g pulling the body off the surface and tipping an end over at every bar
+(:func:`.gravity.shares`) and, from the bars held by a leg that is down, decides whether the
+body is *pulled off* (a ceiling, past 30 degrees beyond a wall) or *axially loaded* (a wall).
+The stride generator (level 1) asks for these decisions where its strides depend on them
+(the ``cpg`` keys ending in ``_pull_off`` and ``_axial``). The reflex itself:
+
+* bends the cable commands of every hanging part back toward the surface
+  (:meth:`PostureReflex.reflex`, :func:`.gravity.bend_commands`);
+* resets the stance of the segments behind a legless bar that arrives axially loaded
+  (:meth:`PostureReflex.resets_stance`), where a length fit would keep what the weight above
+  compressed;
+* counts a leg lowered ``search_unheld_s`` ago that has not touched down as holding nothing:
+  the surface is out of its reach, and the part around it hangs.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..config import Config
+from . import gravity
+
+
+class PostureReflex:
+    """The posture reflex of one world (see the module docstring).
+
+    Args:
+        config: the model (``posture``, geometry, ``legs.layout``).
+    """
+
+    def __init__(self, config: Config):
+        self.params = config.posture
+        n = config.geometry.n_segments
+        self.legless = np.ones(n + 1, dtype=bool)
+        self.legless[list(config.legs.bars_with_legs(n))] = False
+        self.reset()
+
+    def reset(self) -> None:
+        # per bar: shares of g pulling off the surface and tipping an end (gravity.pull_and_tip)
+        self._pull, self._tip = np.zeros(self.legless.size), np.zeros(self.legless.size)
+
+    def sense(self, state) -> None:
+        """Read the gravity sensors: ``state.gravity_shares`` where the tick computed them for
+        every world at once (a ``core.TickState``), else ``state.gravity_m_s2`` ((N+1, 3),
+        m/s^2)."""
+        shares = getattr(state, "gravity_shares", None)
+        self._pull, self._tip = shares if shares is not None else gravity.shares(
+            state.gravity_m_s2)
+
+    def pulled_off(self, held: np.ndarray) -> bool:
+        """Most of the bars ``held`` ((N+1,) bool) by a leg that is down sense gravity pulling
+        the body off the surface (pull-off share > 0.5, :func:`.gravity.pull_and_tip`: past 30
+        degrees beyond a wall)."""
+        return gravity.median_above(self._pull[held])
+
+    def axially_loaded(self, held: np.ndarray) -> bool:
+        """Most of the bars ``held`` sense gravity along the body tipping an end over (tip
+        share > 0.5, :func:`.gravity.pull_and_tip`: a wall)."""
+        return gravity.median_above(np.abs(self._tip[held]))
+
+    def resets_stance(self, bar: int, held: np.ndarray) -> bool:
+        """The arrival of ``bar`` sets the stance commands of the two segments behind it (those
+        the ganglia would fit) to ``cpg.stance_command`` instead of fitting them to their
+        lengths: with ``legless_stance_reset_axial``, for a legless bar while the body is
+        axially loaded (:meth:`axially_loaded`): the weight of the body above has compressed
+        them, and a fit would keep them short, stride after stride."""
+        return bool(self.params.legless_stance_reset_axial and 1 <= bar < self.legless.size
+                    and self.legless[bar] and self.axially_loaded(held))
+
+    def reflex(self, cpg, time_s: float) -> gravity.Reflex | None:
+        """The gravity bend at ``time_s`` (s) of the stride generator ``cpg``'s body, as data
+        for :func:`.gravity.bend_many` (a batch bends every world's commands in one call).
+
+        Every segment not held at both ends by a leg that is down hangs: at a free end (behind
+        the first or ahead of the last held bar: a cantilever, convex on its ventral side) it
+        shortens its ventral (bottom) cable and lengthens the dorsal one by
+        ``gravity_bend_command`` x the share of g at the bar it hangs from; in a span between
+        two held bars (which sags, concave on its ventral side) the reverse
+        (:func:`.gravity.bend_commands`). The cable filter lags by ~tau: the legs that the next
+        step lifts count as lifted already (:meth:`.cpg.StrideGenerator.held_ahead`).
+
+        None where the reflex leaves the commands as they are: no gain, no bar feeling gravity
+        pull it off or tip it over (flat ground and gentle slopes: the bend would be 0), or no
+        bar held.
+        """
+        p = self.params
+        if p.gravity_bend_command <= 0.0 or not (self._pull.any() or self._tip.any()):
+            return None
+        held = cpg.held_ahead()
+        deadlines = self._search_deadlines_s(cpg.lowered_s)
+        if deadlines is not None:   # a leg lowered this long without touching down holds nothing
+            held &= ~(deadlines <= time_s + 1e-12)
+        if not held.any():
+            return None
+        return gravity.Reflex(held, self._pull, self._tip, p.gravity_bend_command,
+                              p.span_sag_factor, p.span_buckle_factor)
+
+    def quiet_until_s(self, lowered_s: np.ndarray, time_s: float) -> float:
+        """The next time (s) after ``time_s`` at which a leg lowered at ``lowered_s`` ((N+1,),
+        inf: none) stops counting as holding (conservative by 1 ns); inf: none."""
+        deadlines = self._search_deadlines_s(lowered_s)
+        later = deadlines[deadlines > time_s] if deadlines is not None else ()
+        return float(later.min()) - 1e-9 if len(later) else math.inf
+
+    def _search_deadlines_s(self, lowered_s: np.ndarray) -> np.ndarray | None:
+        """(N+1,) times (s) at which each leg lowered at ``lowered_s`` that has not touched
+        down stops counting as holding (``search_unheld_s`` after its lowering); None with
+        that key 0 (off)."""
+        if self.params.search_unheld_s > 0.0:
+            return lowered_s + self.params.search_unheld_s
+        return None
