@@ -93,12 +93,12 @@ class HighLevelController:
                ) -> tuple[np.ndarray, np.ndarray]:
         """One control period: touchdowns end swings and refit stance; then level-1 actions.
 
-        Between touchdowns most periods change nothing (the CPG's actions are timed within
-        steps): then the previous output tuple itself is returned, which
+        Between touchdowns most periods change nothing (the strides' actions are timed
+        within steps): then the previous output tuple itself is returned, which
         :class:`~caterpillar_mj.simulation.Simulation` takes as "unchanged".
 
         It is :meth:`begin_update`, :func:`cable_commands` of this one world (the ganglia's
-        Mode II and the gravity reflex) and :meth:`finish_update`; a batch runs the first
+        Mode II and the gravity bend) and :meth:`finish_update`; a batch runs the first
         for every world, the second once for all of them, then the last.
         """
         if not touchdowns and state.time_s < self.idle_until_s():
@@ -106,7 +106,7 @@ class HighLevelController:
         return self.finish_update(cable_commands([self.begin_update(state, touchdowns)])[0])
 
     def begin_update(self, state, touchdowns: Sequence[int]) -> PendingCommands:
-        """:meth:`update` up to its cable commands: the events handled, the CPG advanced, and
+        """:meth:`update` up to its cable commands: the events handled, the strides advanced, and
         what the commands are made of (:class:`PendingCommands`). Follow with
         :meth:`finish_update` of their :func:`cable_commands`."""
         self._mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
