@@ -19,12 +19,15 @@ import importlib.resources
 import math
 import re
 import pathlib
-from typing import Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import yaml
 
 from .errors import FieldError
 from .fileio import read_yaml
+
+if TYPE_CHECKING:
+    from .body import BodyPlan
 
 #: Name of the built-in config that holds every default (``load_config`` starts from it).
 DEFAULT_CONFIG = "caterpillar"

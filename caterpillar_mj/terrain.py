@@ -39,12 +39,15 @@ import dataclasses
 import functools
 import math
 import pathlib
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 import numpy as np
 
 from .errors import FieldError
 from .fileio import read_yaml
+
+if TYPE_CHECKING:
+    from .surface import SurfaceGeom
 
 
 #: Terrains of more pieces than this prune the projection by bounding circles.

@@ -21,7 +21,7 @@ TASKS = ("crawl", "crawl_upside_down", "climb_vertical", "crawl_curved", "crawl_
 def reference_surface_state(physics):
     """Physics.surface_state as the straightforward composition: every point projected."""
     ix, d = physics.model_index, physics.data.ptr
-    com = views.centre_of_mass_xz(ix, d)
+    com = views.centre_of_mass_m(ix, d)[::2]
     points = np.vstack([com[None], views.bar_mid_xz(ix, d)])
     s, height, angle, curvature = SurfaceProjector(physics.terrain).project(points)
     rel = (-views.bar_pitch_rad(ix, d) - angle[1:] + math.pi) % (2 * math.pi) - math.pi
