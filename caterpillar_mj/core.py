@@ -37,7 +37,6 @@ from . import laws, mjcb
 from . import views
 from .builder import build_model
 from .config import Config
-from .control import gravity
 from .control.legbank import LegBank
 from .control.lowlevel import LowLevelController, lock_feet
 from .engines import (DERIVED_FIELDS, STATE_FIELDS, EngineError, MujocoBatchEngine,
@@ -610,10 +609,10 @@ class Core:
     def tick(self, ids: np.ndarray, highs: Sequence) -> dict[int, tuple[list[int], list[int]]]:
         """The control tick of worlds ``ids``: every leg and grip at once
         (:meth:`LegBank.update`, the touchdowns pinned), the events, then the high level
-        ``highs[w]`` of each world (None: none) that is not idle (:func:`is_idle`), their
-        cable commands made in one :func:`.control.hierarchy.cable_commands` where the high
-        level splits its update (``begin_update`` / ``finish_update``), and their changed
-        leg commands set at once.
+        ``highs[w]`` of each world (None: none) that is not idle (:func:`is_idle`): the high
+        levels of one type that has the batch protocol (``update_rows(highs, states,
+        touchdowns, liftoffs)``, e.g. :meth:`.control.hierarchy.HighLevelController.update_rows`)
+        in one call, any other by its ``update``; then their changed leg commands at once.
 
         Returns:
             ``{world: (touchdowns, lift-offs)}`` for the worlds with an event.
@@ -641,20 +640,21 @@ class Core:
             return events
         rows = _TickRows(self, [a[0] for a in active])
         lifts: list = []
-        split = []
-        for i, (w, high, td, lo) in enumerate(active):
-            world = self.worlds[w]
-            world.changed = True
-            state = TickState(world, rows, i)
-            if hasattr(high, "begin_update"):
-                split.append((world, high, high.begin_update(state, td)))
+        groups: dict[type, list[int]] = {}   # the active worlds by their high level's type
+        for i, (w, high, _, _) in enumerate(active):
+            self.worlds[w].changed = True
+            groups.setdefault(type(high), []).append(i)
+        for kind, members in groups.items():
+            items = [active[i] for i in members]
+            states = [TickState(self.worlds[w], rows, i) for i, (w, _, _, _) in zip(members, items)]
+            batch = getattr(kind, "update_rows", None)
+            if batch is not None:   # the batch protocol: every world of this kind at once
+                outs = batch([h for _, h, _, _ in items], states, [td for _, _, td, _ in items],
+                             [lo for _, _, _, lo in items])
             else:
-                world.apply_output(high.update(state, td, lo), lifts)
-        if split:
-            from .control.hierarchy import cable_commands
-
-            for (world, high, _), row in zip(split, cable_commands([p for _, _, p in split])):
-                world.apply_output(high.finish_update(row), lifts)
+                outs = [h.update(s, td, lo) for (_, h, td, lo), s in zip(items, states)]
+            for (w, _, _, _), out in zip(items, outs):
+                self.worlds[w].apply_output(out, lifts)
         self.set_lifts(lifts)
         return events
 
@@ -799,29 +799,27 @@ _LOCK_FIELDS = ("time", "site_xpos", "qpos", "mocap_pos", "eq_active")
 
 
 class _TickRows:
-    """What the worlds whose high levels run at a tick read together, computed on the first
-    read for all of them: the (pull, tip) shares of g of their gravity sensors
-    (:func:`.control.gravity.shares`)."""
+    """What the worlds whose high levels run at a tick read together, read on first use for
+    all of them: their gravity sensors ((k, N+1, 3), m/s^2, :func:`views.gravity_rows`)."""
 
-    __slots__ = ("_core", "_worlds", "_shares")
+    __slots__ = ("_core", "_worlds", "_gravity")
 
     def __init__(self, core: Core, worlds: list[int]):
-        self._core, self._worlds, self._shares = core, worlds, None
+        self._core, self._worlds, self._gravity = core, worlds, None
 
-    def gravity_shares(self, i: int) -> tuple[np.ndarray, np.ndarray]:
-        if self._shares is None:
+    def gravity_m_s2(self, i: int) -> np.ndarray:
+        if self._gravity is None:
             core = self._core
-            rows = views.gravity_rows(core.index, core.engine.field("sensordata")[self._worlds])
-            self._shares = list(zip(*gravity.shares(rows)))
-        return self._shares[i]
+            self._gravity = views.gravity_rows(core.index,
+                                               core.engine.field("sensordata")[self._worlds])
+        return self._gravity[i]
 
 
 class TickState:
     """What a high level reads at the control tick, computed only when it is read.
 
-    ``time_s``, ``cable_length_m`` and what the stance fitting and the gravity reflex read
-    (``grip_state``, ``grip_normal_xz``, ``bar_axis_xz``, ``gravity_m_s2``,
-    ``gravity_shares``) are cheap; any
+    ``time_s``, ``cable_length_m`` and what the stance fitting and the posture reflex read
+    (``grip_state``, ``grip_normal_xz``, ``bar_axis_xz``, ``gravity_m_s2``) are cheap; any
     other :class:`State` field computes the full snapshot once.
     """
     __slots__ = ("_core", "_full", "_rows", "_i", "time_s")
@@ -836,16 +834,11 @@ class TickState:
 
     @property
     def gravity_m_s2(self) -> np.ndarray:
-        """The wave gait's gravity sensors (cheap: no full snapshot)."""
-        return views.gravity_in_bars(self._core.index, self._core.data)
-
-    @property
-    def gravity_shares(self) -> tuple[np.ndarray, np.ndarray]:
-        """(pull, tip) shares of g at each bar (:func:`.control.gravity.shares`), (N+1,)
-        each: as the tick computed them for all its worlds, or from this world's sensors."""
+        """(N+1, 3) gravity sensors (cheap: no full snapshot; read for every ticking world
+        at once)."""
         if self._rows is None:
-            return gravity.shares(self.gravity_m_s2)
-        return self._rows.gravity_shares(self._i)
+            return views.gravity_in_bars(self._core.index, self._core.data)
+        return self._rows.gravity_m_s2(self._i)
 
     # what the stance fitting reads at a touchdown (cheap: no full snapshot)
     @property

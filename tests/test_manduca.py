@@ -8,7 +8,6 @@ import json
 import pathlib
 import subprocess
 import sys
-import types
 
 import caterpillar_mj  # noqa: F401  (sets MUJOCO_GL first)
 import mujoco
@@ -356,7 +355,7 @@ def _generator(config, up=None):
 
 
 def _sense(posture, up):
-    posture.sense(types.SimpleNamespace(gravity_m_s2=np.tile(np.array(up) * 9.81, (12, 1))))
+    posture.sense(*gravity.shares(np.tile(np.array(up) * 9.81, (12, 1))))
 
 
 @pytest.mark.parametrize("up, legless_reset", [

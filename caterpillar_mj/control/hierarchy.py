@@ -97,22 +97,43 @@ class HighLevelController:
         within steps): then the previous output tuple itself is returned, which
         :class:`~caterpillar_mj.simulation.Simulation` takes as "unchanged".
 
-        It is :meth:`begin_update`, :func:`cable_commands` of this one world (the ganglia's
-        Mode II and the gravity bend) and :meth:`finish_update`; a batch runs the first
-        for every world, the second once for all of them, then the last.
+        It is :meth:`update_rows` of this one world.
         """
         if not touchdowns and state.time_s < self.idle_until_s():
             return self._last[2]
-        return self.finish_update(cable_commands([self.begin_update(state, touchdowns)])[0])
+        return self.update_rows([self], [state], [touchdowns], [liftoffs])[0]
 
-    def begin_update(self, state, touchdowns: Sequence[int]) -> PendingCommands:
+    @staticmethod
+    def update_rows(highs: Sequence["HighLevelController"], states: Sequence,
+                    touchdowns: Sequence[Sequence[int]], liftoffs: Sequence[Sequence[int]]
+                    ) -> list[tuple[np.ndarray, np.ndarray]]:
+        """:meth:`update` of k high levels (one per world) at one control tick, the batch
+        protocol of the core (:meth:`caterpillar_mj.core.Core.tick`): the output tuple of
+        each. Per world its events are handled and its strides advanced
+        (:meth:`begin_update`); what is the same for every world is one array call: the
+        gravity shares of the worlds with a posture reflex (:func:`.gravity.shares`) and
+        the cable commands of all of them (:func:`cable_commands`)."""
+        sensing = [i for i, h in enumerate(highs) if h.posture is not None]
+        shares = dict.fromkeys(range(len(highs)))
+        if sensing:
+            pull, tip = gravity.shares(np.stack([states[i].gravity_m_s2 for i in sensing]))
+            shares.update((i, (pull[k], tip[k])) for k, i in enumerate(sensing))
+        pending = [h.begin_update(s, td, shares[i])
+                   for i, (h, s, td) in enumerate(zip(highs, states, touchdowns))]
+        return [h.finish_update(row) for h, row in zip(highs, cable_commands(pending))]
+
+    def begin_update(self, state, touchdowns: Sequence[int],
+                     shares: tuple[np.ndarray, np.ndarray] | None = None) -> PendingCommands:
         """:meth:`update` up to its cable commands: the events handled, the strides advanced, and
-        what the commands are made of (:class:`PendingCommands`). Follow with
-        :meth:`finish_update` of their :func:`cable_commands`."""
+        what the commands are made of (:class:`PendingCommands`); ``shares``: the posture
+        reflex's gravity shares, if computed for several worlds at once (else from
+        ``state.gravity_m_s2``). Follow with :meth:`finish_update` of their
+        :func:`cable_commands`."""
         self._mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
         self._now_s = state.time_s
         if self.posture is not None:
-            self.posture.sense(state)
+            self.posture.sense(*(shares if shares is not None
+                                 else gravity.shares(state.gravity_m_s2)))
         touchdowns = list(touchdowns) + self.cpg.arrivals(state)   # legless bars by stretch
         missing = self.no_ground.due(state.time_s) if self.no_ground is not None else []
         if self.no_ground is not None:   # touched legs are supported again

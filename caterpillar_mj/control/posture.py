@@ -46,13 +46,11 @@ class PostureReflex:
         # per bar: shares of g pulling off the surface and tipping an end (gravity.pull_and_tip)
         self._pull, self._tip = np.zeros(self.legless.size), np.zeros(self.legless.size)
 
-    def sense(self, state) -> None:
-        """Read the gravity sensors: ``state.gravity_shares`` where the tick computed them for
-        every world at once (a ``core.TickState``), else ``state.gravity_m_s2`` ((N+1, 3),
-        m/s^2)."""
-        shares = getattr(state, "gravity_shares", None)
-        self._pull, self._tip = shares if shares is not None else gravity.shares(
-            state.gravity_m_s2)
+    def sense(self, pull: np.ndarray, tip: np.ndarray) -> None:
+        """Take the shares of g pulling off and tipping over at every bar, (N+1,) each
+        (:func:`.gravity.shares` of the gravity sensors: the high level computes them for
+        every ticking world at once)."""
+        self._pull, self._tip = pull, tip
 
     def pulled_off(self, held: np.ndarray) -> bool:
         """Most of the bars ``held`` ((N+1,) bool) by a leg that is down sense gravity pulling
