@@ -165,11 +165,11 @@ class StrideGenerator:
     """
 
     def __init__(self, config: Config, posture=None, start_s: float = 0.2):
-        self.n = n = config.geometry.n_segments
+        plan = config.plan
+        self.n = n = plan.n_segments
         self.params = p = config.cpg
         self.posture, self.start_s, self.modulation = posture, start_s, Modulation()
-        self.has_leg = np.zeros(n + 1, dtype=bool)
-        self.has_leg[list(config.legs.bars_with_legs(n))] = True
+        self.has_leg = plan.has_leg
         # (width, table) of a stride, by whether it starts pulled off; the overlap (steps) and
         # where axially loaded (-1: the same); open loop: the margin (s), else None
         if p.gait == "thesis":

@@ -62,7 +62,8 @@ class HighLevelController:
         law = laws.ElementLaw.from_config(config)
         self.posture = PostureReflex(config) if config.posture is not None else None
         self.cpg = StrideGenerator(config, self.posture, start_s)
-        self.ganglia = Ganglia(g.n_segments, g.bar_length_m, g.pin_offset_m, law,
+        n = config.plan.n_segments
+        self.ganglia = Ganglia(n, g.bar_length_m, g.pin_offset_m, law,
                                config.ganglia.stance_angle_deg, config.cpg.stance_command,
                                config.ganglia.enabled)
         # The fitting and its no-ground rule fit the body to the terrain where no posture
@@ -70,7 +71,7 @@ class HighLevelController:
         fits = f.enabled and self.posture is None
         self.fitting = (BodyFitting(f.max_bend_deg, f.trigger_deg, g.bar_length_m, g.pin_offset_m,
                                     law, f.level_deg) if fits and config.ganglia.enabled else None)
-        self.no_ground = NoGroundWatch(g.n_segments + 1, f.no_ground_s) if fits else None
+        self.no_ground = NoGroundWatch(n + 1, f.no_ground_s) if fits else None
         self._last = None   # (modulation, quiet-until time, output) of the last update
         # of the update in progress (begin_update -> finish_update): modulation, time (s), events
         self._mod, self._now_s, self._touchdowns = None, 0.0, []

@@ -37,9 +37,7 @@ class PostureReflex:
 
     def __init__(self, config: Config):
         self.params = config.posture
-        n = config.geometry.n_segments
-        self.legless = np.ones(n + 1, dtype=bool)
-        self.legless[list(config.legs.bars_with_legs(n))] = False
+        self.legless = ~config.plan.has_leg
         self.reset()
 
     def reset(self) -> None:
