@@ -32,10 +32,6 @@ _RECORDED_STATE = (mujoco.mjtState.mjSTATE_TIME | mujoco.mjtState.mjSTATE_QPOS
                    | mujoco.mjtState.mjSTATE_QVEL | mujoco.mjtState.mjSTATE_EQ_ACTIVE
                    | mujoco.mjtState.mjSTATE_MOCAP_POS)
 
-_RECORDED = ("cable_length_m", "cable_tension_n", "cable_command", "strut_length_m",
-             "strut_force_n", "bending_rad", "shear_rad", "grip_state", "leg_lift_command",
-             "foot_contact", "foot_xz_m", "com_xz_m", "area_m2")
-
 
 @dataclasses.dataclass
 class Trajectory:
