@@ -166,7 +166,14 @@ def read_state(index: views.ModelIndex, data: mujoco.MjData, low: LowLevelContro
 
 
 class HighLevel(Protocol):
-    """What the core expects of a high-level controller."""
+    """What the core expects of a high-level controller (one per world).
+
+    Optionally a high level also has ``idle_until_s() -> float``: a time (s) before which,
+    without a touchdown, :meth:`update` would return its previous tuple (the core then does
+    not call it); and its type a batch protocol, ``update_rows(highs, states, touchdowns,
+    liftoffs) -> [output, ...]``: :meth:`update` of several worlds in one call
+    (:meth:`caterpillar_mj.control.hierarchy.HighLevelController.update_rows`).
+    """
 
     def reset(self, state: State) -> tuple[np.ndarray, np.ndarray]: ...
 
@@ -176,10 +183,6 @@ class HighLevel(Protocol):
 
         Returning the very tuple object of the previous call means "unchanged" (the core
         then skips applying it); return a new tuple after changing any array.
-
-        Optionally a high level also has ``idle_until_s() -> float``: a time (s) before
-        which, without a touchdown, :meth:`update` would return its previous tuple; the core
-        then does not call it.
         """
 
 
