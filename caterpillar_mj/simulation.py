@@ -184,9 +184,10 @@ class Runs:
         per_sample = sim.steps_per_record
         n_samples = int(round(duration_s / sim.timestep_s)) // per_sample
         rows = _Recorder(self, n_samples + 1)
-        from tqdm import tqdm
-
-        bar = tqdm(total=n_samples, desc=desc, unit="sample", leave=False, disable=not progress)
+        bar = None
+        if progress:   # (imported only for a bar: importing tqdm takes ~0.2 s)
+            from tqdm import tqdm
+            bar = tqdm(total=n_samples, desc=desc, unit="sample", leave=False)
         # The callback law's dispatcher stays installed for the whole run (nothing here
         # compiles a model, which a Python callback would forbid).
         try:
@@ -197,9 +198,11 @@ class Runs:
                         break
                     self._step(per_sample)
                     rows.record(self.alive)
-                    bar.update(1)
+                    if bar is not None:
+                        bar.update(1)
         finally:
-            bar.close()
+            if bar is not None:
+                bar.close()
         return [rows.trajectory(w) for w in range(self.nworld)]
 
 
