@@ -4,41 +4,19 @@ The machine is shared and noisy (up to 2x between identical runs, docs/mujoco_no
 absolute speeds are reported but the figures to compare are the *ratios*, each computed
 within one repeat from measurements taken back to back, then the median over repeats.
 
-Measured, per repeat, in this order:
-
-1. ``crawl_callback``: real-time factor (simulated / wall seconds) of the full flat crawl,
-   hierarchy + the Python impedance law in MuJoCo's control callback (``Simulation.run``,
-   recording included; model compilation excluded);
-2. ``bare``: the same (callback-backend) model stepped with ``mj_step`` only, fixed
-   ``ctrl``, no callback: from the crawl's state after every control period (recorded once
-   with ``mj_getState``), the steps of one control period, so the contacts, grips and solver
-   work are exactly the crawl's. Controller overhead = 1 - (1) / (2);
-3. ``crawl_native``: the full crawl with ``controller.backend: native``;
-   ``bare_native``: the native model stepped bare the same way (the cost of the native
-   actuators inside MuJoCo);
-4. ``reference``: dm-control suite ``swimmer6`` stepped with ``Physics.step`` (its own
-   timestep), zero action: a yardstick for this machine;
-   ``suite_hierarchy`` / ``suite_direct``: the dm-control ``crawl`` task stepped with
-   ``env.step`` (zero action / ``reference_policy``), each as a ratio to the crawl (1)
-   measured side by side with it (alternating :data:`SUITE_CHUNK_S` of each, same config;
-   the ratio of CPU times, :func:`_suite_vs_crawl`);
-5. sweep throughput: :data:`BENCH_SWEEP` (8 crawls of 30 s) with 1 and 2 workers from scratch
-   (:func:`caterpillar_mj.sweep.benchmark_throughput`); the target is 2 workers <= 0.6 x;
-6. peak memory (max RSS) of one crawl process, measured in a child process;
-7. batched worlds: :class:`caterpillar_mj.BatchSimulation` of :data:`BATCH_WORLDS` native
-   crawls (flat, seeds 0..63) on :data:`BATCH_THREADS` threads, the aggregate simulated
-   seconds per wall second as a ratio to the serial bare native ``mj_step`` rate (3) measured
-   just before it in the same repeat (target >= 1.7); the controller's share of the batch's
-   wall time: the part not spent in the engine's ``step`` during that very run
-   (``Core.engine_wall_s``; target <= 15 %); and, for comparison, the engine alone
-   stepping the same worlds as long again with the controls held (1 - batch / that: it runs
-   other physics, no grip switching, and is 5-8 % faster than the run's own steps); the
-   same batch of the Manduca config (``manduca``, wave gait: its gravity sense and reflex
-   for all worlds in one call each) with its share outside the engine;
-8. the batched Gymnasium vector env (:data:`VECTOR_WORLDS` worlds of ``Crawl-v0``, zero
-   hierarchy actions, native backend, 2 threads) against ``make_vec(..., "async")`` with 2
-   processes: wall time per world-step of each, their ratio (target >= 5), and the engine
-   alone stepping the same worlds (the physics' share of the batched env's step).
+What each figure measures, how, and its target: docs/performance.md. Per repeat, in order:
+(1) ``crawl_callback``, the flat crawl's real-time factor (:func:`_crawl_rtf`); (2) ``bare``,
+its own physics stepped with ``mj_step`` alone (:func:`_tick_states`, :func:`_bare_rtf`;
+controller overhead = 1 - (1) / (2)); (3) ``crawl_native`` and ``bare_native``, the same with
+``controller.backend: native``; (4) ``reference``, dm-control's ``swimmer6``, the machine's
+yardstick (:func:`_reference_rtf`), and ``suite_hierarchy`` / ``suite_direct``, the suite's
+``crawl`` task as a ratio to (1) measured side by side (:func:`_suite_vs_crawl`). Then (5) the
+sweep throughput of :data:`BENCH_SWEEP` with 1 and 2 workers; (6) the peak memory of one
+crawl process (:func:`peak_memory_mib`); (7) :data:`BATCH_WORLDS` batched native crawls on
+:data:`BATCH_THREADS` threads against the serial bare native rate, with their share of wall
+time outside the engine, and the same of the Manduca config (:func:`_batch_rtf`); (8) the
+batched Gymnasium vector env of :data:`VECTOR_WORLDS` worlds against ``async`` with 2
+processes (:func:`_vector_env_times`).
 
 ``caterpillar-mj bench --baseline DIR`` measures instead this package and the one in the
 checkout ``DIR`` side by side (:func:`compare_with`: the crawls of both backends, the
@@ -103,17 +81,14 @@ def _tick_states(config: Config, duration_s: float) -> tuple[mujoco.MjModel, np.
     """The crawl's full integration state (``mj_getState``) after every control period."""
     from .simulation import Simulation
 
-    sim = Simulation(config, "flat")
-    spc = sim.steps_per_control
-    size = mujoco.mj_stateSize(sim.model, _STATE)
-    n = max(1, int(round(duration_s / (spc * config.sim.timestep_s))))
-    states = np.empty((n, size))
-    for k in range(n):
-        sim.step(spc)
-        mujoco.mj_getState(sim.model, sim.data, states[k], _STATE)
-    model = sim.model
-    sim.close()
-    return model, states, spc
+    with Simulation(config, "flat") as sim:
+        spc = sim.steps_per_control
+        n = max(1, int(round(duration_s / (spc * config.sim.timestep_s))))
+        states = np.empty((n, mujoco.mj_stateSize(sim.model, _STATE)))
+        for k in range(n):
+            sim.step(spc)
+            mujoco.mj_getState(sim.model, sim.data, states[k], _STATE)
+    return sim.model, states, spc
 
 
 def _bare_rtf(model: mujoco.MjModel, states: np.ndarray, steps_per_state: int) -> float:
@@ -334,8 +309,6 @@ def compare_with(baseline: "str | os.PathLike", repeats: int = 5, crawl_s: float
     Raises:
         ValueError: ``baseline`` holds no ``caterpillar_mj`` package.
     """
-    import subprocess
-
     log = log or (lambda s: None)
     base = pathlib.Path(baseline).resolve()
     if not (base / "caterpillar_mj" / "__init__.py").is_file():
@@ -381,6 +354,17 @@ def _median(xs):
     return float(statistics.median(xs)) if xs else float("nan")
 
 
+def _append(series: dict[str, list[float]], values) -> None:
+    """Append one repeat's ``values`` to the lists of ``series``, in the order of its keys."""
+    for k, v in zip(series, values):
+        series[k].append(v)
+
+
+def _medians(series: dict[str, list[float]], **first) -> dict[str, Any]:
+    """``first``, the median of every series, and the series themselves (``per_repeat``)."""
+    return {**first, **{k: _median(v) for k, v in series.items()}, "per_repeat": series}
+
+
 def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 10.0,
               reference_s: float = 10.0, sweep_repeats: int = 2,
               sweep_spec: "str | os.PathLike | dict | None" = None, memory_crawl_s: float = 40.0,
@@ -404,12 +388,11 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
     nat = base.replace(**{"controller.backend": "native"})
     model_cb, states_cb, spc = _tick_states(cb, crawl_s)
     model_nat, states_nat, _ = _tick_states(nat, crawl_s)
-    keys = ("crawl_callback", "bare", "crawl_native", "bare_native", "reference",
-            "suite_hierarchy", "suite_direct")
-    per: dict[str, list[float]] = {k: [] for k in keys}
-    ratios: dict[str, list[float]] = {"overhead_callback": [], "native_vs_bare": [],
-                                      "native_bare_vs_bare": [], "crawl_native_vs_callback": [],
-                                      "suite_hierarchy_vs_crawl": [], "suite_direct_vs_crawl": []}
+    per = {k: [] for k in ("crawl_callback", "bare", "crawl_native", "bare_native", "reference",
+                           "suite_hierarchy", "suite_direct")}
+    ratios = {k: [] for k in ("overhead_callback", "native_vs_bare", "native_bare_vs_bare",
+                              "crawl_native_vs_callback", "suite_hierarchy_vs_crawl",
+                              "suite_direct_vs_crawl")}
     ref_steps = []
     for r in range(repeats):
         c = _crawl_rtf(cb, crawl_s)
@@ -419,15 +402,9 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
         ref, ref_sps = _reference_rtf(reference_s)
         sh, sh_ratio = _suite_vs_crawl(cb, "hierarchy", crawl_s)
         sd, sd_ratio = _suite_vs_crawl(cb, "direct", crawl_s)
-        for k, v in zip(keys, (c, b, n, bn, ref, sh, sd)):
-            per[k].append(v)
+        _append(per, (c, b, n, bn, ref, sh, sd))
         ref_steps.append(ref_sps)
-        ratios["overhead_callback"].append(1.0 - c / b)
-        ratios["native_vs_bare"].append(n / b)
-        ratios["native_bare_vs_bare"].append(bn / b)
-        ratios["crawl_native_vs_callback"].append(n / c)
-        ratios["suite_hierarchy_vs_crawl"].append(sh_ratio)
-        ratios["suite_direct_vs_crawl"].append(sd_ratio)
+        _append(ratios, (1.0 - c / b, n / b, bn / b, n / c, sh_ratio, sd_ratio))
         log(f"repeat {r + 1}/{repeats}: crawl {c:.1f}x, bare {b:.1f}x, native {n:.1f}x, "
             f"native bare {bn:.1f}x, swimmer6 {ref:.1f}x, suite hierarchy {sh:.1f}x, "
             f"suite direct {sd:.1f}x real time")
@@ -448,66 +425,53 @@ def run_bench(config: Config | None = None, repeats: int = 5, crawl_s: float = 1
     if sweep_repeats > 0:
         from .sweep import benchmark_throughput, parse_spec
 
-        if sweep_spec is None:
-            sweep_spec = BENCH_SWEEP
+        sweep_spec = BENCH_SWEEP if sweep_spec is None else sweep_spec
         spec = parse_spec(sweep_spec) if isinstance(sweep_spec, dict) else sweep_spec
-
-        walls = {1: [], 2: []}
-        sweep_ratio = []
+        walls = []
         for r in range(sweep_repeats):
             out = benchmark_throughput(spec, (1, 2))
-            walls[1].append(out["wall_s"][1])
-            walls[2].append(out["wall_s"][2])
-            sweep_ratio.append(out["wall_s"][2] / out["wall_s"][1])
+            walls.append(out["wall_s"])
             log(f"sweep {r + 1}/{sweep_repeats}: 1 worker {out['wall_s'][1]:.1f} s, "
                 f"2 workers {out['wall_s'][2]:.1f} s")
+        sweep_ratio = [w[2] / w[1] for w in walls]
         label = (f"{len(sweep_spec['terrains'])} terrains x {len(sweep_spec['seeds'])} seeds x "
                  f"{sweep_spec['duration_s']:g} s" if isinstance(sweep_spec, dict)
                  else pathlib.Path(sweep_spec).name)
         result["sweep"] = {"spec": label, "runs": out["runs"],
-                           "wall_s_1_worker": _median(walls[1]), "wall_s_2_workers": _median(walls[2]),
+                           "wall_s_1_worker": _median([w[1] for w in walls]),
+                           "wall_s_2_workers": _median([w[2] for w in walls]),
                            "ratio_2_vs_1": _median(sweep_ratio), "ratio_per_repeat": sweep_ratio,
                            "tables_equal": out["tables_equal"]}
     batch_repeats = repeats if batch_repeats is None else batch_repeats
     if batch_repeats > 0:
-        rows: dict[str, list[float]] = {"bare_native": [], "batch": [], "engine": [],
-                                        "batch_vs_bare": [], "controller_share": [],
-                                        "controller_share_vs_held": []}
+        rows = {k: [] for k in ("bare_native", "batch", "engine", "batch_vs_bare",
+                                "controller_share", "controller_share_vs_held")}
         for r in range(batch_repeats):
             bn = _bare_rtf(model_nat, states_nat, spc)
             b, share, e = _batch_rtf(nat, BATCH_WORLDS, BATCH_THREADS, crawl_s)
-            for k, v in zip(rows, (bn, b, e, b / bn, share, 1.0 - b / e)):
-                rows[k].append(v)
+            _append(rows, (bn, b, e, b / bn, share, 1.0 - b / e))
             log(f"batch {r + 1}/{batch_repeats}: {BATCH_WORLDS} worlds on {BATCH_THREADS} "
                 f"threads {b:.1f}x aggregate ({100 * share:.1f} % outside the engine), engine "
                 f"alone with the controls held {e:.1f}x, serial bare {bn:.1f}x")
-        result["batch"] = {"worlds": BATCH_WORLDS, "threads": BATCH_THREADS,
-                           **{k: _median(v) for k, v in rows.items()}, "per_repeat": rows}
+        result["batch"] = _medians(rows, worlds=BATCH_WORLDS, threads=BATCH_THREADS)
         # The Manduca wave gait: its gravity sense and reflex run for every world at once
         man = load_config("manduca", overrides={"controller.backend": "native"})
-        man_rows: dict[str, list[float]] = {"batch": [], "controller_share": []}
+        man_rows = {"batch": [], "controller_share": []}
         for r in range(batch_repeats):
             b, share, _ = _batch_rtf(man, BATCH_WORLDS, BATCH_THREADS, crawl_s, held=False)
-            man_rows["batch"].append(b)
-            man_rows["controller_share"].append(share)
+            _append(man_rows, (b, share))
             log(f"batch manduca {r + 1}/{batch_repeats}: {BATCH_WORLDS} worlds on "
                 f"{BATCH_THREADS} threads {b:.1f}x aggregate ({100 * share:.1f} % outside "
                 "the engine)")
-        result["batch_manduca"] = {"worlds": BATCH_WORLDS, "threads": BATCH_THREADS,
-                                   **{k: _median(v) for k, v in man_rows.items()},
-                                   "per_repeat": man_rows}
-        vec: dict[str, list[float]] = {"batched": [], "async_2": [], "engine": [],
-                                       "async_vs_batched": []}
+        result["batch_manduca"] = _medians(man_rows, worlds=BATCH_WORLDS, threads=BATCH_THREADS)
+        vec = {k: [] for k in ("batched", "async_2", "engine", "async_vs_batched")}
         for r in range(batch_repeats):
             t = _vector_env_times(nat, max(50, int(round(crawl_s / nat.sim.control_period_s / 4))))
-            for k in ("batched", "async_2", "engine"):
-                vec[k].append(t[k])
-            vec["async_vs_batched"].append(t["async_2"] / t["batched"])
+            _append(vec, (t["batched"], t["async_2"], t["engine"], t["async_2"] / t["batched"]))
             log(f"vector env {r + 1}/{batch_repeats}: batched {t['batched'] * 1e6:.0f} us, "
                 f"async (2 processes) {t['async_2'] * 1e6:.0f} us per world-step; engine alone "
                 f"{t['engine'] * 1e6:.0f} us")
-        result["vector_env"] = {"worlds": VECTOR_WORLDS, **{k: _median(v) for k, v in vec.items()},
-                                "per_repeat": vec}
+        result["vector_env"] = _medians(vec, worlds=VECTOR_WORLDS)
     if memory_crawl_s > 0:
         result["peak_memory_mib"] = {
             "callback": peak_memory_mib(cb, memory_crawl_s),
@@ -536,13 +500,11 @@ def format_table(res: dict[str, Any]) -> str:
         ("suite `crawl`, direct mode, reference_policy (env.step)", f"{rtf['suite_direct']:.1f}x",
          f"{ratio['suite_direct_vs_crawl']:.2f} x crawl"),
     ]
-    if "sweep" in res:
-        sw = res["sweep"]
+    if (sw := res.get("sweep")) is not None:
         rows.append((f"sweep of {sw['runs']} crawls ({sw['spec']}), 1 / 2 workers",
                      f"{sw['wall_s_1_worker']:.1f} s / {sw['wall_s_2_workers']:.1f} s",
                      f"2 workers = {sw['ratio_2_vs_1']:.2f} x (target <= 0.6)"))
-    if "batch" in res:
-        bt = res["batch"]
+    if (bt := res.get("batch")) is not None:
         rows.append((f"BatchSimulation, {bt['worlds']} native crawls on {bt['threads']} threads "
                      "(aggregate)", f"{bt['batch']:.1f}x",
                      f"{bt['batch_vs_bare']:.2f} x serial bare native mj_step (target >= 1.7)"))
@@ -551,14 +513,12 @@ def format_table(res: dict[str, Any]) -> str:
         rows.append(("its engine alone, the same worlds stepped on with the controls held",
                      f"{bt['engine']:.1f}x", f"1 - batch / this = "
                      f"{100 * bt['controller_share_vs_held']:.0f} % (other physics: no grips switch)"))
-    if "batch_manduca" in res:
-        bm = res["batch_manduca"]
+    if (bm := res.get("batch_manduca")) is not None:
         rows.append((f"BatchSimulation, {bm['worlds']} native Manduca crawls (wave gait) on "
                      f"{bm['threads']} threads", f"{bm['batch']:.1f}x",
                      f"{100 * bm['controller_share']:.1f} % outside the engine's step "
                      "(target <= 15 %)"))
-    if "vector_env" in res:
-        ve = res["vector_env"]
+    if (ve := res.get("vector_env")) is not None:
         rows.append((f"Gymnasium vector env, {ve['worlds']} batched worlds, 2 threads, per world-step",
                      f"{ve['batched'] * 1e6:.0f} us",
                      f"async (2 processes) {ve['async_2'] * 1e6:.0f} us: "
@@ -566,8 +526,7 @@ def format_table(res: dict[str, Any]) -> str:
         rows.append(("  of which its engine alone (the physics, 2 threads)",
                      f"{ve['engine'] * 1e6:.0f} us",
                      f"bound on the ratio: {ve['async_2'] / ve['engine']:.2f} x"))
-    if "peak_memory_mib" in res:
-        pm = res["peak_memory_mib"]
+    if (pm := res.get("peak_memory_mib")) is not None:
         rows.append((f"peak memory of one {pm['crawl_s']:g} s crawl process (max RSS)",
                      f"{pm['callback']:.0f} MiB", f"native {pm['native']:.0f} MiB"))
     head = (f"Timestep {cfg['timestep_s'] * 1e3:g} ms ({cfg['integrator']}), control period "
@@ -642,27 +601,22 @@ def headline_rows(res: dict[str, Any]) -> list[tuple[str, str, str]]:
             ("dm-control suite `crawl` (hierarchy / direct mode)",
              f"{ratio['suite_hierarchy_vs_crawl']:.2f} x / {ratio['suite_direct_vs_crawl']:.2f} x "
              "the crawl", "target >= 0.85")]
-    if "sweep" in res:
-        sw = res["sweep"]
+    if (sw := res.get("sweep")) is not None:
         rows.append((f"sweep of {sw['runs']} crawls, 2 workers against 1", f"{sw['ratio_2_vs_1']:.2f} x "
                      "the wall time", "target <= 0.6"))
-    if "batch" in res:
-        bt = res["batch"]
+    if (bt := res.get("batch")) is not None:
         rows.append((f"`BatchSimulation`, {bt['worlds']} native crawls, {bt['threads']} threads",
                      f"{bt['batch_vs_bare']:.2f} x serial bare `mj_step`",
                      f"{100 * bt['controller_share']:.1f} % outside the engine (targets >= 1.7 x, "
                      "<= 15 %)"))
-    if "batch_manduca" in res:
-        bm = res["batch_manduca"]
+    if (bm := res.get("batch_manduca")) is not None:
         rows.append((f"the same, {bm['worlds']} Manduca crawls (wave gait)", f"{bm['batch']:.1f}x aggregate",
                      f"{100 * bm['controller_share']:.1f} % outside the engine (target <= 15 %)"))
-    if "vector_env" in res:
-        ve = res["vector_env"]
+    if (ve := res.get("vector_env")) is not None:
         rows.append((f"Gymnasium vector env, {ve['worlds']} batched worlds", f"{ve['batched'] * 1e6:.0f} us "
                      "per world-step", f"{ve['async_vs_batched']:.2f} x faster than async with 2 "
                      "processes (target >= 5)"))
-    if "peak_memory_mib" in res:
-        pm = res["peak_memory_mib"]
+    if (pm := res.get("peak_memory_mib")) is not None:
         rows.append((f"peak memory of one {pm['crawl_s']:g} s crawl process", f"{pm['callback']:.0f} MiB",
                      f"native backend {pm['native']:.0f} MiB"))
     return rows
@@ -831,24 +785,22 @@ def cli_bench(args) -> int:
         return 0
     quick = bool(getattr(args, "quick", False))
     baseline = getattr(args, "baseline", None)
+    log = lambda s: print(s, file=sys.stderr)
     if baseline is not None:
         res = compare_with(baseline, repeats=3 if quick else 5, crawl_s=4.0 if quick else 10.0,
-                           log=lambda s: print(s, file=sys.stderr))
+                           log=log)
         print(format_comparison(res))
-        if getattr(args, "json", None) is not None:
-            write_json(args.json, res)
-            print(f"wrote {args.json}")
-        return 0
-    kwargs = dict(repeats=3, crawl_s=4.0, reference_s=4.0, sweep_repeats=1, memory_crawl_s=10.0,
-                  sweep_spec=dict(BENCH_SWEEP, duration_s=10.0)) if quick else {}
-    res = run_bench(log=lambda s: print(s, file=sys.stderr), **kwargs)
-    res["quick"] = quick
-    print(format_table(res))
+    else:
+        short = dict(repeats=3, crawl_s=4.0, reference_s=4.0, sweep_repeats=1,
+                     memory_crawl_s=10.0, sweep_spec=dict(BENCH_SWEEP, duration_s=10.0))
+        res = run_bench(log=log, **(short if quick else {}))
+        res["quick"] = quick
+        print(format_table(res))
     path = getattr(args, "json", None)
     if path is not None:
         write_json(path, res)
         print(f"wrote {path}")
-    if markdown is not None:
+    if markdown is not None and baseline is None:
         atomic_write(markdown, format_markdown(res))
         print(f"wrote {markdown}")
         if readme is not None:
