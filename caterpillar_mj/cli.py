@@ -8,6 +8,7 @@ this file only parses arguments and maps errors to exit codes.
 from __future__ import annotations
 
 import argparse
+import importlib
 import pathlib
 import sys
 from typing import Sequence
@@ -222,12 +223,6 @@ def cmd_crawl(args) -> int:
     return 0
 
 
-def cmd_segment(args) -> int:
-    from .experiments import cli_segment
-
-    return cli_segment(args, _load_config(args))
-
-
 def cmd_study(args) -> int:
     from .studies import run_study
 
@@ -241,22 +236,13 @@ def cmd_study(args) -> int:
     return 0
 
 
-def cmd_render(args) -> int:
-    from .render import cli_render
-
-    return cli_render(args, _load_config(args))
-
-
-def cmd_sweep(args) -> int:
-    from .sweep import cli_sweep
-
-    return cli_sweep(args)
-
-
-def cmd_bench(args) -> int:
-    from .bench import cli_bench
-
-    return cli_bench(args)
+def _delegate(module: str, function: str, with_config: bool = False):
+    """A command run by ``module.function(args)`` (``(args, config)`` if ``with_config``),
+    imported when it runs."""
+    def command(args) -> int:
+        run = getattr(importlib.import_module(module, __package__), function)
+        return run(args, _load_config(args)) if with_config else run(args)
+    return command
 
 
 def cmd_train(args) -> int:
@@ -309,11 +295,9 @@ def _probe_folder(folder: pathlib.Path) -> str | None:
     return None
 
 
-def _check_writable(path: pathlib.Path | None, option: str = "") -> None:
+def _check_writable(path: pathlib.Path, option: str) -> None:
     """Refuse (exit 2, before any work) an output file that cannot be written."""
-    if path is None:
-        return
-    what = f"{option} {path}" if option else str(path)
+    what = f"{option} {path}"
     if path.is_dir():
         raise UsageError(f"cannot write {what}: it is a folder")
     parent = path.resolve().parent
@@ -324,10 +308,8 @@ def _check_writable(path: pathlib.Path | None, option: str = "") -> None:
         raise UsageError(f"cannot write {what}: folder {parent} is not writable ({why})")
 
 
-def _check_creatable_dir(path: pathlib.Path | None, option: str) -> None:
+def _check_creatable_dir(path: pathlib.Path, option: str) -> None:
     """Refuse (exit 2, before any work) an output folder that cannot be created or written."""
-    if path is None:
-        return
     what = f"{option} {path}"
     existing = path.resolve()
     while not existing.exists() and existing != existing.parent:
@@ -347,14 +329,16 @@ _OUTPUT_DIRS = {"crawl": ("plots",), "generate": ("out",), "sweep": ("out",), "t
 
 
 def _check_outputs(args) -> None:
-    for name in _OUTPUT_FILES.get(args.command, ()):
-        _check_writable(getattr(args, name, None), f"--{name}")
-    for name in _OUTPUT_DIRS.get(args.command, ()):
-        _check_creatable_dir(getattr(args, name, None), f"--{name}")
+    for outputs, check in ((_OUTPUT_FILES, _check_writable), (_OUTPUT_DIRS, _check_creatable_dir)):
+        for name in outputs.get(args.command, ()):
+            if getattr(args, name, None) is not None:
+                check(getattr(args, name), f"--{name}")
 
 
-COMMANDS = {"generate": cmd_generate, "crawl": cmd_crawl, "segment": cmd_segment, "study": cmd_study,
-            "render": cmd_render, "sweep": cmd_sweep, "bench": cmd_bench,
+COMMANDS = {"generate": cmd_generate, "crawl": cmd_crawl,
+            "segment": _delegate(".experiments", "cli_segment", with_config=True),
+            "study": cmd_study, "render": _delegate(".render", "cli_render", with_config=True),
+            "sweep": _delegate(".sweep", "cli_sweep"), "bench": _delegate(".bench", "cli_bench"),
             "train": cmd_train, "evaluate": cmd_evaluate}
 
 
