@@ -45,46 +45,6 @@ def get_model_and_assets(config: Config | None = None, terrain: "str | Terrain" 
 
 # --- task factories -------------------------------------------------------------------------
 
-@SUITE.add("no_reward_visualization")
-def crawl(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-          action_mode="hierarchy", config=None):
-    """Crawl forward on flat ground (thesis chapter 8)."""
-    return make_environment("flat", time_limit, random, environment_kwargs,
-                            action_mode=action_mode, config=config)
-
-
-@SUITE.add("no_reward_visualization")
-def climb_incline(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-                  action_mode="hierarchy", config=None):
-    """Crawl from a flat run-up onto a 30 degree slope and up it."""
-    return make_environment("incline:angle_deg=30", time_limit, random, environment_kwargs,
-                            action_mode=action_mode, config=config)
-
-
-@SUITE.add("no_reward_visualization")
-def climb_vertical(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-                   action_mode="hierarchy", config=None):
-    """Crawl from a flat run-up onto a vertical wall and up it."""
-    return make_environment("vertical", time_limit, random, environment_kwargs,
-                            action_mode=action_mode, config=config)
-
-
-@SUITE.add("no_reward_visualization")
-def crawl_curved(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-                 action_mode="hierarchy", config=None):
-    """Crawl over a bump of concave and convex arcs."""
-    return make_environment("curved", time_limit, random, environment_kwargs,
-                            action_mode=action_mode, config=config)
-
-
-@SUITE.add("no_reward_visualization")
-def crawl_upside_down(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-                      action_mode="hierarchy", config=None):
-    """Crawl along the underside of a horizontal ceiling, held by the grips alone."""
-    return make_environment("upside_down", time_limit, random, environment_kwargs,
-                            action_mode=action_mode, config=config)
-
-
 def _hard_ground(terrain: str, time_limit, random, environment_kwargs, action_mode, config):
     """A hard-ground task (docs/terrains.md): an integer seed drawn from ``random`` (an
     integer is used as is) picks the rough profile and, with ``sim.randomize.enabled``, the
@@ -100,44 +60,45 @@ def _hard_ground(terrain: str, time_limit, random, environment_kwargs, action_mo
                             environment_kwargs, action_mode=action_mode, config=config)
 
 
-@SUITE.add("no_reward_visualization")
-def climb_corner(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-                 action_mode="hierarchy", config=None):
-    """Crawl onto a vertical wall through a sharp (2 mm radius) concave corner."""
-    return _hard_ground("vertical:radius_m=0.002", time_limit, random, environment_kwargs,
-                        action_mode, config)
+#: The tasks, in the order of :data:`SUITE`: name -> (terrain, hard ground (its seed drawn
+#: by :func:`_hard_ground`), what the task is).
+_TASKS = {
+    "crawl": ("flat", False, "Crawl forward on flat ground (thesis chapter 8)."),
+    "climb_incline": ("incline:angle_deg=30", False,
+                      "Crawl from a flat run-up onto a 30 degree slope and up it."),
+    "climb_vertical": ("vertical", False,
+                       "Crawl from a flat run-up onto a vertical wall and up it."),
+    "crawl_curved": ("curved", False, "Crawl over a bump of concave and convex arcs."),
+    "crawl_upside_down": ("upside_down", False, "Crawl along the underside of a horizontal "
+                          "ceiling, held by the grips alone."),
+    "climb_corner": ("vertical:radius_m=0.002", True,
+                     "Crawl onto a vertical wall through a sharp (2 mm radius) concave corner."),
+    "climb_ledge": ("ledge:height_m=0.03", True,
+                    "Climb a 30 mm wall and crawl over its convex top edge."),
+    "cross_step": ("step:height_m=0.002", True, "Crawl up a sharp-edged 2 mm step."),
+    "cross_gap": ("gap:width_m=0.013", True,
+                  "Cantilever across a 13 mm gap and keep crawling on the far side."),
+    "crawl_rough": ("rough:rms_m=0.0003", True,
+                    "Crawl over rough ground (0.3 mm RMS) whose profile is drawn from ``random``."),
+}
 
 
-@SUITE.add("no_reward_visualization")
-def climb_ledge(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
+def _factory(name: str, terrain: str, hard: bool, doc: str):
+    """The task factory ``name`` (dm-control's signature), added to :data:`SUITE`."""
+    def factory(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
                 action_mode="hierarchy", config=None):
-    """Climb a 30 mm wall and crawl over its convex top edge."""
-    return _hard_ground("ledge:height_m=0.03", time_limit, random, environment_kwargs,
-                        action_mode, config)
+        if hard:
+            return _hard_ground(terrain, time_limit, random, environment_kwargs, action_mode,
+                                config)
+        return make_environment(terrain, time_limit, random, environment_kwargs,
+                                action_mode=action_mode, config=config)
+    factory.__name__ = factory.__qualname__ = name
+    factory.__doc__ = doc
+    return SUITE.add("no_reward_visualization")(factory)
 
 
-@SUITE.add("no_reward_visualization")
-def cross_step(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-               action_mode="hierarchy", config=None):
-    """Crawl up a sharp-edged 2 mm step."""
-    return _hard_ground("step:height_m=0.002", time_limit, random, environment_kwargs,
-                        action_mode, config)
-
-
-@SUITE.add("no_reward_visualization")
-def cross_gap(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-              action_mode="hierarchy", config=None):
-    """Cantilever across a 13 mm gap and keep crawling on the far side."""
-    return _hard_ground("gap:width_m=0.013", time_limit, random, environment_kwargs,
-                        action_mode, config)
-
-
-@SUITE.add("no_reward_visualization")
-def crawl_rough(time_limit=_DEFAULT_TIME_LIMIT_S, random=None, environment_kwargs=None, *,
-                action_mode="hierarchy", config=None):
-    """Crawl over rough ground (0.3 mm RMS) whose profile is drawn from ``random``."""
-    return _hard_ground("rough:rms_m=0.0003", time_limit, random, environment_kwargs,
-                        action_mode, config)
+for _name, _task in _TASKS.items():
+    globals()[_name] = _factory(_name, *_task)
 
 
 def make_environment(terrain: "str | Terrain", time_limit: float = _DEFAULT_TIME_LIMIT_S,
