@@ -228,12 +228,8 @@ class Terrain:
     @functools.cached_property
     def piece_extents(self) -> tuple[np.ndarray, np.ndarray]:
         """Arc length (m) at which each piece starts and ends, (m,) each, summed piece by piece."""
-        starts, ends, start = [], [], 0.0
-        for piece in self.pieces:
-            starts.append(start)
-            ends.append(start + piece.length_m)
-            start += piece.length_m
-        return np.array(starts), np.array(ends)
+        ends = np.cumsum([p.length_m for p in self.pieces])
+        return np.concatenate([[0.0], ends[:-1]]), ends
 
     @functools.cached_property
     def convex_pieces(self) -> np.ndarray:
@@ -241,14 +237,12 @@ class Terrain:
         return np.array([p.curvature_1_m < 0.0 for p in self.pieces], dtype=bool)
 
     @functools.cached_property
-    def _piece_bounds(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Each piece's middle point (m, 2) [m], half arc length (m,) [m] and start arc length
-        (m,) [m]. Every point of a piece lies within half its arc length of its middle point
-        (a chord is never longer than its arc): a bounding circle."""
+    def _piece_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """Each piece's middle point (m, 2) [m] and half arc length (m,) [m]. Every point of a
+        piece lies within half its arc length of its middle point (a chord is never longer
+        than its arc): a bounding circle."""
         middles = np.array([p.point(np.array([0.5 * p.length_m]))[0][0] for p in self.pieces])
-        halves = np.array([0.5 * p.length_m for p in self.pieces])
-        starts = np.concatenate([[0.0], np.cumsum([p.length_m for p in self.pieces])[:-1]])
-        return middles, halves, starts
+        return middles, np.array([0.5 * p.length_m for p in self.pieces])
 
     def candidate_mask(self, points_xz: np.ndarray, solid_only: bool = False
                        ) -> np.ndarray | None:
@@ -263,7 +257,7 @@ class Terrain:
         if m <= _PRUNE_ABOVE_PIECES:
             return None
         solid = np.array([p.solid for p in self.pieces]) if solid_only else np.ones(m, bool)
-        middles, halves, _ = self._piece_bounds
+        middles, halves = self._piece_bounds
         pts = np.atleast_2d(points_xz)
         dist = np.hypot(pts[:, None, 0] - middles[None, :, 0], pts[:, None, 1] - middles[None, :, 1])
         upper = np.where(solid, dist + halves, np.inf).min(axis=1, keepdims=True)
@@ -299,7 +293,7 @@ class Terrain:
         best_s, best_p = np.zeros(n), np.zeros((n, 2))
         best_a = np.zeros(n)
         last = len(self.pieces) - 1
-        starts = self._piece_bounds[2]
+        starts = self.piece_extents[0]
         for k in self.candidate_pieces(pts, solid_only):
             piece = self.pieces[k]
             ds = piece.nearest(pts, extend_before=k == 0, extend_after=k == last)
@@ -408,6 +402,21 @@ def _float_param(params: Mapping[str, Any], name: str, default: float, lo: float
     return float(value)
 
 
+def _params(terrain: str, params: Mapping[str, Any], **ranges: tuple[float, float, float]
+            ) -> dict[str, float]:
+    """The parameters of ``terrain``, each of ``ranges`` (name=(default, lo, hi)) read from
+    ``params`` in that order and checked (:func:`_float_param`); any other name raises."""
+    _no_params(terrain, params, tuple(ranges))
+    return {name: _float_param(params, name, *r, terrain) for name, r in ranges.items()}
+
+
+def _after_run_up(name: str, params: dict[str, float], spec: list[tuple]) -> Terrain:
+    """Terrain ``name`` from the origin: its flat run-up ``params["run_up_m"]``, the pieces
+    ``spec`` (:func:`_chain`), then :data:`TERRAIN_LENGTH_M` of flat."""
+    spec = [(params["run_up_m"], 0.0), *spec, (TERRAIN_LENGTH_M, 0.0)]
+    return Terrain(name, params, _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
+
+
 # The tail (bar_0) starts 10 mm along the surface. The default 8-segment body spans
 # 8 x 4.45 mm = 35.6 mm, so with a 50 mm run-up the head starts ~4 mm before the transition
 # and reaches it during the 5 s of settling: a 40 s crawl at ~1-2 mm/s then takes most of
@@ -429,6 +438,9 @@ def default_run_up_m(body_length_m: float) -> float:
     return max(RUN_UP_M, math.ceil(need_mm / 5.0 - 1e-9) * 5 / 1000)
 TERRAIN_LENGTH_M = 0.4   # beyond the run-up: several minutes of crawling at ~2 mm/s
 TRANSITION_RADIUS_M = 0.02
+#: (default, lo, hi) of ``run_up_m`` (m) and of an incline's transition ``radius_m`` (m).
+_RUN_UP = (RUN_UP_M, 0.02, 1.0)
+_TRANSITION = (TRANSITION_RADIUS_M, 0.002, 1.0)
 
 
 def flat(**params) -> Terrain:
@@ -441,45 +453,31 @@ def flat(**params) -> Terrain:
 def incline(**params) -> Terrain:
     """A flat run-up of ``run_up_m``, a rounded (concave) transition of ``radius_m`` and a
     straight slope of ``angle_deg`` (0 = flat, 90 = vertical wall)."""
-    _no_params("incline", params, ("angle_deg", "radius_m", "run_up_m"))
-    angle_deg = _float_param(params, "angle_deg", 30.0, 0.0, 90.0, "incline")
-    radius = _float_param(params, "radius_m", TRANSITION_RADIUS_M, 0.002, 1.0, "incline")
-    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "incline")
-    return Terrain("incline", {"angle_deg": angle_deg, "radius_m": radius, "run_up_m": run_up},
-                   _chain((0.0, 0.0), 0.0, _ramp(run_up, math.radians(angle_deg), radius)),
-                   start_s_m=START_S_M)
+    p = _params("incline", params, angle_deg=(30.0, 0.0, 90.0), radius_m=_TRANSITION,
+                run_up_m=_RUN_UP)
+    return _after_run_up("incline", p, _bend(math.radians(p["angle_deg"]), p["radius_m"]))
 
 
-def _ramp(run_up: float, angle: float, radius: float) -> list[tuple[float, float]]:
-    spec = [(run_up, 0.0)]
-    if angle > 0:
-        spec.append((radius * angle, 1.0 / radius))
-    spec.append((TERRAIN_LENGTH_M, 0.0))
-    return spec
+def _bend(angle: float, radius: float) -> list[tuple[float, float]]:
+    """A concave arc of ``radius`` (m) turning up by ``angle`` (rad; none for 0)."""
+    return [(radius * angle, 1.0 / radius)] if angle > 0 else []
 
 
 def vertical(**params) -> Terrain:
     """A flat run-up turning up into a vertical wall (an incline of 90 degrees)."""
-    _no_params("vertical", params, ("radius_m", "run_up_m"))
-    radius = _float_param(params, "radius_m", TRANSITION_RADIUS_M, 0.002, 1.0, "vertical")
-    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "vertical")
-    return Terrain("vertical", {"radius_m": radius, "run_up_m": run_up},
-                   _chain((0.0, 0.0), 0.0, _ramp(run_up, math.pi / 2, radius)),
-                   start_s_m=START_S_M)
+    p = _params("vertical", params, radius_m=_TRANSITION, run_up_m=_RUN_UP)
+    return _after_run_up("vertical", p, _bend(math.pi / 2, p["radius_m"]))
 
 
 def curved(**params) -> Terrain:
     """A flat run-up, then a bump: a concave arc turning up by ``angle_deg``, a convex crest
     turning down by twice that, and a concave arc back to flat, all of ``radius_m``."""
-    _no_params("curved", params, ("radius_m", "angle_deg", "run_up_m"))
-    radius = _float_param(params, "radius_m", 0.03, 0.005, 1.0, "curved")
-    angle_deg = _float_param(params, "angle_deg", 30.0, 1.0, 90.0, "curved")
-    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "curved")
-    arc = radius * math.radians(angle_deg)
-    spec = [(run_up, 0.0), (arc, 1.0 / radius), (2 * arc, -1.0 / radius),
-            (arc, 1.0 / radius), (TERRAIN_LENGTH_M, 0.0)]
-    return Terrain("curved", {"radius_m": radius, "angle_deg": angle_deg, "run_up_m": run_up},
-                   _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
+    p = _params("curved", params, radius_m=(0.03, 0.005, 1.0), angle_deg=(30.0, 1.0, 90.0),
+                run_up_m=_RUN_UP)
+    radius = p["radius_m"]
+    arc = radius * math.radians(p["angle_deg"])
+    return _after_run_up("curved", p, [(arc, 1.0 / radius), (2 * arc, -1.0 / radius),
+                                       (arc, 1.0 / radius)])
 
 
 def upside_down(**params) -> Terrain:
@@ -506,43 +504,31 @@ def ledge(**params) -> Terrain:
     _no_params("ledge", params, ("height_m", "radius_m", "run_up_m"))
     height = _float_param(params, "height_m", 0.03, 0.005, 0.1, "ledge")
     radius = _float_param(params, "radius_m", 0.005, 0.002, height / 2, "ledge")
-    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "ledge")
+    run_up = _float_param(params, "run_up_m", *_RUN_UP, "ledge")
     quarter = 0.5 * math.pi * radius
-    spec = [(run_up, 0.0), (quarter, 1.0 / radius), (height - 2 * radius, 0.0),
-            (quarter, -1.0 / radius), (TERRAIN_LENGTH_M, 0.0)]
-    return Terrain("ledge", {"height_m": height, "radius_m": radius, "run_up_m": run_up},
-                   _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
+    return _after_run_up("ledge", {"height_m": height, "radius_m": radius, "run_up_m": run_up},
+                         [(quarter, 1.0 / radius), (height - 2 * radius, 0.0),
+                          (quarter, -1.0 / radius)])
 
 
 def step(**params) -> Terrain:
     """A flat run-up, then a vertical step of ``height_m`` (> 0 up, < 0 down) with sharp
     edges (:data:`SHARP_RADIUS_M`), then flat ground at the new height."""
-    _no_params("step", params, ("height_m", "run_up_m"))
-    height = _float_param(params, "height_m", 0.002, -0.002, 0.002, "step")
-    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "step")
-    spec = [(run_up, 0.0)]
+    p = _params("step", params, height_m=(0.002, -0.002, 0.002), run_up_m=_RUN_UP)
+    height, spec = p["height_m"], []
     if height != 0.0:
         r = min(SHARP_RADIUS_M, abs(height) / 2)
         k = 1.0 / r if height > 0 else -1.0 / r     # up: concave first; down: convex first
         quarter = 0.5 * math.pi * r
-        spec += [(quarter, k), (abs(height) - 2 * r, 0.0), (quarter, -k)]
-    spec.append((TERRAIN_LENGTH_M, 0.0))
-    return Terrain("step", {"height_m": height, "run_up_m": run_up},
-                   _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
+        spec = [(quarter, k), (abs(height) - 2 * r, 0.0), (quarter, -k)]
+    return _after_run_up("step", p, spec)
 
 
 def gap(**params) -> Terrain:
     """A flat run-up, a missing stretch of ``width_m`` (sharp edges, nothing below), then flat
     ground at the same height."""
-    _no_params("gap", params, ("width_m", "run_up_m"))
-    width = _float_param(params, "width_m", 0.013, 0.0, 0.05, "gap")
-    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "gap")
-    spec = [(run_up, 0.0)]
-    if width > 0.0:
-        spec.append((width, 0.0, False))
-    spec.append((TERRAIN_LENGTH_M, 0.0))
-    return Terrain("gap", {"width_m": width, "run_up_m": run_up},
-                   _chain((0.0, 0.0), 0.0, spec), start_s_m=START_S_M)
+    p = _params("gap", params, width_m=(0.013, 0.0, 0.05), run_up_m=_RUN_UP)
+    return _after_run_up("gap", p, [(p["width_m"], 0.0, False)] if p["width_m"] > 0.0 else [])
 
 
 def rough_profile(rms_m: float, wavelength_m: float, seed: int
@@ -585,7 +571,7 @@ def rough(**params) -> Terrain:
     _no_params("rough", params, ("rms_m", "wavelength_m", "run_up_m", "seed"))
     rms = _float_param(params, "rms_m", 3.0e-4, 0.0, 0.002, "rough")
     wave = _float_param(params, "wavelength_m", 0.01, 0.002, 0.1, "rough")
-    run_up = _float_param(params, "run_up_m", RUN_UP_M, 0.02, 1.0, "rough")
+    run_up = _float_param(params, "run_up_m", *_RUN_UP, "rough")
     if rms > wave / 10:
         raise TerrainError("rough.rms_m", f"{rms!r} is too steep for wavelength_m={wave!r}: it "
                            f"must be <= wavelength_m / 10 = {wave / 10:g} (slopes stay below ~40 deg)")
@@ -673,7 +659,12 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]", seed: int | None = 
     elif isinstance(spec, str):
         text = spec.strip()
         if text.endswith((".yaml", ".yml")):
-            return parse_terrain(_read_terrain_file(pathlib.Path(text)), seed, body_length_m)
+            path = pathlib.Path(text)
+            data = read_yaml(path, "terrain", TerrainError)
+            if "name" not in data:
+                raise TerrainError("terrain", f"{path} must hold a mapping with 'name' and "
+                                   "optional 'params'")
+            return parse_terrain(data, seed, body_length_m)
         name, _, rest = text.partition(":")
         name = name.strip()
         params = {}
@@ -698,10 +689,3 @@ def parse_terrain(spec: "str | Terrain | Mapping[str, Any]", seed: int | None = 
     if name in RUN_UP_TERRAINS and "run_up_m" not in params and body_length_m is not None:
         params["run_up_m"] = default_run_up_m(body_length_m)
     return TERRAINS[name](**params)
-
-
-def _read_terrain_file(path: pathlib.Path) -> Mapping[str, Any]:
-    data = read_yaml(path, "terrain", TerrainError)
-    if "name" not in data:
-        raise TerrainError("terrain", f"{path} must hold a mapping with 'name' and optional 'params'")
-    return data
