@@ -33,6 +33,7 @@ from .config import Config, default_config
 from .terrain import Terrain, parse_terrain
 
 _VISUAL_GROUP = 1
+_HINGE, _SLIDE = mujoco.mjtJoint.mjJNT_HINGE, mujoco.mjtJoint.mjJNT_SLIDE
 _COLLIDE_TERRAIN = 1          # conaffinity bit of the terrain
 _COLLIDE_BODY = 2             # conaffinity bit of the terrain boxes that the bars also touch
 _RGBA_BAR = (0.55, 0.42, 0.25, 1.0)
@@ -138,19 +139,19 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
             body = parent.add_body(name=names.bar(0), pos=[root_pos[0], 0.0, root_pos[1]],
                                    quat=_pitch_quat(root_pitch))
             # Root joints in world axes, whatever the initial pitch.
-            for name, axis, kind in ((names.ROOT_JOINTS[0], [1, 0, 0], "slide"),
-                                     (names.ROOT_JOINTS[1], [0, 0, 1], "slide"),
-                                     (names.ROOT_JOINTS[2], [0, 1, 0], "hinge")):
-                body.add_joint(name=name, type=_joint_type(kind), axis=list(rot.T @ axis))
+            for name, axis, kind in ((names.ROOT_JOINTS[0], [1, 0, 0], _SLIDE),
+                                     (names.ROOT_JOINTS[1], [0, 0, 1], _SLIDE),
+                                     (names.ROOT_JOINTS[2], [0, 1, 0], _HINGE)):
+                body.add_joint(name=name, type=kind, axis=list(rot.T @ axis))
         else:
             body = parent.add_body(name=names.bar(j), pos=[s0, 0.0, 0.0])
-            body.add_joint(name=names.strut_hinge_posterior(j), type=_joint_type("hinge"),
+            body.add_joint(name=names.strut_hinge_posterior(j), type=_HINGE,
                            pos=[-s0, 0, 0], axis=bend, armature=st.hinge_armature_kg_m2)
-            body.add_joint(name=names.strut_slide(j), type=_joint_type("slide"), axis=[1, 0, 0],
+            body.add_joint(name=names.strut_slide(j), type=_SLIDE, axis=[1, 0, 0],
                            damping=0.0 if native else st.damping_n_s_m,
                            range=[-0.8 * s0, 1.0 * s0],
                            armature=1e-5)
-            body.add_joint(name=names.strut_hinge_anterior(j), type=_joint_type("hinge"),
+            body.add_joint(name=names.strut_hinge_anterior(j), type=_HINGE,
                            axis=bend, armature=st.hinge_armature_kg_m2)
         body.mass = m_bar
         body.ipos = [0, 0, 0]
@@ -204,10 +205,6 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
     return spec
 
 
-def _joint_type(kind: str):
-    return {"hinge": mujoco.mjtJoint.mjJNT_HINGE, "slide": mujoco.mjtJoint.mjJNT_SLIDE}[kind]
-
-
 def _options(spec: mujoco.MjSpec, config: Config) -> None:
     sim = config.sim
     spec.option.timestep = sim.timestep_s
@@ -235,7 +232,7 @@ def _add_leg(spec, bar_body, j: int, config: Config, foot_default, visual_defaul
     i_leg = config.masses.leg_mass_kg * h ** 2 / 12 + 1e-14
     leg.inertia = [i_leg, i_leg, 1e-14]
     leg.explicitinertial = True
-    leg.add_joint(name=names.leg_lift(j), type=_joint_type("slide"), axis=[0, 0, 1],
+    leg.add_joint(name=names.leg_lift(j), type=_SLIDE, axis=[0, 0, 1],
                   range=[-legs.reach_m, 1.2 * legs.stroke_m], armature=legs.armature_kg)
     leg.add_geom(default=visual_default, name=f"{names.leg(j)}_geom",
                  type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, 0, 0, 0, -(h - rf)],
@@ -266,6 +263,11 @@ def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
         _native_element_actuators(spec, config)
     else:
         _callback_element_actuators(spec, config)
+    # Shear: the callback law's torque; in the native backend ctrl stays 0 (the torque is the
+    # tendon spring), so that both backends share the actuator names.
+    for i in range(1, n + 1):
+        spec.add_actuator(name=names.shear(i), target=names.shear(i),
+                          trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrllimited=False)
     for j in config.plan.legged_bars:
         act = spec.add_actuator(name=names.leg_lift(j), target=names.leg_lift(j),
                                 trntype=mujoco.mjtTrn.mjTRN_JOINT,
@@ -291,9 +293,6 @@ def _callback_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
         spec.add_actuator(name=names.strut_slide(i), target=names.strut_slide(i),
                           trntype=mujoco.mjtTrn.mjTRN_JOINT,
                           ctrlrange=[0.0, 10.0 * config.strut.force_n])
-    for i in range(1, n + 1):
-        spec.add_actuator(name=names.shear(i), target=names.shear(i),
-                          trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrllimited=False)
 
 
 def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
@@ -303,8 +302,7 @@ def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
     force = gain(L) * cf + bias(L, v) - dK dL (q_slow + q_fast), with gain = g0 - dK L,
     bias = -T0 + Kr L0r - Kr L - C v; q_slow and q_fast are the states of two more filter
     actuators on the tendon (time constants tau and tau / 2) whose sum is cf^2. Struts:
-    gain 0, bias F_s0 - C v. The shear actuators stay (ctrl 0) so both backends share the
-    actuator names; the torque is the tendon spring.
+    gain 0, bias F_s0 - C v.
     """
     n, tau = config.geometry.n_segments, config.cable.filter_tau_s
     co = laws.cable_coefficients(laws.ElementLaw.from_config(config))
@@ -332,9 +330,6 @@ def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
                           biastype=A[1].mjBIAS_AFFINE,
                           biasprm=[config.strut.force_n, 0.0, -config.strut.damping_n_s_m]
                           + [0.0] * 7)
-    for i in range(1, n + 1):
-        spec.add_actuator(name=names.shear(i), target=names.shear(i),
-                          trntype=mujoco.mjtTrn.mjTRN_TENDON, ctrllimited=False)
 
 
 def _sensors(spec: mujoco.MjSpec, config: Config, terrain: Terrain, robot_only: bool) -> None:
