@@ -52,8 +52,9 @@ import json
 
 import numpy as np
 
+from .config import from_dict
 from .control.legs import Grip
-from .simulation import Trajectory
+from .simulation import Simulation, SimulationError, Trajectory
 from .terrain import Terrain, parse_terrain
 
 #: The body has left its surface when the centre of mass is farther than this many bar
@@ -78,8 +79,6 @@ METRIC_KEYS = ("stride_length_m", "stride_duration_s", "stride_period_s", "veloc
                "cable_force_change", "cable_force_change_standing", "max_legs_lifted",
                "max_segments_contracting", "detached", "com_height_stage1_m",
                "com_height_stage2_m", "com_height_stage3_m", "com_height_range_m")
-SEGMENT_KEYS = ("segment", "stance_length_m", "min_swing_length_m", "length_change",
-                "stance_time_s", "swing_time_s", "step_time_s", "duty_factor")
 
 
 def min_duration_s(config) -> float:
@@ -115,29 +114,19 @@ def _mean(values) -> float:
     return float(np.mean(values)) if values else float("nan")
 
 
-def _surface_s(terrain: Terrain, points_xz: np.ndarray) -> np.ndarray:
-    s, _, _ = terrain.project(points_xz)
-    return s
-
-
 STANDING_S = 3.0
 """Settling time (s) of the standing model that gives the resting cable tensions."""
 
 
 @functools.lru_cache(maxsize=32)
 def _standing_tensions(config_json: str) -> tuple[float, ...]:
-    from .config import from_dict
-    from .simulation import Simulation
-
-    from .simulation import SimulationError
-
     config = from_dict(json.loads(config_json))
     try:
         with Simulation(config, "flat", high_level=None) as sim:
             traj = sim.run(STANDING_S)
     except (SimulationError, ValueError):   # a config that cannot stand (or fit flat ground)
-        return (float("nan"),) * (2 * config.geometry.n_segments)
-    if traj.failed:
+        traj = None
+    if traj is None or traj.failed:
         return (float("nan"),) * (2 * config.geometry.n_segments)
     return tuple(float(x) for x in traj.cable_tension_n[-1])
 
@@ -222,7 +211,8 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
     l0_up = _events(traj, "liftoff", 0)
     foot0 = traj.foot_xz_m[:, 0, :]
     down_idx = np.searchsorted(t, l0_down[l0_down >= settle_s])
-    down_s = _surface_s(terrain, foot0[np.clip(down_idx, 0, len(t) - 1)]) if down_idx.size else np.array([])
+    down_s = (terrain.project(foot0[np.clip(down_idx, 0, len(t) - 1)])[0] if down_idx.size
+              else np.array([]))
     stride_lengths = np.diff(down_s)
     starts = l0_up[l0_up >= settle_s]
     periods = np.diff(starts)
@@ -238,7 +228,7 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
             durations.append(float(down[0] - t0))
     complete = len(durations)
 
-    com_s = _surface_s(terrain, traj.com_xz_m)
+    com_s = terrain.project(traj.com_xz_m)[0]
     distance = float(com_s[-1] - com_s[0]) if len(t) > 1 else 0.0
     if after.sum() > 1:
         ta, sa = t[after], com_s[after]
