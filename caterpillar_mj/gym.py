@@ -172,25 +172,20 @@ class CaterpillarEnv(gymnasium.Env):
             self._env = None
 
 
-def _batchable() -> tuple[str, ...]:
-    from .suite.batched import BATCHABLE_TASKS
-
-    return BATCHABLE_TASKS
-
-
 def register_all() -> list[str]:
     """Register every task of ``suite.SUITE`` not yet registered; returns all their ids."""
+    from .suite.batched import BATCHABLE_TASKS
+
     ids = []
     for task in suite.SUITE:
         gid = env_id(task)
         if gid not in gymnasium.registry:
             gymnasium.register(gid, entry_point=f"{__name__}:CaterpillarEnv",
                                vector_entry_point=(f"{__name__}:CaterpillarVectorEnv"
-                                                   if task in _batchable() else None),
+                                                   if task in BATCHABLE_TASKS else None),
                                kwargs={"task": task})
         ids.append(gid)
     return ids
-
 
 
 class CaterpillarVectorEnv(gymnasium.vector.VectorEnv):
