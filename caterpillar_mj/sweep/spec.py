@@ -144,10 +144,16 @@ def _duration(data: Mapping[str, Any]) -> float:
     return float(value)
 
 
-def _seeds(value: Any) -> list[int]:
+def _axis(value: Any, field: str) -> list:
+    """A swept value: a list (not empty), or any other value as a list of one."""
     values = value if isinstance(value, list) else [value]
     if not values:
-        raise SweepSpecError("seeds", "empty list")
+        raise SweepSpecError(field, "empty list")
+    return values
+
+
+def _seeds(value: Any) -> list[int]:
+    values = _axis(value, "seeds")
     for v in values:
         if isinstance(v, bool) or not isinstance(v, int) or v < 0:
             raise SweepSpecError("seeds", f"expected integers >= 0, got {v!r}")
@@ -184,12 +190,7 @@ def _terrain_grid(entry: Mapping[str, Any], field: str) -> list[tuple[str, Terra
     if not isinstance(params, Mapping):
         raise SweepSpecError(f"{field}.params", f"expected a mapping, got {params!r}")
     keys = list(params)
-    axes = []
-    for key in keys:
-        values = params[key] if isinstance(params[key], list) else [params[key]]
-        if not values:
-            raise SweepSpecError(f"{field}.params.{key}", "empty list")
-        axes.append(values)
+    axes = [_axis(params[key], f"{field}.params.{key}") for key in keys]
     out = []
     for values in itertools.product(*axes):
         chosen = dict(zip(keys, values))
@@ -208,11 +209,8 @@ def _override_grid(value: Any) -> list[dict[str, Any]]:
     for key, v in value.items():
         if not isinstance(key, str) or not (key.count(".") == 1 or key.startswith("sim.randomize.")):
             raise SweepSpecError(f"overrides.{key}", "keys are SECTION.KEY, e.g. strut.force_n")
-        values = v if isinstance(v, list) else [v]
-        if not values:
-            raise SweepSpecError(f"overrides.{key}", "empty list")
         keys.append(key)
-        axes.append(values)
+        axes.append(_axis(v, f"overrides.{key}"))
     return [dict(zip(keys, combo)) for combo in itertools.product(*axes)]
 
 
