@@ -16,13 +16,10 @@ from ..simulation import Simulation
 
 
 HOLD_ARMATURE = 1.0e3
-
 """Armature (kg, kg m^2) of the root joints: 0.2 N accelerates the held bar by 2e-4 m/s^2."""
 ISOMETRIC_ARMATURE = 1.0e5
-
 """Armature of the strut joints in the isometric test: the 0.27 N net pull moves the bar < 5 um in 2 s."""
 SLACK_FRACTION = 0.01
-
 """A cable counts as slack when its tension is below this fraction of F_s0 / 2."""
 RAMP_S = 0.3      # loads rise along a cubic over this time, so the lightly damped shear mode is not kicked
 HOLD_S = 0.9      # then stay constant; the axial/bending time constants are ~3C/(2K) ~ 20 ms
@@ -46,7 +43,8 @@ def segment_config(config: Config, **overrides) -> Config:
     return config.replace(**dotted)
 
 
-def _rig_hook(hold_anterior: bool) -> Callable[[mujoco.MjSpec], None]:
+def _rig_hook(hold_anterior: bool, then: Callable[[mujoco.MjSpec], None] | None
+              ) -> Callable[[mujoco.MjSpec], None]:
     def hook(spec: mujoco.MjSpec) -> None:
         for joint in names.ROOT_JOINTS:
             spec.joint(joint).armature = HOLD_ARMATURE
@@ -58,6 +56,8 @@ def _rig_hook(hold_anterior: bool) -> Callable[[mujoco.MjSpec], None]:
             foot = spec.geom(names.foot(j))
             foot.contype = 0
             foot.conaffinity = 0
+        if then is not None:
+            then(spec)
     return hook
 
 
@@ -95,14 +95,8 @@ class SegmentRig:
         if config.geometry.n_segments != 1:
             raise ValueError(f"geometry.n_segments: the rig needs 1 segment, got "
                              f"{config.geometry.n_segments}")
-        own = _rig_hook(hold_anterior)
-
-        def hook(spec):
-            own(spec)
-            if spec_hook is not None:
-                spec_hook(spec)
-
-        self.sim = Simulation(config, high_level=None, spec_hook=hook)
+        self.sim = Simulation(config, high_level=None,
+                              spec_hook=_rig_hook(hold_anterior, spec_hook))
         self.law = self.sim.low.law
         self.release_grips()
         self.rest_direction_xz = self.strut_direction_xz()
@@ -162,17 +156,12 @@ class SegmentRig:
 
     def _sample(self, rows: dict[str, list]) -> None:
         s = self.sim.state()
-        rows["time_s"].append(s.time_s)
-        rows["strut_length_m"].append(s.strut_length_m[0])
-        rows["bending_rad"].append(s.bending_rad[0])
-        rows["shear_rad"].append(s.shear_rad[0])
-        rows["top_length_m"].append(s.cable_length_m[0])
-        rows["bottom_length_m"].append(s.cable_length_m[1])
-        rows["top_tension_n"].append(s.cable_tension_n[0])
-        rows["bottom_tension_n"].append(s.cable_tension_n[1])
-        rows["internal_torque_n_m"].append(s.internal_torque_n_m[0])
-        rows["area_m2"].append(s.area_m2)
-        rows["filtered_command"].append(s.cable_filtered_command.copy())
+        values = (s.time_s, s.strut_length_m[0], s.bending_rad[0], s.shear_rad[0],
+                  s.cable_length_m[0], s.cable_length_m[1], s.cable_tension_n[0],
+                  s.cable_tension_n[1], s.internal_torque_n_m[0], s.area_m2,
+                  s.cable_filtered_command.copy())
+        for row, value in zip(rows.values(), values, strict=True):   # Sample's field order
+            row.append(value)
 
 
 def ramp(amplitude: float, start_s: float = 0.0, ramp_s: float = RAMP_S) -> Callable[[float], float]:
@@ -195,24 +184,21 @@ def torque_load(torque_n_m: float, **kw):
     return lambda t, rig: ((0.0, 0.0), f(t))
 
 
+def _across(force_n: float, u: np.ndarray) -> tuple[tuple[float, float], float]:
+    """A force ``force_n`` (N) along the unit vector ``u`` (x, z) turned by -90 deg; no torque."""
+    return (force_n * u[1], -force_n * u[0]), 0.0
+
+
 def normal_load(force_n: float, **kw):
     """Force ``force_n`` (N) normal to the current strut direction (u turned by -90 deg)."""
     f = ramp(force_n, **kw)
-
-    def load(t, rig):
-        u = rig.strut_direction_xz()
-        return (f(t) * u[1], -f(t) * u[0]), 0.0
-    return load
+    return lambda t, rig: _across(f(t), rig.strut_direction_xz())
 
 
 def lateral_load(force_n: float, **kw):
     """Force ``force_n`` (N) normal to the strut's rest direction (turned by -90 deg; a dead load)."""
     f = ramp(force_n, **kw)
-
-    def load(t, rig):
-        u = rig.rest_direction_xz
-        return (f(t) * u[1], -f(t) * u[0]), 0.0
-    return load
+    return lambda t, rig: _across(f(t), rig.rest_direction_xz)
 
 
 def is_slack(top_tension_n, bottom_tension_n, law: laws.ElementLaw) -> bool:

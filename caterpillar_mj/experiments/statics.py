@@ -14,13 +14,10 @@ from .rig import (HOLD_S, RAMP_S, Sample, SegmentRig, axial_load, normal_load, s
 
 
 OVERLOAD_FACTOR = 1.25
-
 """The overload run loads the segment to this multiple of the analytic load limit."""
 LOAD_FRACTION = 0.4
-
 """Nominal axial load and bending torque as a fraction of the analytic load limit."""
 BENDING_FORCE_FRACTION = 0.2
-
 """Nominal bending force as a fraction of its limit F_s0 b / L0. It also shears the segment by
 beta ~ F s / (2 K_M): 0.2 rad here with the default K_M. Eq. 6.17 assumes negligible shear
 (thesis 6.3, item 2); measured with the default K_M, theta exceeds it by 3 % at 0.2 of the
