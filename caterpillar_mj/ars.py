@@ -106,6 +106,7 @@ class Policy:
     count: int = 0
 
     def act(self, obs: np.ndarray, time_s: float, weights: np.ndarray | None = None) -> np.ndarray:
+        """The action at observation ``obs`` and time ``time_s`` (s); ``weights`` replace M."""
         z = features(obs, time_s, self.mean, self.std)
         u = np.clip((self.weights if weights is None else weights) @ z, -1.0, 1.0)
         return 0.5 * (self.high + self.low) + 0.5 * (self.high - self.low) * u
@@ -193,11 +194,8 @@ def rollout(env, policy: Policy, weights: np.ndarray | None, seed: int,
         raw = raw_features(obs, info["time_s"])
         fsum += raw
         fsq += raw * raw
-        z = np.concatenate([np.clip((raw - policy.mean) / policy.std, -FEATURE_CLIP,
-                                    FEATURE_CLIP), [1.0]])
-        u = np.clip((policy.weights if weights is None else weights) @ z, -1.0, 1.0)
-        action = 0.5 * (policy.high + policy.low) + 0.5 * (policy.high - policy.low) * u
-        obs, reward, terminated, truncated, info = env.step(action)
+        obs, reward, terminated, truncated, info = env.step(
+            policy.act(obs, info["time_s"], weights))
         total += reward
         steps += 1
         if frame is not None:
@@ -363,8 +361,7 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
             evaluation = results[-1]
             returns = np.array([r.ret for r in results[:-1]])
             rows.append((it, (it - first + 1) * len(jobs), float(returns.mean()),
-                         float(returns.max()),
-                         evaluation.ret, evaluation.velocity_m_s,
+                         float(returns.max()), evaluation.ret, evaluation.velocity_m_s,
                          time.perf_counter() - t_start))
             policy.save(out / "policy.npz")
             _write_progress(out / "progress.csv", rows)
