@@ -82,15 +82,12 @@ def scene_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
 def write_models(config: Config | None = None, out: str | os.PathLike | None = None) -> list[pathlib.Path]:
     """Write ``caterpillar.xml`` (robot only), one ``scene_<terrain>.xml`` per terrain
     (default parameters), each of which includes the robot file (:func:`scene_xml`), and
-    ``caterpillar.yaml`` (:func:`config_yaml`) into ``out`` (default :data:`MODELS_DIR`).
-
-    Returns:
-        The paths written.
+    ``caterpillar.yaml`` (:func:`config_yaml`) into ``out`` (default :data:`MODELS_DIR`);
+    returns the paths written.
     """
     config = config or default_config()
     out = pathlib.Path(out) if out is not None else MODELS_DIR
     out.mkdir(parents=True, exist_ok=True)
-    written = []
     with mjcb.suspended():   # to_xml compiles
         files = {ROBOT_FILE: build_spec(config, "flat", robot_only=True).to_xml()}
     for name in TERRAINS:
@@ -99,8 +96,4 @@ def write_models(config: Config | None = None, out: str | os.PathLike | None = N
     for name in builtin_configs():   # copies of the other built-in configs (e.g. manduca.yaml)
         if name != DEFAULT_CONFIG:
             files[f"{name}.yaml"] = _CONFIGS.joinpath(f"{name}.yaml").read_text()
-    for fname, text in files.items():
-        path = out / fname
-        fileio.atomic_write(path, text)
-        written.append(path)
-    return written
+    return [fileio.atomic_write(out / fname, text) for fname, text in files.items()]

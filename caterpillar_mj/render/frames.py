@@ -209,15 +209,8 @@ class TrajectoryRenderer:
 
 def render_frames(trajectory: Trajectory, width: int = 640, height: int = 480, fps: int = 30,
                   camera: str = DEFAULT_CAMERA, overlay: bool = True) -> list[np.ndarray]:
-    """All frames of ``trajectory`` in memory, each (height, width, 3) uint8.
-
-    Args:
-        trajectory: the recording.
-        width, height: frame size (pixels, even).
-        fps: frames per second of trajectory time.
-        camera: one of :data:`CAMERAS`.
-        overlay: draw time, stride, terrain and legend.
-    """
+    """All frames of ``trajectory`` in memory, each (height, width, 3) uint8; the options are
+    those of :class:`VideoOptions` (size in pixels, even; ``fps`` per second of trajectory time)."""
     options = VideoOptions(width, height, fps, camera, overlay)
     with TrajectoryRenderer(trajectory, options) as renderer:
         return list(renderer.frames())

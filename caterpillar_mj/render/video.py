@@ -17,18 +17,12 @@ from .options import RenderError, VIDEO_SUFFIX, VideoOptions, validate_video_pat
 
 
 def write_video(frames: Iterable[np.ndarray], path: "str | os.PathLike", fps: int) -> int:
-    """Write frames to an ``.mp4`` through a hidden temporary file in the same folder.
+    """Write ``frames`` ((height, width, 3) uint8, all one size, even width and height) to the
+    ``.mp4`` ``path`` at ``fps`` frames per second; returns how many were written.
 
-    The temporary file is renamed to ``path`` only once every frame is encoded; on any
-    error (or interrupt) it is removed, so ``path`` is either complete or untouched.
-
-    Args:
-        frames: (height, width, 3) uint8 frames, all the same size (even width and height).
-        path: output ``.mp4``.
-        fps: frames per second.
-
-    Returns:
-        The number of frames written.
+    Through a hidden temporary file in the same folder, renamed to ``path`` only once every
+    frame is encoded; on any error (or interrupt) it is removed, so ``path`` is either
+    complete or untouched.
     """
     import mediapy
 
@@ -55,18 +49,9 @@ def write_video(frames: Iterable[np.ndarray], path: "str | os.PathLike", fps: in
 def render_trajectory_to_file(trajectory: Trajectory, path: "str | os.PathLike", width: int = 640,
                               height: int = 480, fps: int = 30, camera: str = DEFAULT_CAMERA,
                               overlay: bool = True) -> pathlib.Path:
-    """Render ``trajectory`` to an ``.mp4`` video at ``path`` (written atomically).
-
-    Args:
-        trajectory: the recording.
-        path: output file, ``.mp4``; its folder must exist.
-        width, height: frame size (pixels, even).
-        fps: frames per second; the video plays in real time.
-        camera: one of :data:`CAMERAS` (default ``follow``).
-        overlay: draw time, stride, terrain and legend.
-
-    Returns:
-        The path written.
+    """Render ``trajectory`` to the ``.mp4`` video ``path`` (its folder must exist; written
+    atomically) and return ``path``. The options are those of :class:`VideoOptions` (size in
+    pixels, even; at ``fps`` frames per second the video plays in real time).
 
     Raises:
         RenderError: bad arguments (nothing is written).
