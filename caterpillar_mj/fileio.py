@@ -78,16 +78,13 @@ def _temporary_name(path: pathlib.Path, suffix: str) -> pathlib.Path:
 
 def atomic_write(path: str | os.PathLike, content: "str | bytes | Callable[[pathlib.Path], Any]",
                  suffix: str = TMP_SUFFIX) -> pathlib.Path:
-    """Write ``path`` atomically.
+    """Write ``path`` atomically; returns it as a :class:`pathlib.Path`.
 
     Args:
         path: the destination file.
         content: text (written as UTF-8), bytes, or a callable given the temporary file's
             path that writes it (for ``numpy.savez``, ``Figure.savefig``, a video writer).
         suffix: how the temporary file's name ends (see :func:`atomic_path`).
-
-    Returns:
-        ``path`` as a :class:`pathlib.Path`.
     """
     path = pathlib.Path(path)
     with atomic_path(path, suffix) as tmp:

@@ -41,10 +41,8 @@ def single_segment_lengths(l1_m, l2_m, target_angle_rad, bar_length_m, leg_lengt
     """Appendix B single-segment algorithm: new cable lengths for a target segment angle.
 
     The feet are pinned a distance d = L2 + 2 h cos(alpha) apart; the segment is an isosceles
-    trapezoid. For the target alpha': L1' = d - 2 (h + b) cos(alpha'), L2' = d - 2 h cos(alpha').
-
-    Returns:
-        (L1', L2') in metres.
+    trapezoid. For the target alpha': L1' = d - 2 (h + b) cos(alpha'), L2' = d - 2 h cos(alpha');
+    returns (L1', L2') in metres.
     """
     b, h = bar_length_m, leg_length_m
     alpha = segment_angle_rad(l1_m, l2_m, b)

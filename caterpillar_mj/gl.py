@@ -95,10 +95,8 @@ def _one_line(text: str) -> str:
 
 
 def draw_one_frame() -> str:
-    """Draw one 8x8 frame with the backend mujoco was imported with.
-
-    Returns:
-        The OpenGL renderer string (``unknown`` if the driver does not say).
+    """Draw one 8x8 frame with the backend mujoco was imported with; returns the OpenGL
+    renderer string (``unknown`` if the driver does not say).
 
     Raises:
         Exception: whatever the backend raises (ImportError, RuntimeError, mujoco.FatalError).

@@ -25,11 +25,8 @@ _STREAM = 0x72616E64   # "rand"
 
 
 def draw(config: Config, seed: int) -> tuple[Config, float]:
-    """The run's config and initial strut-length noise (std, m) for ``seed``.
-
-    Returns:
-        (config, initial_noise_m): unchanged and 0 when ``sim.randomize.enabled`` is false.
-    """
+    """The run's config and initial strut-length noise (std, m) for ``seed``: ``config``
+    unchanged and 0 when ``sim.randomize.enabled`` is false."""
     r = config.sim.randomize
     if not r.enabled:
         return config, 0.0

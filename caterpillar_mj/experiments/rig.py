@@ -132,15 +132,13 @@ class SegmentRig:
     def run(self, duration_s: float,
             load: Callable[[float, "SegmentRig"], tuple[tuple[float, float], float]] | None = None
             ) -> Sample:
-        """Step ``duration_s``, updating the load every control period and sampling the state.
+        """Step ``duration_s`` (s), updating the load every control period; returns the state
+        sampled at the end of every control period.
 
         Args:
             duration_s: simulated time (s).
             load: ``load(t, rig) -> ((Fx, Fz) [N], My [N m])`` evaluated at the start of every
                 control period; None keeps the current ``xfrc_applied``.
-
-        Returns:
-            The state sampled at the end of every control period.
         """
         sim = self.sim
         chunk = sim.steps_per_control

@@ -1,6 +1,7 @@
 """The static experiments of thesis chapter 6: ``equilibrium`` (no load), ``axial``
 (compression), ``bending-torque`` and ``bending-force``, each settled shape compared with
-:mod:`caterpillar_mj.geometry`, plus the overload check of thesis 6.3.2."""
+:mod:`caterpillar_mj.geometry`, plus the overload check of thesis 6.3.2. Each takes the model's
+``config`` and makes it one segment without gravity (:func:`segment_config`)."""
 
 from __future__ import annotations
 
@@ -56,7 +57,6 @@ def equilibrium(config: Config, commands: tuple[float, float] = (0.5, 0.3),
     M = 0 (6.14), taking cf from the command filter at the measurement time.
 
     Args:
-        config: parameters (made one-segment and gravity-free by :func:`segment_config`).
         commands: (top, bottom) cable commands in [0, 1].
         duration_s: settling time (s).
     """
@@ -105,7 +105,6 @@ def axial(config: Config, load_fraction: float = LOAD_FRACTION,
     cables go slack.
 
     Args:
-        config: parameters (made one-segment and gravity-free by :func:`segment_config`).
         load_fraction: the load as a fraction of the limit F_s0.
         force_n: the load (N); overrides ``load_fraction`` when given.
     """
@@ -143,15 +142,13 @@ def axial(config: Config, load_fraction: float = LOAD_FRACTION,
 
 
 def _bending_comparison(config: Config, load, overload, theta: float):
-    """Settle under ``load`` and compare with the bent-segment prediction at angle ``theta``.
+    """Settle under ``load`` and compare with the bent-segment prediction at angle ``theta``:
+    (sample, measured, predicted, tolerance), the dicts with the same keys.
 
     Prediction (eq. 6.18): s = L0, cable lengths L0 +- b sin(theta/2), tensions
     F_s0/2 -+ K b sin(theta/2); a cable goes slack under ``load`` only where a predicted
     tension is <= 0, and always under ``overload``. Tolerance: 10 % of the length change
     (lengths), of theta (angle) and of K times the length change (tensions).
-
-    Returns:
-        (sample, measured, predicted, tolerance), the dicts with the same keys.
     """
     rest, k, law = _stance(config)
     b = config.geometry.bar_length_m
@@ -188,7 +185,6 @@ def bending_torque(config: Config, load_fraction: float = LOAD_FRACTION,
     cable (M > 0) goes slack.
 
     Args:
-        config: parameters (made one-segment and gravity-free by :func:`segment_config`).
         load_fraction: the torque as a fraction of the limit F_s0 b / 2.
         torque_n_m: the torque (N m); overrides ``load_fraction`` when given.
     """
@@ -221,7 +217,6 @@ def bending_force(config: Config, load_fraction: float = BENDING_FORCE_FRACTION,
     K_M the segment also shears, beta ~ F s/(2 K_M) (docs/equations.md section 5).
 
     Args:
-        config: parameters (made one-segment and gravity-free by :func:`segment_config`).
         load_fraction: the force as a fraction of the small-angle limit F_s0 b / L0 (see
             :data:`BENDING_FORCE_FRACTION` for why the default is lower than for the others).
         force_n: the force (N); overrides ``load_fraction`` when given.

@@ -33,11 +33,8 @@ def _moving_average(x: np.ndarray, window: int) -> np.ndarray:
 
 
 def body_boxes_xz(model: mujoco.MjModel, index: ModelIndex, qpos: np.ndarray) -> np.ndarray:
-    """Bounding boxes of the body (bar ends and feet) in world x-z, one per qpos row.
-
-    Returns:
-        (T, 4) array of (x_min, x_max, z_min, z_max) in metres.
-    """
+    """Bounding boxes of the body (bar ends and feet) in world x-z, one per qpos row: (T, 4)
+    rows of (x_min, x_max, z_min, z_max) in metres."""
     data = mujoco.MjData(model)
     sites = np.concatenate([index.bar_top_site, index.bar_bottom_site, index.foot_site])
     boxes = np.empty((len(qpos), 4))

@@ -73,11 +73,8 @@ def load_batched(task_name: str, num_worlds: int, **kwargs):
 
 
 def register_with_dm_control() -> bool:
-    """Add domain ``caterpillar`` to ``dm_control.suite`` (idempotent; done on import).
-
-    Returns:
-        True if registered; False (with a warning) if dm-control's internals have changed.
-    """
+    """Add domain ``caterpillar`` to ``dm_control.suite`` (idempotent; done on import): True
+    if registered; False (with a warning) if dm-control's internals have changed."""
     needed = ("_DOMAINS", "_get_tasks", "_get_tasks_by_domain")
     if not all(hasattr(_dm_suite, name) for name in needed):
         warnings.warn("dm_control.suite has no _DOMAINS registry in this version: the "

@@ -43,7 +43,8 @@ class SweepResult:
 def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike, workers: int = 1,
               backend: str = "local", scheduler: str | None = None, progress: bool = True,
               retry_failed: bool = False) -> SweepResult:
-    """Run every unfinished run of ``spec`` and rebuild the table and the plot.
+    """Run every unfinished run of ``spec`` and rebuild the table and the plot (what was done:
+    a :class:`SweepResult`).
 
     Args:
         spec: a :class:`SweepSpec` or the path of a spec file.
@@ -56,9 +57,6 @@ def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike,
         scheduler: address of a running Dask scheduler (``dask`` backend only).
         progress: show a progress bar (tqdm, on stderr).
         retry_failed: also rerun runs recorded as failed or errored.
-
-    Returns:
-        A :class:`SweepResult`.
 
     Raises:
         SweepSpecError: a bad spec or backend option.
