@@ -155,8 +155,6 @@ def raw_features(obs: np.ndarray, time_s: float) -> np.ndarray:
     return np.concatenate([obs, clock])
 
 
-# --- episodes -------------------------------------------------------------------------------
-
 @dataclasses.dataclass
 class Episode:
     """One rollout: return, steps, velocity along the surface (m/s, start to end), why it
@@ -242,8 +240,6 @@ class _Runner:
             self.pool.close()
             self.pool.join()
 
-
-# --- training -------------------------------------------------------------------------------
 
 PROGRESS_COLUMNS = ("iteration", "episodes", "mean_return", "max_return", "policy_return",
                     "policy_velocity_m_s", "wall_s")
@@ -384,8 +380,6 @@ def _write_progress(path: pathlib.Path, rows) -> None:
         w.writerow([row[0], row[1]] + [f"{x:.6g}" for x in row[2:]])
     fileio.atomic_write(path, buf.getvalue())
 
-
-# --- evaluation -----------------------------------------------------------------------------
 
 @dataclasses.dataclass
 class Evaluation:

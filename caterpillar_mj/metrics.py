@@ -285,7 +285,6 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
         mask = stages[stage]
         return float(com_h[mask].mean()) if mask.any() else float("nan")
 
-    seg_mean = lambda key: _mean([row[key] for row in per_segment])
     metrics = {
         "stride_length_m": _mean(stride_lengths),
         "stride_duration_s": _mean(durations),
@@ -293,13 +292,9 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
         "velocity_m_s": velocity,
         "distance_m": distance,
         "strides": int(complete),
-        "stance_length_m": seg_mean("stance_length_m"),
-        "min_swing_length_m": seg_mean("min_swing_length_m"),
-        "length_change": seg_mean("length_change"),
-        "stance_time_s": seg_mean("stance_time_s"),
-        "swing_time_s": seg_mean("swing_time_s"),
-        "step_time_s": seg_mean("step_time_s"),
-        "duty_factor": seg_mean("duty_factor"),
+        **{key: _mean([row[key] for row in per_segment])   # means over the segments
+           for key in ("stance_length_m", "min_swing_length_m", "length_change", "stance_time_s",
+                       "swing_time_s", "step_time_s", "duty_factor")},
         "area_change": float((area.max() - area.min()) / area.max()),
         "cable_force_change": float(np.abs(h3_extremes - rest).max() / rest),
         "cable_force_change_standing": float(np.max(np.abs(h3_extremes - standing) / standing)),

@@ -132,14 +132,9 @@ class SegmentRig:
     def run(self, duration_s: float,
             load: Callable[[float, "SegmentRig"], tuple[tuple[float, float], float]] | None = None
             ) -> Sample:
-        """Step ``duration_s`` (s), updating the load every control period; returns the state
-        sampled at the end of every control period.
-
-        Args:
-            duration_s: simulated time (s).
-            load: ``load(t, rig) -> ((Fx, Fz) [N], My [N m])`` evaluated at the start of every
-                control period; None keeps the current ``xfrc_applied``.
-        """
+        """Step ``duration_s`` (s) with the load ``load(t, rig) -> ((Fx, Fz) [N], My [N m])``
+        set at the start of every control period (None keeps the current ``xfrc_applied``);
+        returns the state sampled at the end of every control period."""
         sim = self.sim
         chunk = sim.steps_per_control
         n = max(1, int(round(duration_s / (chunk * sim.config.sim.timestep_s))))

@@ -156,7 +156,6 @@ class TrajectoryRenderer:
                 raise RenderError(f"trajectory: {field} rows have shape {tuple(have)}, but its model "
                                   f"needs {want} (config or terrain changed?)")
 
-    # --- lifecycle ---
     def close(self) -> None:
         """Free the OpenGL context (explicitly: OSMesa complains if left to exit)."""
         renderer, self._renderer = getattr(self, "_renderer", None), None
@@ -169,7 +168,6 @@ class TrajectoryRenderer:
     def __exit__(self, *exc) -> None:
         self.close()
 
-    # --- frames ---
     def frame_times_s(self) -> np.ndarray:
         """Times (s) of the frames at ``options.fps``."""
         return frame_times_s(self.trajectory.time_s, self.options.fps)

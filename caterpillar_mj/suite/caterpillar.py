@@ -43,8 +43,6 @@ def get_model_and_assets(config: Config | None = None, terrain: "str | Terrain" 
     return build_xml(config, terrain), {}
 
 
-# --- task factories -------------------------------------------------------------------------
-
 def _hard_ground(terrain: str, time_limit, random, environment_kwargs, action_mode, config):
     """A hard-ground task (docs/terrains.md): an integer seed drawn from ``random`` (an
     integer is used as is) picks the rough profile and, with ``sim.randomize.enabled``, the

@@ -127,14 +127,15 @@ def write_summary_plot(rows: Sequence[Mapping[str, str]], path: str | os.PathLik
     n_panels = 2 if len(angles) >= 2 else 1
     fig, axes = plt.subplots(1, n_panels, figsize=(5.5 * n_panels, 4.0), squeeze=False)
     ax = axes[0, 0]
+    spread = {row["terrain"]: row for row in terrain_spread(rows)}
     for x, terrain in enumerate(terrains):
         mine = [r for r in rows if r["terrain"] == terrain]
         ok = [float(r["velocity_m_s"]) * 1e3 for r in mine
               if r["status"] == STATUS_OK and r["velocity_m_s"]]
         if ok:
-            mean = sum(ok) / len(ok)
-            std = math.sqrt(sum((v - mean) ** 2 for v in ok) / (len(ok) - 1)) if len(ok) > 1 else 0.0
-            ax.bar(x, mean, yerr=std, capsize=3, color="tab:green", alpha=0.6)
+            std = spread[terrain]["velocity_std_mm_s"] if len(ok) > 1 else 0.0
+            ax.bar(x, spread[terrain]["velocity_mean_mm_s"], yerr=std, capsize=3,
+                   color="tab:green", alpha=0.6)
             ax.plot([x] * len(ok), ok, "k.", ms=4)
         bad = [r for r in mine if r["status"] != STATUS_OK]
         if bad:
