@@ -23,31 +23,24 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not value > 0 or value != value or value == float("inf"):
-        raise argparse.ArgumentTypeError(f"must be a positive finite number, got {text!r}")
-    return value
-
-
-def _int_at_least(lo: int, what: str):
-    """An argparse type: an integer >= ``lo`` (``what`` names the range in the message)."""
-    def parse(text: str) -> int:
+def _checked(kind: type, noun: str, ok, what: str):
+    """An argparse type: ``kind(text)`` (else "expected ``noun``"), refused unless ``ok`` of it
+    (``what`` names the range in the message)."""
+    def parse(text: str):
         try:
-            value = int(text)
+            value = kind(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
-        if value < lo:
+            raise argparse.ArgumentTypeError(f"expected {noun}, got {text!r}") from None
+        if not ok(value):
             raise argparse.ArgumentTypeError(f"must be {what}, got {text!r}")
         return value
     return parse
 
 
-_positive_int = _int_at_least(1, "a positive integer")
-_nonneg_int = _int_at_least(0, ">= 0")
+_positive_float = _checked(float, "a number", lambda v: 0 < v < float("inf"),
+                           "a positive finite number")
+_positive_int = _checked(int, "an integer", lambda v: v >= 1, "a positive integer")
+_nonneg_int = _checked(int, "an integer", lambda v: v >= 0, ">= 0")
 
 
 def _config_args(p: argparse.ArgumentParser) -> None:

@@ -83,10 +83,7 @@ def child_env(backend: str) -> dict[str, str]:
     ``PYOPENGL_PLATFORM`` is set too: importing mujoco's EGL module sets it to ``egl``
     in this process's environment, and a child would inherit that.
     """
-    env = dict(os.environ)
-    env["MUJOCO_GL"] = backend
-    env["PYOPENGL_PLATFORM"] = backend
-    return env
+    return {**os.environ, "MUJOCO_GL": backend, "PYOPENGL_PLATFORM": backend}
 
 
 def _one_line(text: str) -> str:

@@ -279,12 +279,6 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
     detached = bool((~locked_any).any() or off_surface(height, bar).any())
 
     com_h = np.abs(height)
-    stages = stage_masks(traj, settle_s)
-
-    def stage_mean(stage):
-        mask = stages[stage]
-        return float(com_h[mask].mean()) if mask.any() else float("nan")
-
     metrics = {
         "stride_length_m": _mean(stride_lengths),
         "stride_duration_s": _mean(durations),
@@ -301,9 +295,8 @@ def compute_metrics(traj: Trajectory, terrain: "str | Terrain | None" = None,
         "max_legs_lifted": int(lifted.max()),
         "max_segments_contracting": int(contracting.max()),
         "detached": detached,
-        "com_height_stage1_m": stage_mean(1),
-        "com_height_stage2_m": stage_mean(2),
-        "com_height_stage3_m": stage_mean(3),
+        **{f"com_height_stage{stage}_m": float(com_h[mask].mean()) if mask.any() else float("nan")
+           for stage, mask in stage_masks(traj, settle_s).items()},
         "com_height_range_m": float(np.ptp(com_h[after])) if after.any() else float("nan"),
     }
     metrics["stride_lengths_m"] = [float(x) for x in stride_lengths]

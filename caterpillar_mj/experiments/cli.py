@@ -19,11 +19,9 @@ RUNNERS: Mapping[str, Callable[[Config], ExperimentResult]] = {
 
 def run_experiment(name: str, config: Config) -> ExperimentResult:
     """Run the experiment called ``name`` (one of :data:`EXPERIMENTS`) with its default load."""
-    try:
-        runner = RUNNERS[name]
-    except KeyError:
-        raise ValueError(f"experiment: {name!r} is not one of {', '.join(EXPERIMENTS)}") from None
-    return runner(config)
+    if name not in RUNNERS:
+        raise ValueError(f"experiment: {name!r} is not one of {', '.join(EXPERIMENTS)}")
+    return RUNNERS[name](config)
 
 
 def cli_segment(args, config: Config) -> int:
