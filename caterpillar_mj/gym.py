@@ -13,19 +13,13 @@ Every task of :data:`caterpillar_mj.suite.SUITE` is registered, its name in Came
 ``crawl`` -> ``caterpillar_mj/Crawl-v0``, ``climb_vertical`` -> ``ClimbVertical-v0``,
 and so on; :func:`register_all` registers tasks added to ``SUITE`` after this import.
 :class:`CaterpillarEnv` wraps the dm-control environment of :func:`caterpillar_mj.suite.load`
-(same physics, actions, reward and termination) and changes only the interface:
-
-* action: a ``Box`` with the bounds of the dm-control action spec (hierarchy ``[-1, 1]^2``:
-  frequency, amplitude; direct ``[0, 1]^(3N+1)``: cable and leg commands);
-* observation: a flat float64 ``Box``, the dm-control observation dict's arrays
-  concatenated in its order (:attr:`CaterpillarEnv.observation_layout` gives each key's
-  slice; the table is in docs/suite.md);
-* ``terminated`` when the dm-control episode ends with discount 0 (detached, simulation
-  failure: ``info["termination_reason"]``), ``truncated`` when it ends at the time limit;
-* ``reset(seed=s)`` reseeds the task's ``RandomState`` with ``s``: the same seed and
-  actions give the same episode;
-* ``render_mode="rgb_array"``: ``render()`` returns an (height, width, 3) uint8 frame of
-  the tracking camera.
+(same physics, actions, reward and termination) and changes only the interface, as
+docs/suite.md tables it: the action a ``Box`` of the dm-control spec's bounds; the
+observation one flat float64 ``Box`` (:attr:`CaterpillarEnv.observation_layout` gives each
+key's slice); ``terminated`` at an end with discount 0 (detached, simulation failure:
+``info["termination_reason"]``), ``truncated`` at the time limit; ``reset(seed=s)`` reseeds
+the task (the same seed and actions give the same episode); ``render()`` (``render_mode=
+"rgb_array"``) an (height, width, 3) uint8 frame of the tracking camera.
 """
 
 from __future__ import annotations

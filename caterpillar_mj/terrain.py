@@ -95,17 +95,13 @@ class Piece:
 
     def nearest(self, points_xz: np.ndarray, extend_before: bool = False,
                 extend_after: bool = False) -> np.ndarray:
-        """Arc length from the start (m) of the nearest point of the piece to each point.
+        """Arc length from the start (m) of the nearest point of the piece to each of
+        ``points_xz`` ((n, 2), m).
 
         Exact for lines and arcs. The result is clipped to ``[0, length_m]`` except where
-        ``extend_before`` / ``extend_after`` let a straight piece continue beyond its ends
-        (the first and last pieces of a terrain), so that arc length stays continuous and
-        monotonic past the modelled surface.
-
-        Args:
-            points_xz: (n, 2) points (m).
-            extend_before: a straight piece may return ds < 0.
-            extend_after: a straight piece may return ds > length_m.
+        ``extend_before`` (ds < 0) / ``extend_after`` (ds > length_m) let a straight piece
+        continue beyond its ends (the first and last pieces of a terrain), so that arc length
+        stays continuous and monotonic past the modelled surface.
         """
         a0, k = self.start_angle_rad, self.curvature_1_m
         rel = points_xz - np.asarray(self.start_xz)
@@ -352,15 +348,12 @@ class Terrain:
         """Boxes tiling the surface: (centre xz [m], tangent angle [rad], half length [m]).
 
         Each box has its face on the surface and its body behind it (away from the normal).
-        A straight piece is one box; an arc is split into chords whose top faces meet at
-        points of the arc, so the faces form a closed polyline (no crack), and which are
-        short enough that a chord departs from the arc by at most ``max_sagitta_m``
-        (sagitta = chord^2 / (8 R)). The default 2 um is a fifth of the 10 um contact
-        width and keeps a grip pinned on the exact arc from pressing into the chord box.
-
-        Args:
-            max_box_length_m: longest chord on an arc (m).
-            max_sagitta_m: largest gap between a chord and its arc (m).
+        A straight piece is one box; an arc is split into chords (at most
+        ``max_box_length_m`` long, m) whose top faces meet at points of the arc, so the faces
+        form a closed polyline (no crack), and which are short enough that a chord departs from
+        the arc by at most ``max_sagitta_m`` (m; sagitta = chord^2 / (8 R)). The default 2 um is
+        a fifth of the 10 um contact width and keeps a grip pinned on the exact arc from pressing
+        into the chord box.
         """
         boxes = []
         for piece in self.pieces:

@@ -24,10 +24,8 @@ Colours:
     feet (``foot_j``): green locked, amber lowering (locking enabled), light grey free.
 
 Cameras (``camera=``):
-    ``follow`` (default): a free camera from the -y side that follows the smoothed
-        body and zooms to fit it, looking slightly down at a floor and up at a
-        ceiling (normal of the surface under the centre of mass); works on every
-        terrain (:class:`FollowCamera`).
+    ``follow`` (default): :class:`FollowCamera`, a free camera from the -y side that
+        keeps the body in view on every terrain.
     ``track``: the model's camera that follows the centre of mass at a fixed offset.
     ``side``: the model's fixed camera at the start.
 

@@ -40,11 +40,9 @@ def run_task(task: Mapping[str, Any]) -> dict:
         if result.trajectory.failed:
             record["status"], record["error"] = STATUS_FAILED, result.trajectory.error
     except Exception as exc:   # recorded, never fatal to the sweep
-        record["status"] = STATUS_ERROR
-        record["error"] = f"{type(exc).__name__}: {exc}"
-        record["traceback"] = traceback.format_exc(limit=8)
-    record["wall_s"] = time.perf_counter() - t0
-    record["pid"] = os.getpid()
+        record.update(status=STATUS_ERROR, error=f"{type(exc).__name__}: {exc}",
+                      traceback=traceback.format_exc(limit=8))
+    record.update(wall_s=time.perf_counter() - t0, pid=os.getpid())
     return record
 
 
