@@ -221,7 +221,6 @@ class _Runner:
     """Runs episode jobs in order, in ``workers`` processes (1: in this process)."""
 
     def __init__(self, task: str, action_mode: str, episode_s: float, workers: int):
-        self.workers = workers
         if workers == 1:
             _worker_init(task, action_mode, episode_s)
             self.pool = None
@@ -331,10 +330,8 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
         for it in range(first, first + iterations):
             deltas = rng.standard_normal((hyper.directions,) + policy.weights.shape)
             seeds = rng.integers(0, HELD_OUT_SEED_BASE, hyper.directions)
-            jobs = []
-            for d, s in zip(deltas, seeds):
-                jobs += [(policy, policy.weights + hyper.noise * d, int(s)),
-                         (policy, policy.weights - hyper.noise * d, int(s))]
+            jobs = [(policy, policy.weights + sign * hyper.noise * d, int(s))   # M +- nu delta
+                    for d, s in zip(deltas, seeds) for sign in (1.0, -1.0)]
             jobs.append((policy, None, int(seed) % HELD_OUT_SEED_BASE))
             results = runner.map(jobs)
             score = (lambda r: r.ret) if hyper.objective == "return" else (lambda r: r.progress)

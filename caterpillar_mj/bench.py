@@ -343,8 +343,7 @@ def format_comparison(res: dict[str, Any]) -> str:
              f"{res['crawl_s']:g} s simulated, medians (ratio: of each repeat's pair).", "",
              "| measure | this | baseline | this / baseline |", "|---|---|---|---|"]
     for k, label in SIDE_BY_SIDE_KEYS.items():
-        pct = k.endswith("share")
-        fmt = (lambda v: f"{100 * v:.1f} %") if pct else (lambda v: f"{v:.2f}")
+        fmt = (lambda v: f"{100 * v:.1f} %") if k.endswith("share") else (lambda v: f"{v:.2f}")
         lines.append(f"| {label} | {fmt(res['this'][k])} | {fmt(res['other'][k])} | "
                      f"{res['ratio'][k]:.3f} |")
     return "\n".join(lines)

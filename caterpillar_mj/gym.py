@@ -111,7 +111,7 @@ class CaterpillarEnv(gymnasium.Env):
         self._env.task.random.seed(np.random.SeedSequence().generate_state(1)[0])
         (self.action_names, self.action_space, self.observation_layout,
          self.observation_space) = _spaces(self._env.action_spec(), self._env.observation_spec())
-        self._last_time_step = None
+        self._last_obs = None
 
     @property
     def dm_env(self):
@@ -137,16 +137,14 @@ class CaterpillarEnv(gymnasium.Env):
         if seed is not None:
             self._env.task.random.seed(int(seed) % 2 ** 32)
         time_step = self._env.reset()
-        self._last_time_step = time_step
         self._last_obs = self.flatten(time_step.observation)
         return self._last_obs, self._info()
 
     def step(self, action):
         """One control period (``config.sim.control_period_s``)."""
-        if self._last_time_step is None:
+        if self._last_obs is None:
             raise RuntimeError("call reset() before step()")
         time_step = self._env.step(np.asarray(action, dtype=np.float64))
-        self._last_time_step = time_step
         terminated = bool(time_step.last() and time_step.discount == 0.0)
         truncated = bool(time_step.last() and not terminated)
         self._last_obs = self.flatten(time_step.observation)

@@ -78,11 +78,8 @@ def run_sweep(spec: "SweepSpec | str | os.PathLike", out_dir: str | os.PathLike,
     for stale in (out_dir / RUNS_DIR).glob(".*.tmp"):   # a writer killed mid-write
         stale.unlink(missing_ok=True)
 
-    todo = []
-    for run in spec.runs:
-        doc = _read_run(out_dir, run.hash)
-        if doc is None or (retry_failed and doc.get("status") != STATUS_OK):
-            todo.append(run)
+    todo = [run for run in spec.runs if (doc := _read_run(out_dir, run.hash)) is None
+            or (retry_failed and doc.get("status") != STATUS_OK)]
     skipped = len(spec.runs) - len(todo)
 
     bar = _progress_bar(len(spec.runs), skipped, progress)
