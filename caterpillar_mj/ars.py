@@ -106,6 +106,7 @@ class Policy:
     count: int = 0
 
     def act(self, obs: np.ndarray, time_s: float, weights: np.ndarray | None = None) -> np.ndarray:
+        """The action at observation ``obs`` and time ``time_s`` (s); ``weights`` replace M."""
         z = features(obs, time_s, self.mean, self.std)
         u = np.clip((self.weights if weights is None else weights) @ z, -1.0, 1.0)
         return 0.5 * (self.high + self.low) + 0.5 * (self.high - self.low) * u
@@ -154,8 +155,6 @@ def raw_features(obs: np.ndarray, time_s: float) -> np.ndarray:
     return np.concatenate([obs, clock])
 
 
-# --- episodes -------------------------------------------------------------------------------
-
 @dataclasses.dataclass
 class Episode:
     """One rollout: return, steps, velocity along the surface (m/s, start to end), why it
@@ -193,11 +192,8 @@ def rollout(env, policy: Policy, weights: np.ndarray | None, seed: int,
         raw = raw_features(obs, info["time_s"])
         fsum += raw
         fsq += raw * raw
-        z = np.concatenate([np.clip((raw - policy.mean) / policy.std, -FEATURE_CLIP,
-                                    FEATURE_CLIP), [1.0]])
-        u = np.clip((policy.weights if weights is None else weights) @ z, -1.0, 1.0)
-        action = 0.5 * (policy.high + policy.low) + 0.5 * (policy.high - policy.low) * u
-        obs, reward, terminated, truncated, info = env.step(action)
+        obs, reward, terminated, truncated, info = env.step(
+            policy.act(obs, info["time_s"], weights))
         total += reward
         steps += 1
         if frame is not None:
@@ -225,7 +221,6 @@ class _Runner:
     """Runs episode jobs in order, in ``workers`` processes (1: in this process)."""
 
     def __init__(self, task: str, action_mode: str, episode_s: float, workers: int):
-        self.workers = workers
         if workers == 1:
             _worker_init(task, action_mode, episode_s)
             self.pool = None
@@ -244,8 +239,6 @@ class _Runner:
             self.pool.close()
             self.pool.join()
 
-
-# --- training -------------------------------------------------------------------------------
 
 PROGRESS_COLUMNS = ("iteration", "episodes", "mean_return", "max_return", "policy_return",
                     "policy_velocity_m_s", "wall_s")
@@ -337,10 +330,8 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
         for it in range(first, first + iterations):
             deltas = rng.standard_normal((hyper.directions,) + policy.weights.shape)
             seeds = rng.integers(0, HELD_OUT_SEED_BASE, hyper.directions)
-            jobs = []
-            for d, s in zip(deltas, seeds):
-                jobs += [(policy, policy.weights + hyper.noise * d, int(s)),
-                         (policy, policy.weights - hyper.noise * d, int(s))]
+            jobs = [(policy, policy.weights + sign * hyper.noise * d, int(s))   # M +- nu delta
+                    for d, s in zip(deltas, seeds) for sign in (1.0, -1.0)]
             jobs.append((policy, None, int(seed) % HELD_OUT_SEED_BASE))
             results = runner.map(jobs)
             score = (lambda r: r.ret) if hyper.objective == "return" else (lambda r: r.progress)
@@ -363,8 +354,7 @@ def train(task: str, action_mode: str, iterations: int, out: pathlib.Path, worke
             evaluation = results[-1]
             returns = np.array([r.ret for r in results[:-1]])
             rows.append((it, (it - first + 1) * len(jobs), float(returns.mean()),
-                         float(returns.max()),
-                         evaluation.ret, evaluation.velocity_m_s,
+                         float(returns.max()), evaluation.ret, evaluation.velocity_m_s,
                          time.perf_counter() - t_start))
             policy.save(out / "policy.npz")
             _write_progress(out / "progress.csv", rows)
@@ -387,8 +377,6 @@ def _write_progress(path: pathlib.Path, rows) -> None:
         w.writerow([row[0], row[1]] + [f"{x:.6g}" for x in row[2:]])
     fileio.atomic_write(path, buf.getvalue())
 
-
-# --- evaluation -----------------------------------------------------------------------------
 
 @dataclasses.dataclass
 class Evaluation:

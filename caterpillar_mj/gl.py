@@ -83,10 +83,7 @@ def child_env(backend: str) -> dict[str, str]:
     ``PYOPENGL_PLATFORM`` is set too: importing mujoco's EGL module sets it to ``egl``
     in this process's environment, and a child would inherit that.
     """
-    env = dict(os.environ)
-    env["MUJOCO_GL"] = backend
-    env["PYOPENGL_PLATFORM"] = backend
-    return env
+    return {**os.environ, "MUJOCO_GL": backend, "PYOPENGL_PLATFORM": backend}
 
 
 def _one_line(text: str) -> str:
@@ -95,10 +92,8 @@ def _one_line(text: str) -> str:
 
 
 def draw_one_frame() -> str:
-    """Draw one 8x8 frame with the backend mujoco was imported with.
-
-    Returns:
-        The OpenGL renderer string (``unknown`` if the driver does not say).
+    """Draw one 8x8 frame with the backend mujoco was imported with; returns the OpenGL
+    renderer string (``unknown`` if the driver does not say).
 
     Raises:
         Exception: whatever the backend raises (ImportError, RuntimeError, mujoco.FatalError).

@@ -13,19 +13,13 @@ Every task of :data:`caterpillar_mj.suite.SUITE` is registered, its name in Came
 ``crawl`` -> ``caterpillar_mj/Crawl-v0``, ``climb_vertical`` -> ``ClimbVertical-v0``,
 and so on; :func:`register_all` registers tasks added to ``SUITE`` after this import.
 :class:`CaterpillarEnv` wraps the dm-control environment of :func:`caterpillar_mj.suite.load`
-(same physics, actions, reward and termination) and changes only the interface:
-
-* action: a ``Box`` with the bounds of the dm-control action spec (hierarchy ``[-1, 1]^2``:
-  frequency, amplitude; direct ``[0, 1]^(3N+1)``: cable and leg commands);
-* observation: a flat float64 ``Box``, the dm-control observation dict's arrays
-  concatenated in its order (:attr:`CaterpillarEnv.observation_layout` gives each key's
-  slice; the table is in docs/suite.md);
-* ``terminated`` when the dm-control episode ends with discount 0 (detached, simulation
-  failure: ``info["termination_reason"]``), ``truncated`` when it ends at the time limit;
-* ``reset(seed=s)`` reseeds the task's ``RandomState`` with ``s``: the same seed and
-  actions give the same episode;
-* ``render_mode="rgb_array"``: ``render()`` returns an (height, width, 3) uint8 frame of
-  the tracking camera.
+(same physics, actions, reward and termination) and changes only the interface, as
+docs/suite.md tables it: the action a ``Box`` of the dm-control spec's bounds; the
+observation one flat float64 ``Box`` (:attr:`CaterpillarEnv.observation_layout` gives each
+key's slice); ``terminated`` at an end with discount 0 (detached, simulation failure:
+``info["termination_reason"]``), ``truncated`` at the time limit; ``reset(seed=s)`` reseeds
+the task (the same seed and actions give the same episode); ``render()`` (``render_mode=
+"rgb_array"``) an (height, width, 3) uint8 frame of the tracking camera.
 """
 
 from __future__ import annotations
@@ -117,7 +111,7 @@ class CaterpillarEnv(gymnasium.Env):
         self._env.task.random.seed(np.random.SeedSequence().generate_state(1)[0])
         (self.action_names, self.action_space, self.observation_layout,
          self.observation_space) = _spaces(self._env.action_spec(), self._env.observation_spec())
-        self._last_time_step = None
+        self._last_obs = None
 
     @property
     def dm_env(self):
@@ -143,16 +137,14 @@ class CaterpillarEnv(gymnasium.Env):
         if seed is not None:
             self._env.task.random.seed(int(seed) % 2 ** 32)
         time_step = self._env.reset()
-        self._last_time_step = time_step
         self._last_obs = self.flatten(time_step.observation)
         return self._last_obs, self._info()
 
     def step(self, action):
         """One control period (``config.sim.control_period_s``)."""
-        if self._last_time_step is None:
+        if self._last_obs is None:
             raise RuntimeError("call reset() before step()")
         time_step = self._env.step(np.asarray(action, dtype=np.float64))
-        self._last_time_step = time_step
         terminated = bool(time_step.last() and time_step.discount == 0.0)
         truncated = bool(time_step.last() and not terminated)
         self._last_obs = self.flatten(time_step.observation)
@@ -172,25 +164,20 @@ class CaterpillarEnv(gymnasium.Env):
             self._env = None
 
 
-def _batchable() -> tuple[str, ...]:
-    from .suite.batched import BATCHABLE_TASKS
-
-    return BATCHABLE_TASKS
-
-
 def register_all() -> list[str]:
     """Register every task of ``suite.SUITE`` not yet registered; returns all their ids."""
+    from .suite.batched import BATCHABLE_TASKS
+
     ids = []
     for task in suite.SUITE:
         gid = env_id(task)
         if gid not in gymnasium.registry:
             gymnasium.register(gid, entry_point=f"{__name__}:CaterpillarEnv",
                                vector_entry_point=(f"{__name__}:CaterpillarVectorEnv"
-                                                   if task in _batchable() else None),
+                                                   if task in BATCHABLE_TASKS else None),
                                kwargs={"task": task})
         ids.append(gid)
     return ids
-
 
 
 class CaterpillarVectorEnv(gymnasium.vector.VectorEnv):

@@ -156,7 +156,6 @@ class TrajectoryRenderer:
                 raise RenderError(f"trajectory: {field} rows have shape {tuple(have)}, but its model "
                                   f"needs {want} (config or terrain changed?)")
 
-    # --- lifecycle ---
     def close(self) -> None:
         """Free the OpenGL context (explicitly: OSMesa complains if left to exit)."""
         renderer, self._renderer = getattr(self, "_renderer", None), None
@@ -169,7 +168,6 @@ class TrajectoryRenderer:
     def __exit__(self, *exc) -> None:
         self.close()
 
-    # --- frames ---
     def frame_times_s(self) -> np.ndarray:
         """Times (s) of the frames at ``options.fps``."""
         return frame_times_s(self.trajectory.time_s, self.options.fps)
@@ -209,15 +207,8 @@ class TrajectoryRenderer:
 
 def render_frames(trajectory: Trajectory, width: int = 640, height: int = 480, fps: int = 30,
                   camera: str = DEFAULT_CAMERA, overlay: bool = True) -> list[np.ndarray]:
-    """All frames of ``trajectory`` in memory, each (height, width, 3) uint8.
-
-    Args:
-        trajectory: the recording.
-        width, height: frame size (pixels, even).
-        fps: frames per second of trajectory time.
-        camera: one of :data:`CAMERAS`.
-        overlay: draw time, stride, terrain and legend.
-    """
+    """All frames of ``trajectory`` in memory, each (height, width, 3) uint8; the options are
+    those of :class:`VideoOptions` (size in pixels, even; ``fps`` per second of trajectory time)."""
     options = VideoOptions(width, height, fps, camera, overlay)
     with TrajectoryRenderer(trajectory, options) as renderer:
         return list(renderer.frames())
