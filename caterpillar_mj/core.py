@@ -48,7 +48,7 @@ ENGINES = ("single", "mujoco", "warp")
 
 #: A cable longer than this multiple of its relaxed rest length means the simulation failed.
 CABLE_OVERSTRETCH = 3.0
-#: Cheap screening runs the full :meth:`Core.check` once a cable passes this fraction of the
+#: Cheap screening runs the full :meth:`World.check` once a cable passes this fraction of the
 #: overstretch limit (so the limit itself is never missed between screenings).
 SCREEN_FRACTION = 2.5 / CABLE_OVERSTRETCH
 #: The body has left the terrain when every bar midpoint is farther than this many
@@ -76,9 +76,9 @@ class SimulationError(RuntimeError):
 
 @dataclasses.dataclass
 class State:
-    """A snapshot of the caterpillar (SI units). Cable arrays (2N,), segment arrays (N,), legs (N+1,);
-    positions and directions are world 3-vectors, with x-z views (``foot_xz_m``, ...) for the
-    plane of today's bodies and surfaces.
+    """A snapshot of the caterpillar (SI units). Cable arrays (2N,), segment arrays (N,),
+    legs (N+1,); positions and directions are world 3-vectors, with x-z views
+    (``foot_xz_m``, ...) for the plane of today's bodies and surfaces.
 
     ``cable_tension_n`` is the tension each cable applied in the last physics step (as
     ``cable_length_m`` and ``cable_velocity_m_s``, read after ``mj_step``, are those the step
@@ -268,7 +268,7 @@ class World:
         return read_state(self.index, self.data, self.low, self.step_count > 0)
 
     def cable_tensions_n(self) -> np.ndarray:
-        """(2N,) tension (N) each cable applied in the last physics step (:func:`cable_tensions_n`)."""
+        """(2N,) tension (N) each cable applied in the last physics step."""
         if self.step_count > 0:   # the common case (every recorded sample): the sensors alone
             return views.applied_cable_tensions_n(self.index, self.data.sensordata)
         return self.state().cable_tension_n
@@ -391,8 +391,6 @@ class World:
         return max(bars.index(body), 1) if body in bars else None
 
 
-
-
 class WorldData:
     """One world of a batch engine seen as the ``MjData`` fields the controller uses: each
     attribute is the world's row of the engine's live array (writes go to the engine)."""
@@ -428,21 +426,6 @@ def _make_engine(name: str, model: mujoco.MjModel, nworld: int, threads: int | N
                              f"(pip install 'caterpillar-mj[warp]'): {exc}") from None
         return WarpEngine(model, nworld)
     raise ValueError(f"engine: must be one of {', '.join(ENGINES)}, got {name!r}")
-
-
-def _model_differences(base: mujoco.MjModel, other: mujoco.MjModel) -> list[str]:
-    """Names of the expandable model fields whose values differ between two models."""
-    import mujoco.batch
-
-    out = []
-    for name in sorted(mujoco.batch.MODEL_FIELDS):
-        if name.startswith("opt."):
-            a, b = getattr(base.opt, name[4:], None), getattr(other.opt, name[4:], None)
-        else:
-            a, b = getattr(base, name, None), getattr(other, name, None)
-        if a is not None and not np.array_equal(np.asarray(a), np.asarray(b)):
-            out.append(name)
-    return out
 
 
 _NO_EVENTS: tuple[list[int], list[int]] = ([], [])
@@ -555,24 +538,28 @@ class Core:
         return new
 
     def _expand_model_fields(self) -> None:
-        """Per-world values of the model fields in which the worlds' models differ."""
-        names = sorted({n for m in self.models[1:] if m is not self.model
-                        for n in _model_differences(self.model, m)})
-        for name in names:
-            if name.startswith("opt."):
-                values = np.stack([np.asarray(getattr(m.opt, name[4:])) for m in self.models])
-            else:
-                values = np.stack([np.asarray(getattr(m, name)) for m in self.models])
-            self.engine.set_model_field(name, values)
-        self.expanded_fields = names
+        """Per-world values of the expandable model fields (``mujoco.batch.MODEL_FIELDS``) in
+        which the worlds' models differ."""
+        import mujoco.batch
+
+        def value(m, name):
+            owner, attr = (m.opt, name[4:]) if name.startswith("opt.") else (m, name)
+            return getattr(owner, attr, None)
+
+        others = [m for m in self.models[1:] if m is not self.model]
+        self.expanded_fields = [
+            name for name in sorted(mujoco.batch.MODEL_FIELDS)
+            if value(self.model, name) is not None and any(
+                not np.array_equal(np.asarray(value(self.model, name)), np.asarray(value(m, name)))
+                for m in others)]
+        for name in self.expanded_fields:
+            self.engine.set_model_field(name, np.stack([np.asarray(value(m, name))
+                                                        for m in self.models]))
 
     def close(self) -> None:
         """Unregister the callback law (idempotent)."""
         for world in self.worlds:
             world.close()
-
-    def all_worlds(self) -> np.ndarray:
-        return np.arange(self.nworld)
 
     # --- reset -------------------------------------------------------------------------------
     def reset_controllers(self, ids: np.ndarray) -> None:
@@ -641,22 +628,19 @@ class Core:
                 active.append((w, high, td, lo))
         if not active:
             return events
-        rows = _TickRows(self, [a[0] for a in active])
-        lifts: list = []
-        groups: dict[type, list[int]] = {}   # the active worlds by their high level's type
+        rows = _TickRows(self, [w for w, *_ in active])
+        groups: dict[type, list[int]] = {}   # the running high levels by type
         for i, (w, high, _, _) in enumerate(active):
             self.worlds[w].changed = True
             groups.setdefault(type(high), []).append(i)
+        lifts: list = []
         for kind, members in groups.items():
-            items = [active[i] for i in members]
-            states = [TickState(self.worlds[w], rows, i) for i, (w, _, _, _) in zip(members, items)]
-            batch = getattr(kind, "update_rows", None)
-            if batch is not None:   # the batch protocol: every world of this kind at once
-                outs = batch([h for _, h, _, _ in items], states, [td for _, _, td, _ in items],
-                             [lo for _, _, _, lo in items])
-            else:
-                outs = [h.update(s, td, lo) for (_, h, td, lo), s in zip(items, states)]
-            for (w, _, _, _), out in zip(items, outs):
+            worlds, group, td, lo = zip(*(active[i] for i in members))
+            states = [TickState(self.worlds[w], rows, i) for w, i in zip(worlds, members)]
+            batch = getattr(kind, "update_rows", None)   # the batch protocol
+            outs = (batch(group, states, td, lo) if batch is not None
+                    else [h.update(*args) for h, *args in zip(group, states, td, lo)])
+            for w, out in zip(worlds, outs):
                 self.worlds[w].apply_output(out, lifts)
         self.set_lifts(lifts)
         return events

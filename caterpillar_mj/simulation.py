@@ -153,7 +153,7 @@ class Runs:
         for world, seed, noise in zip(core.worlds, self.seeds, self._noise_m):
             if noise > 0:
                 world.perturb_struts(np.random.default_rng(seed), noise)
-        ids = core.all_worlds()
+        ids = np.arange(self.nworld)
         core.reset_controllers(ids)
         core.start(ids, self.highs)
         self.failed[:] = False
