@@ -158,7 +158,12 @@ class LegBank:
         moving = self.moving if worlds is None else self.moving & _rows(worlds, self.nworld)
         if not moving.any():
             return _NONE, _NONE, _EMPTY
-        return self._path_targets(e, moving, e >= self._move_col)
+        w, j = np.nonzero(moving)
+        values = self._all_targets(e)[w, j]
+        ended = (e >= self._move_col) & (moving > self.search)   # not searching, path over
+        if ended.any():
+            self.moving &= ~ended
+        return w, j, values
 
     def _all_targets(self, e: np.ndarray) -> np.ndarray:
         """Target (m) of every leg of every world, (W, N+1), from the elapsed path times
@@ -184,39 +189,27 @@ class LegBank:
                 np.copyto(out, ext, where=past)
         return out
 
-    def _path_targets(self, e: np.ndarray, moving: np.ndarray, done: np.ndarray):
-        w, j = np.nonzero(moving)
-        values = self._all_targets(e)[w, j]
-        ended = done & (moving > self.search)      # on a path, not searching, path over
-        if ended.any():
-            self.moving &= ~ended
-        return w, j, values
-
     def update(self, time_s: np.ndarray, ctrl: np.ndarray, sensordata: np.ndarray,
                eq_active: np.ndarray, worlds: np.ndarray | None = None
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """One control period of the worlds ``worlds`` (all if None).
 
-        Writes the servo target of every leg on a path into ``ctrl`` (W, nu) (a leg whose
-        path has ended, and that does not search, then leaves the moving set), then advances
-        every grip state machine: LOWERING -> LIFTING on a lift command or -> LOCKED on foot
-        contact (``sensordata`` (W, nsensor), the touch sensors); LOCKED -> LIFTING on a
-        lift command (its grip ``eq_active`` (W, neq) switched off here); LIFTING ->
-        LOWERING on a lower command or -> LIFTED when its path is done; LIFTED -> LOWERING
-        on a lower command.
+        Writes the servo targets of :meth:`path_targets` into ``ctrl`` (W, nu), then
+        advances every grip state machine: LOWERING -> LIFTING on a lift command or ->
+        LOCKED on foot contact (``sensordata`` (W, nsensor), the touch sensors); LOCKED ->
+        LIFTING on a lift command (its grip ``eq_active`` (W, neq) switched off here);
+        LIFTING -> LOWERING on a lower command or -> LIFTED when its path is done; LIFTED ->
+        LOWERING on a lower command.
 
         Returns:
             (touch_w, touch_j, off_w, off_j): the (world, leg) pairs that touched down (the
             caller locks them: :meth:`start_return` and the pin) and that lifted off, in
             world-then-leg order.
         """
-        e = np.subtract(time_s[:, None], self.leg_t0, out=self._buf["elapsed"])
-        done = e >= self._move_col
+        w, j, values = self.path_targets(time_s, worlds)
+        ctrl[w, self.leg_act[j]] = values
+        done = self._buf["elapsed"] >= self._move_col   # (the elapsed times path_targets wrote)
         rows = None if worlds is None else _rows(worlds, self.nworld)
-        moving = self.moving if rows is None else self.moving & rows
-        if moving.any():
-            w, j, values = self._path_targets(e, moving, done)
-            ctrl[w, self.leg_act[j]] = values
         # Which grips may change: a lowering foot in contact, a lifting leg whose path is
         # over, or a leg whose command changed (legs.next_state has no other transition).
         g = self.grip

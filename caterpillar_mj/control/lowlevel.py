@@ -2,9 +2,9 @@
 
 :class:`LowLevelController` is called by MuJoCo at every physics step (through
 :mod:`caterpillar_mj.mjcb`) and applies the element laws of :mod:`caterpillar_mj.laws`. The
-command filter is integrated exactly from the time of the last command change,
-so the callback is a pure function of ``data.time`` and the state: it may run
-any number of times per step (``mj_forward``, RK4) without side effects.
+command filter is integrated exactly from the time of the last command change, so the
+callback is a pure function of ``data.time`` and the state: it may run any number of times
+per step (``mj_forward``, RK4) without side effects.
 
 Legs and grips change at the control period (the core's tick moves every world's
 :class:`~caterpillar_mj.control.legbank.LegBank` at once), between physics steps, so that
@@ -53,19 +53,17 @@ def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: 
 
     Foot ``legs[i]`` of the bank's world ``worlds[i]`` is pinned; that world's MuJoCo state
     is row ``rows[i]`` of ``fields`` = (time (R,), site_xpos (R, nsite, 3), qpos (R, nq),
-    mocap_pos (R, nmocap, 3), eq_active (R, neq)), arrays with a leading world axis (one
-    ``MjData``'s fields as ``field[None]``, or a batch engine's). ``foot_radius_m`` and
-    ``edge_span_m`` (k,) (m) are the feet's worlds' ``geometry.foot_radius_m`` and
-    ``legs.edge_span_m``.
+    mocap_pos (R, nmocap, 3), eq_active (R, neq)) (one ``MjData``'s fields as
+    ``field[None]``, or a batch engine's). ``foot_radius_m`` and ``edge_span_m`` (k,) (m):
+    the feet's worlds' ``geometry.foot_radius_m`` and ``legs.edge_span_m``.
 
     The foot centre is pinned one foot radius off the surface point nearest to it, not where
     the (slightly penetrated) foot is, so grip and contact do not fight
-    (docs/mujoco_notes.md). Near a convex edge the pin lies along the mean normal
-    (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`): the foot hooks over a step's edge; the normal it reports to
-    the fitting (``bank.grip_normal``) stays the local one. The leg then returns from its
-    touchdown length to nominal (pressed) along the cubic path: a leg that searched pulls
-    its pinned bar back to standing height (on a ceiling, up against gravity), one that
-    touched down half-lifted pushes it up.
+    (docs/mujoco_notes.md); near a convex edge along the mean normal
+    (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`: the foot hooks over the edge),
+    while ``bank.grip_normal`` keeps the local one. The leg then returns from its touchdown
+    length to nominal (pressed) along the cubic path, pulling or pushing its bar back to
+    standing height.
     """
     time_s, site_xpos, qpos, mocap_pos, eq_active = fields
     foot = site_xpos[rows, index.foot_site[legs]]                     # (k, 3)
@@ -96,8 +94,7 @@ class LowLevelController:
         self.index = index
         self.terrain = terrain
         self.law = laws.ElementLaw.from_config(config)
-        n = index.n_segments
-        self._n_cables = 2 * n
+        self._n_cables = 2 * index.n_segments
         # Leg paths and grips (control.legbank): kp * press ~ the body weight per leg.
         if legs is None:
             legs = (LegBank(1, index.plan.has_leg, index.leg_act, index.grip_eq,
@@ -113,9 +110,7 @@ class LowLevelController:
 
     # --- state ---------------------------------------------------------------------------
     def reset(self, time_s: float) -> None:
-        n = self.index.n_segments
-        c0 = self.config.cpg.stance_command
-        self.command = np.full(2 * n, c0)
+        self.command = np.full(self._n_cables, self.config.cpg.stance_command)
         self._cf_start = self.command.copy()
         self._t_command = float(time_s)
         self._update_law_coefficients()
@@ -162,11 +157,10 @@ class LowLevelController:
         """Run the low level's clocks ``tempo`` times faster from ``time_s`` (1 = as configured).
 
         The command filter's time constant becomes ``cable.filter_tau_s / tempo`` and the leg
-        paths take ``legs.move_time_s / tempo`` (search at ``search_speed_m_s * tempo``), so
-        a cable reaches a commanded length, and a leg its stroke, in 1 / tempo of the time.
-        What is under way continues without a jump: the elapsed times of the running filter
-        and leg paths are rescaled, so the filtered commands and leg targets at ``time_s``
-        are unchanged. The task's ``frequency`` action sets it (docs/suite.md).
+        paths take ``legs.move_time_s / tempo`` (search at ``search_speed_m_s * tempo``).
+        The elapsed times of the running filter and leg paths are rescaled, so the filtered
+        commands and leg targets at ``time_s`` do not jump. The task's ``frequency`` action
+        sets it (docs/suite.md).
 
         Raises:
             ValueError: ``tempo`` is not a finite number > 0.
@@ -191,7 +185,7 @@ class LowLevelController:
     def filtered_commands(self, time_s: float) -> np.ndarray:
         """Filtered commands cf at ``time_s`` (2N,)."""
         return laws.filtered_command(self.command, self._cf_start, time_s - self._t_command,
-                                          self.law.filter_tau_s)
+                                     self.law.filter_tau_s)
 
     def set_cable_commands(self, commands, time_s: float) -> None:
         """New cable commands c in [0, 1], (2N,) ordered top/bottom per segment, from ``time_s``."""
@@ -215,9 +209,7 @@ class LowLevelController:
         one matrix product per step gives every coefficient.
         """
         minus_a, minus_b = laws.decay_polynomial(self.command, self._cf_start, self.law)
-        n = self.index.n_segments
-        shear_a = np.zeros((3, n))
-        shear_b = np.zeros((3, n))
+        shear_a, shear_b = np.zeros((2, 3, self.index.n_segments))
         shear_b[0] = self._shear_gain
         self._tension_poly = np.concatenate([minus_a, shear_a, minus_b, shear_b], axis=1)
 
@@ -252,10 +244,10 @@ class LowLevelController:
         """Element laws, every physics step: ``ctrl`` of the cable, shear and strut actuators.
 
         Cables get -T, the elastic part T0 + K (L - L0) of :func:`laws.cable_tension_n` at the
-        filtered command of :meth:`filtered_commands`; the model adds the damping -C v (cable
-        actuator velocity bias, strut joint damping) and the clamps (see :meth:`_bind`).
-        Written with four numpy operations into preallocated buffers and views of ``data``:
-        it runs every step, and each operation costs ~0.7 us there.
+        filtered command; the model adds the damping -C v (cable actuator velocity bias,
+        strut joint damping) and the clamps (see :meth:`_bind`). Four numpy operations into
+        preallocated buffers and views of ``data``: it runs every step, and each operation
+        costs ~0.7 us there.
         """
         if data is not self._bound:
             self._bind(model, data)

@@ -1,35 +1,23 @@
 """Native backend: the element laws as MuJoCo actuators; Python writes commands only.
 
-``controller.backend: native`` builds (see ``builder._native_element_actuators``; the
-coefficients come from :func:`caterpillar_mj.laws.cable_coefficients`):
+``controller.backend: native`` builds (``builder._native_element_actuators``, coefficients
+from :func:`caterpillar_mj.laws.cable_coefficients`; the derivation is in
+``docs/performance.md``, "Native backend"):
 
-* each cable as a ``general`` actuator on its tendon with ``filterexact`` dynamics
-  (time constant tau = ``cable.filter_tau_s``): ``ctrl`` is the command c in [0, 1], the
-  actuator state ``act`` is the filtered command cf, integrated exactly;
-* its force ``gain(L) * cf + bias(L, v)`` with affine gain and bias. The cable law
-  T = T0 + K(cf) (L - L0(cf)) + C v with K = Kr + dK cf and L0 = L0r - dL cf expands to
-
-      -T = (-T0 + Kr L0r) - Kr L - C v  +  cf (dK L0r - Kr dL - dK L)  -  dK dL cf^2
-
-  The first three terms are the bias, the cf term the gain. The cf^2 term cannot be
-  written as gain * act + bias. It is carried, exactly, by two more ``filterexact``
-  actuators on the same tendon with fixed gain -dK dL: after a command change at t_c
-  (filter state cf_c, a = cf_c - c), cf(t) = c + a e(t) with e = exp(-(t - t_c)/tau), so
-
-      cf^2 = (c^2 + 2 c a e)  +  a^2 e^2
-
-  The first part is a filter of time constant tau with target c^2 started at c^2 + 2 c a
-  (``cable_i_top_quadratic_slow``), the second a filter of time constant tau / 2 with
-  target 0 started at a^2 (``..._quadratic_fast``). At each command change Python sets
-  their ``ctrl`` (targets) and restarts their states (``act``) at those values; their sum
-  is continuous (it equals cf_c^2 at t_c) and ``filterexact`` integrates both exactly at
-  every physics step, so nothing is approximated and nothing runs between commands;
-* tension only: the tendon's ``actuatorfrcrange = [-Tmax, 0]`` clamps the *sum* of the
-  three cable actuators, damping included (the spec law: F <= 0 on F0 + K (L0 - L) - C v;
-  the callback backend has the same tendon range and also clamps the elastic part to
-  [0, Tmax] with its ctrlrange, which differs only for a slack cable being stretched);
-* each strut as a ``general`` actuator with gain 0 and bias ``F_s0 - C v``;
-* the internal torque as the stiffness ``2 K_M`` of the fixed shear tendon.
+* each cable as a ``general`` actuator on its tendon with ``filterexact`` dynamics: ``ctrl``
+  is the command c, ``act`` the filtered command cf, and gain and bias are affine in the
+  length, so its force is the cable law but for the term -dK dL cf^2;
+* that term as two more ``filterexact`` actuators on the tendon with gain -dK dL: after a
+  command change at t_c (a = cf_c - c, e = exp(-(t - t_c)/tau)), cf^2 = (c^2 + 2 c a e) +
+  a^2 e^2, a filter of time constant tau with target c^2 started at c^2 + 2 c a
+  (``..._quadratic_slow``) plus one of tau / 2 with target 0 started at a^2
+  (``..._quadratic_fast``). Python sets their ``ctrl`` and ``act`` at each command change
+  only; MuJoCo integrates both exactly;
+* tension only: the tendon's ``actuatorfrcrange = [-Tmax, 0]`` clamps the sum of the three
+  cable actuators, damping included (the callback backend also clamps the elastic part to
+  [0, Tmax]: the two differ only for a slack cable being stretched);
+* each strut as a ``general`` actuator with gain 0 and bias ``F_s0 - C v``; the internal
+  torque as the stiffness ``2 K_M`` of the fixed shear tendon.
 
 Legs and grips are handled as in the callback backend, at the control period.
 """
@@ -86,8 +74,7 @@ class NativeLowLevelController(LowLevelController):
             self._write(self._data)
 
     def _update_law_coefficients(self) -> None:
-        """Nothing: the callback law's coefficients (``LowLevelController``) are not used
-        here, MuJoCo's actuators apply the law."""
+        """Nothing: MuJoCo's actuators apply the law, not the callback's coefficients."""
 
     def _write(self, data: mujoco.MjData) -> None:
         c = self.command
@@ -105,10 +92,9 @@ class NativeLowLevelController(LowLevelController):
 
     def _set_tempo_constants(self, tempo: float) -> None:
         """As the callback backend's, and the filter actuators' time constants: tau / tempo
-        for the cable filters (cf) and the slow cf^2 part, half that for its fast part. The
-        filter states are continuous across the change, and ``filterexact`` goes on
-        integrating them exactly with the new constants: cf = c + (cf_c - c) e and the cf^2
-        parts (c^2 + 2 c a e, a^2 e^2) stay exact when e decays at the new rate from then on."""
+        for cf and the slow cf^2 part, half that for its fast part. The states are continuous
+        across the change, and cf and both cf^2 parts stay exact with e decaying at the new
+        rate from then on."""
         super()._set_tempo_constants(tempo)
         tau, dyn = self.law.filter_tau_s, self._dynprm
         dyn[self.index.cable_act, 0] = tau
