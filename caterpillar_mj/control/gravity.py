@@ -1,17 +1,13 @@
-"""The posture reflex's gravity sense and bend, as array functions with any leading axes
-(worlds, ...).
+"""The posture reflex's (:mod:`.posture`) gravity sense and bend, as array functions.
 
 The accelerometers ``bar_j_gravity`` (builder) read, at rest, g pointing away from the
 ground in their bars' frames: +z of the bar on flat ground, 0 on a wall, -z on a ceiling.
-From each bar's reading the posture reflex takes two shares of g (:func:`pull_and_tip`): how
-much of it pulls the body off the surface, and how much tips an end above the bar over. The
-bend of a hanging part back toward the surface weighs them with the gravity moments the
-segments carry (:func:`hanging_moments`) and shifts the cable commands
-(:func:`bend_commands`).
-
+From each bar's reading the reflex takes two shares of g (:func:`pull_and_tip`): how much
+of it pulls the body off the surface, and how much tips an end above the bar over. The bend
+of a hanging part back toward the surface weighs them with the gravity moments the segments
+carry (:func:`hanging_moments`) and shifts the cable commands (:func:`bend_commands`).
 Every function takes arrays whose last axis runs over bars (N+1) or segments (N) and any
-leading axes, so one call serves one world or a batch of them;
-:class:`.posture.PostureReflex` calls them for its world.
+leading axes, so one call serves one world or a batch of them.
 """
 
 from __future__ import annotations
@@ -23,12 +19,6 @@ import numpy as np
 
 #: Unit of the reflex: the moment at the root of a hanging end of 6 segments (m^2/2).
 MOMENT_UNIT = 18.0
-
-
-def unit_vectors(gravity_m_s2: np.ndarray) -> np.ndarray:
-    """(..., k, 3) readings (m/s^2) to unit vectors; NaN rows (bars without a sensor) stay NaN."""
-    g = np.asarray(gravity_m_s2, dtype=float)
-    return g / np.maximum(np.linalg.norm(g, axis=-1), 1e-9)[..., None]
 
 
 def pull_and_tip(unit: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -52,8 +42,10 @@ def pull_and_tip(unit: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def shares(gravity_m_s2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`pull_and_tip` of raw readings (..., k, 3) (m/s^2)."""
-    return pull_and_tip(unit_vectors(gravity_m_s2))
+    """:func:`pull_and_tip` of raw readings (..., k, 3) (m/s^2), as unit vectors (NaN rows,
+    bars without a sensor, stay NaN)."""
+    g = np.asarray(gravity_m_s2, dtype=float)
+    return pull_and_tip(g / np.maximum(np.linalg.norm(g, axis=-1), 1e-9)[..., None])
 
 
 def median_above(values: np.ndarray, threshold: float = 0.5) -> bool:

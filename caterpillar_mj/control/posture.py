@@ -1,9 +1,8 @@
 """Level 2: the posture reflex, the body's response to gravity (``posture`` section; the
 wave gait's: ``Config.posture`` is None for the thesis gait).
 
-The accelerometers ``bar_j_gravity`` on the legged bars (builder) read, at rest, g pointing
-away from the ground in each bar's frame. At each update the reflex takes from them the
-shares of g pulling the body off the surface and tipping an end over at every bar
+At each update the reflex takes from the accelerometers on the legged bars the shares of g
+pulling the body off the surface and tipping an end over at every bar
 (:func:`.gravity.shares`) and, from the bars held by a leg that is down, decides whether the
 body is *pulled off* (a ceiling, past 30 degrees beyond a wall) or *axially loaded* (a wall).
 The stride generator (level 1) asks for these decisions where its strides depend on them
@@ -41,13 +40,12 @@ class PostureReflex:
         self.reset()
 
     def reset(self) -> None:
-        # per bar: shares of g pulling off the surface and tipping an end (gravity.pull_and_tip)
         self._pull, self._tip = np.zeros(self.legless.size), np.zeros(self.legless.size)
 
     def sense(self, pull: np.ndarray, tip: np.ndarray) -> None:
-        """Take the shares of g pulling off and tipping over at every bar, (N+1,) each
-        (:func:`.gravity.shares` of the gravity sensors: the high level computes them for
-        every ticking world at once)."""
+        """Take the shares of g pulling off the surface and tipping an end over at every bar,
+        (N+1,) each (:func:`.gravity.shares`, computed by the high level for every ticking
+        world at once)."""
         self._pull, self._tip = pull, tip
 
     def pulled_off(self, held: np.ndarray) -> bool:
@@ -72,15 +70,11 @@ class PostureReflex:
 
     def reflex(self, cpg, time_s: float) -> gravity.Reflex | None:
         """The gravity bend at ``time_s`` (s) of the stride generator ``cpg``'s body, as data
-        for :func:`.gravity.bend_many` (a batch bends every world's commands in one call).
-
-        Every segment not held at both ends by a leg that is down hangs: at a free end (behind
-        the first or ahead of the last held bar: a cantilever, convex on its ventral side) it
-        shortens its ventral (bottom) cable and lengthens the dorsal one by
-        ``gravity_bend_command`` x the share of g at the bar it hangs from; in a span between
-        two held bars (which sags, concave on its ventral side) the reverse
-        (:func:`.gravity.bend_commands`). The cable filter lags by ~tau: the legs that the next
-        step lifts count as lifted already (:meth:`.cpg.StrideGenerator.held_ahead`).
+        for :func:`.gravity.bend_many` (a batch bends every world's commands in one call):
+        every segment not held at both ends by a leg that is down hangs, and is bent back
+        toward the surface by ``gravity_bend_command`` x the share of g
+        (:func:`.gravity.bend_commands`). The cable filter lags by ~tau: the legs that the
+        next step lifts count as lifted already (:meth:`.cpg.StrideGenerator.held_ahead`).
 
         None where the reflex leaves the commands as they are: no gain, no bar feeling gravity
         pull it off or tip it over (flat ground and gentle slopes: the bend would be 0), or no
