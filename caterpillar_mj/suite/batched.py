@@ -128,8 +128,7 @@ class BatchedEnvironment:
         self._step_count = np.zeros(num_worlds, dtype=np.int64)
         self._reset_next = np.ones(num_worlds, dtype=bool)
         self._dt = self.core.model.opt.timestep
-        engine_ = self.core.engine
-        field = getattr(engine_, "model_field", None)
+        field = getattr(self.core.engine, "model_field", None)
         self._disableflags = field("opt.disableflags") if field is not None else None
 
     # --- dm_env-style API ---------------------------------------------------------------------
@@ -145,9 +144,7 @@ class BatchedEnvironment:
         """Start a new episode in ``worlds`` (all if None); every world's step is returned,
         ``FIRST`` for the reset ones."""
         ids = np.arange(self.num_worlds) if worlds is None else np.asarray(worlds, dtype=np.int64)
-        obs = {}
-        for w in ids.tolist():
-            obs[w] = self._reset_world(w)
+        obs = {w: self._reset_world(w) for w in ids.tolist()}
         step_type = np.full(self.num_worlds, StepType.MID, dtype=object)
         step_type[ids] = StepType.FIRST
         return self._assemble(obs, {}, step_type)
@@ -185,10 +182,8 @@ class BatchedEnvironment:
                 reward = task.get_reward(phys)
                 scalars.append(task.scalar_observations(surfaces[i], phys.world.data.time))
                 self._step_count[w] += 1
-                if self._step_count[w] >= self._step_limit:
-                    discount = 1.0
-                else:
-                    discount = task.get_termination(phys)
+                limit = self._step_count[w] >= self._step_limit
+                discount = 1.0 if limit else task.get_termination(phys)
                 if discount is not None:
                     step_type[w] = StepType.LAST
                     self._reset_next[w] = True
@@ -212,22 +207,19 @@ class BatchedEnvironment:
         phys.failure = None
         self.core.reset_controllers(ids)
         task.initialize_episode(phys)
-        self._forward_without_actuation(ids)
-        self._step_count[w] = 0
-        self._reset_next[w] = False
-        return task.get_observation(phys)
-
-    def _forward_without_actuation(self, ids: np.ndarray) -> None:
         flags = self._disableflags
         if flags is None:   # an engine without per-world options: a plain forward
             self.core.engine.forward(ids)
-            return
-        before = flags[ids].copy()
-        flags[ids] = before | int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
-        try:
-            self.core.engine.forward(ids)
-        finally:
-            flags[ids] = before
+        else:
+            before = flags[ids].copy()
+            flags[ids] = before | int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
+            try:
+                self.core.engine.forward(ids)
+            finally:
+                flags[ids] = before
+        self._step_count[w] = 0
+        self._reset_next[w] = False
+        return task.get_observation(phys)
 
     def _write_rows(self, worlds: np.ndarray, rows: dict[str, np.ndarray]) -> None:
         """Observations (key -> (k, ...)) of ``worlds`` into the latest observation of every
@@ -255,17 +247,8 @@ class BatchedEnvironment:
         return BatchedTimeStep(np.array([int(t) for t in step_type]), reward, discount, stacked)
 
     @property
-    def n_sub_steps(self) -> int:
-        return self._n_sub_steps
-
-    @property
     def control_timestep(self) -> float:
         return self._n_sub_steps * self._dt
 
     def __len__(self) -> int:
         return self.num_worlds
-
-    @property
-    def time_limit_steps(self) -> float:
-        """Steps per episode (dm-control's ``time_limit / control_timestep``)."""
-        return self._step_limit

@@ -23,12 +23,10 @@ from dm_control import mujoco
 from .. import mjcb
 from .. import views
 from ..config import Config, default_config
-from ..control.legs import Grip
 from ..control.lowlevel import LowLevelController
 from ..core import Core, SimulationError, State, World, compile_model
 from ..surface import SurfaceProjector
 from ..terrain import Terrain, parse_terrain
-
 
 
 @dataclasses.dataclass(frozen=True)
@@ -210,13 +208,11 @@ class Physics(WorldView, mujoco.Physics):
         core.reset_controllers(np.array([0]))
 
     def step(self, nstep: int = 1) -> None:
-        """Advance ``nstep`` physics steps (:meth:`Core.step`: the element laws apply).
-
-        With ``legacy_step`` (False for a physics from :meth:`from_config`, so that it matches
-        :class:`caterpillar_mj.Simulation` bit for bit) a trailing ``mj_step1`` brings position-
-        and velocity-dependent fields up to date. Every step is a full ``mj_step``, so grip
-        toggles and anchors set between steps take effect at the next step, exactly as in
-        :class:`caterpillar_mj.Simulation`.
+        """Advance ``nstep`` full ``mj_step`` physics steps (:meth:`Core.step`: the element
+        laws apply; grip toggles and anchors set between steps take effect at the next step,
+        as in :class:`caterpillar_mj.Simulation`). With ``legacy_step`` (False for a physics
+        from :meth:`from_config`, see there) a trailing ``mj_step1`` brings position- and
+        velocity-dependent fields up to date.
 
         A failed step (the core's divergence guard: MuJoCo warning, non-finite state,
         overstretched cable, body off the terrain) does not raise: the state goes back to
@@ -255,10 +251,6 @@ class Physics(WorldView, mujoco.Physics):
     def foot_contacts(self) -> np.ndarray:
         """(N+1,) bool: foot j touches the terrain."""
         return views.foot_contacts(self.model_index, self.data.ptr)
-
-    def grips_locked(self) -> np.ndarray:
-        """(N+1,) bool: leg j's grip is locked."""
-        return self.world.low.grip_states == int(Grip.LOCKED)
 
     def centre_of_mass_velocity(self) -> np.ndarray:
         """Velocity of the whole caterpillar's centre of mass, world (x, z) in m/s."""
@@ -326,7 +318,7 @@ def _mean_relative_angle(xmat_xz: np.ndarray, xmat_xx: np.ndarray, tangent_rad) 
     """Mean over bars (last axis) of the angle (rad) from the surface tangent to each bar's
     anterior axis: its body x axis, whose angle in the x-z plane is -pitch."""
     pitch = np.arctan2(xmat_xz, xmat_xx)
-    rel = _wrap(-pitch - tangent_rad)
+    rel = (-pitch - tangent_rad + math.pi) % (2.0 * math.pi) - math.pi   # to [-pi, pi)
     return rel.sum(axis=-1) / rel.shape[-1]
 
 
@@ -359,8 +351,3 @@ def measure(core: Core, meter: SurfaceMeter, ids: np.ndarray
         field("subtree_com")[ids, int(ix.bar_body[0])], field("sensordata")[ids, adr:adr + 3],
         field("xmat")[ids].reshape(ids.size, -1), field("site_xpos")[ids], ix)
     return body, surfaces
-
-
-def _wrap(angle: np.ndarray) -> np.ndarray:
-    """Angles to [-pi, pi)."""
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi

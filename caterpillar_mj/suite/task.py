@@ -19,7 +19,7 @@ from .. import laws, names
 from ..control.hierarchy import HighLevelController
 from ..core import cable_tensions_n
 from ..control.legs import Grip
-from ..metrics import BEHIND_BAR_LENGTHS, DETACH_BAR_LENGTHS, THESIS, off_surface
+from ..metrics import BEHIND_BAR_LENGTHS, DETACH_BAR_LENGTHS, off_surface
 from .physics import Physics, SurfaceState, measure
 
 ACTION_MODES = ("hierarchy", "direct")
@@ -30,7 +30,6 @@ ACTION_MODES = ("hierarchy", "direct")
 #: 1.5 mm/s, which that crawl already saturated.)
 ANIMAL_VELOCITY_M_S = 8.52e-3 / 2.81
 TARGET_VELOCITY_M_S = ANIMAL_VELOCITY_M_S
-THESIS_VELOCITY_M_S = THESIS["velocity_m_s"]
 
 #: Standard deviation of the initial strut-length perturbation (m): 0.02 mm, 0.45 % of
 #: the 4.45 mm stance length; enough to make episodes differ, too small to disturb the gait.
@@ -49,7 +48,6 @@ _FREQUENCY_BASE = 2.0          # frequency_scale = 2 ** a: 0.5 .. 2
 _AMPLITUDE_GAIN = 0.5          # amplitude_scale = 1 + a / 2: 0.5 .. 1.5
 _UPRIGHT_BOUND_RAD = 0.35      # ~20 degrees: the bend of a crawling body stays well inside
 _LOCKED = float(Grip.LOCKED)   # a locked grip in the ``grip_state`` observation
-
 
 
 class ActionError(ValueError):
@@ -246,10 +244,14 @@ class Caterpillar(base.Task):
     def scalar_observations(self, surface: SurfaceState, time_s: float) -> tuple[float, ...]:
         """Their values (:meth:`scalar_observation_keys`) at ``time_s`` (s)."""
         values = (surface.orientation_rad, surface.velocity_m_s, surface.height_m)
-        if self.action_mode == "hierarchy":
-            step, phase = _cpg_step_and_phase(self.high, time_s)
-            values += (float(step), phase)
-        return values
+        if self.action_mode != "hierarchy":
+            return values
+        if self.high is None or not self.high.cpg.strides:   # before the first episode or stride
+            return values + (0.0, 0.0)
+        # the newest stride's step, and the time within it scaled by the frequency scale
+        stride = self.high.cpg.strides[-1]
+        return values + (float(stride.step),
+                         (time_s - stride.start_s) * self.high.modulation.frequency_scale)
 
     def get_reward(self, physics: Physics) -> float:
         """``reward_terms["velocity"]``: clip(velocity / target velocity, 0, 1)."""
@@ -312,16 +314,15 @@ def body_observations(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
                       qpos: np.ndarray, sensordata: np.ndarray, cf: np.ndarray,
                       grip: np.ndarray, law: laws.ElementLaw, stepped) -> dict[str, np.ndarray]:
     """The body's observations (float64 arrays, SI units) in the order of ``docs/suite.md``:
-    the :class:`caterpillar_mj.State` fields an agent sees, read without the rest of the
-    snapshot (areas, positions) that :meth:`Physics.snapshot` also computes; the same
-    expressions as :mod:`caterpillar_mj.views`.
+    the :class:`caterpillar_mj.State` fields an agent sees, with the expressions of
+    :mod:`caterpillar_mj.views` but without the rest of the snapshot (areas, positions).
 
     Of one world (the ``MjData`` fields ``ten_length``, ``ten_velocity``, ``qpos``,
     ``sensordata``, the filtered cable commands ``cf`` (2N,) and the grip states (N+1,)), or
-    of R worlds of one model at once (each of those with a leading (R,) axis; a batch):
-    every entry is elementwise, so a world's numbers are the same either way. ``law``: the
-    element law (the worlds share one config). ``stepped`` (bool, or (R,) bools): a physics
-    step ran since the world's reset (the cable tension is the one applied in that step:
+    of R worlds of one model at once (each with a leading (R,) axis): every entry is
+    elementwise, so a world's numbers are the same either way. ``law``: the element law (the
+    worlds share one config). ``stepped`` (bool, or (R,) bools): a physics step ran since the
+    world's reset (the cable tension is the one applied in that step:
     :func:`caterpillar_mj.core.cable_tensions_n`).
     """
     ix = index   # (every field indexed on its last axis: one world or rows of worlds)
@@ -335,15 +336,6 @@ def body_observations(index, ten_length: np.ndarray, ten_velocity: np.ndarray,
             "shear": ten_length[..., ix.shear_tendon],
             "foot_contact": (sensordata[..., ix.touch_adr] > 0).astype(np.float64),
             "grip_state": grip.astype(np.float64)}
-
-
-def _cpg_step_and_phase(high: HighLevelController | None, time_s: float) -> tuple[int, float]:
-    """(step, time within the step scaled by the frequency scale) of the newest stride."""
-    if high is None or not high.cpg.strides:   # before the first episode or stride
-        return 0, 0.0
-    cpg = high.cpg
-    stride = cpg.strides[-1]
-    return stride.step, (time_s - stride.start_s) * high.modulation.frequency_scale
 
 
 def validate_action(action, spec: specs.BoundedArray) -> np.ndarray:
