@@ -64,8 +64,15 @@ def _unit(kind: type = float):
     return _f(0.0, 1.0, kind=kind)
 
 
+#: The types checked by ``isinstance``, as the error messages name them.
+_EXPECTED = {int: "an integer", bool: "true or false", str: "a string"}
+
+
 class _Section:
-    """Validation shared by every section: types and ranges from field metadata."""
+    """Validation shared by every section: types and ranges from field metadata, then
+    ``_below``: (key, bound) pairs of the section where the key must be below the bound."""
+
+    _below: tuple[tuple[str, str], ...] = ()
 
     def __post_init__(self):
         section = _SECTION_NAMES.get(type(self), type(self).__name__)
@@ -81,16 +88,12 @@ class _Section:
                 object.__setattr__(self, f.name, value)
                 if not math.isfinite(value):
                     raise ConfigError(name, f"must be finite, got {value!r}")
-            elif kind is int:
-                if isinstance(value, bool) or not isinstance(value, int):
-                    raise ConfigError(name, f"expected an integer, got {value!r}")
-            elif kind is bool:
-                if not isinstance(value, bool):
-                    raise ConfigError(name, f"expected true or false, got {value!r}")
-                continue
-            elif kind is tuple:   # "all" or a list of integers (bar indices)
-                if value == "all":
-                    continue
+            elif kind in _EXPECTED:   # (a bool is an int to isinstance)
+                if isinstance(value, bool) != (kind is bool) or not isinstance(value, kind):
+                    raise ConfigError(name, f"expected {_EXPECTED[kind]}, got {value!r}")
+                if meta["choices"] and value not in meta["choices"]:
+                    raise ConfigError(name, f"{value!r} is not one of {', '.join(meta['choices'])}")
+            elif kind is tuple and value != "all":   # else a list of integers (bar indices)
                 if (not isinstance(value, (list, tuple)) or not value
                         or any(isinstance(v, bool) or not isinstance(v, int) for v in value)):
                     raise ConfigError(name, f"expected 'all' or a non-empty list of bar indices, "
@@ -99,7 +102,6 @@ class _Section:
                     raise ConfigError(name, f"bar indices must be >= 0, increasing and distinct, "
                                       f"got {list(value)!r}")
                 object.__setattr__(self, f.name, tuple(value))
-                continue
             elif isinstance(kind, type) and issubclass(kind, _Section):   # a nested section
                 if isinstance(value, Mapping):
                     known = {g.name for g in dataclasses.fields(kind)}
@@ -113,12 +115,7 @@ class _Section:
                     object.__setattr__(self, f.name, kind(**value))
                 elif not isinstance(value, kind):
                     raise ConfigError(name, f"expected a mapping of keys, got {value!r}")
-                continue
-            elif kind is str:
-                if not isinstance(value, str):
-                    raise ConfigError(name, f"expected a string, got {value!r}")
-                if meta["choices"] and value not in meta["choices"]:
-                    raise ConfigError(name, f"{value!r} is not one of {', '.join(meta['choices'])}")
+            if kind not in (float, int):
                 continue
             lo, hi = meta["lo"], meta["hi"]
             bad_lo = lo is not None and (value <= lo if meta["lo_open"] else value < lo)
@@ -128,6 +125,11 @@ class _Section:
                 lo_s = "-inf" if lo is None else f"{lo:g}"
                 hi_s = "inf)" if hi is None else f"{hi:g}]"
                 raise ConfigError(name, f"{value!r} is outside the allowed range {left}{lo_s}, {hi_s}")
+        for key, bound in self._below:
+            value, limit = getattr(self, key), getattr(self, bound)
+            if value >= limit:
+                raise ConfigError(f"{section}.{key}", f"{value!r} must be below "
+                                  f"{section}.{bound} ({limit!r})")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -140,6 +142,7 @@ class Geometry(_Section):
     leg_length_m: float = _f(0.0, 1.0, lo_open=True)    # h, bar bottom to foot bottom when lowered
     foot_radius_m: float = _f(0.0, 1.0, lo_open=True)
     scale: float = _f(0.4, 3.0, default=1.0)            # size factor k, applied when the config is built
+    _below = (("foot_radius_m", "leg_length_m"),)
 
     @property
     def body_length_m(self) -> float:
@@ -150,12 +153,6 @@ class Geometry(_Section):
     def pin_offset_m(self) -> float:
         """Bar bottom to the grip pin (the foot centre) along the bar: h - foot radius (m)."""
         return self.leg_length_m - self.foot_radius_m
-
-    def __post_init__(self):
-        super().__post_init__()
-        if self.foot_radius_m >= self.leg_length_m:
-            raise ConfigError("geometry.foot_radius_m", f"{self.foot_radius_m!r} must be below "
-                              f"geometry.leg_length_m ({self.leg_length_m!r})")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -175,13 +172,7 @@ class Cable(_Section):
     damping_n_s_m: float = _f(0.0, None)      # C
     filter_tau_s: float = _pos()              # low-pass time constant of the command
     max_tension_n: float = _pos()             # actuator force limit (safety clamp)
-
-    def __post_init__(self):
-        super().__post_init__()
-        if self.rest_length_shrunk_m >= self.rest_length_relaxed_m:
-            raise ConfigError("cable.rest_length_shrunk_m",
-                              f"{self.rest_length_shrunk_m!r} must be below cable.rest_length_relaxed_m "
-                              f"({self.rest_length_relaxed_m!r})")
+    _below = (("rest_length_shrunk_m", "rest_length_relaxed_m"),)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -235,8 +226,7 @@ class Cpg(_Section):
     lift_delay_s: float = _f(0.0, None)       # delay between the lifts of step 1
     lower_delay_step1_s: float = _f(0.0, None)  # when L0 is lowered in step 1
     lower_delay_s: float = _f(0.0, None)      # when the trailing leg is lowered in steps 2-N
-    lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
-                                                              # step, N+1
+    lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in step N+1
     watchdog_s: float = _pos()                # a step longer than this is reported
     # Which stride runs: "thesis" (the 9-step table of thesis 7.3.1) or "wave" (a contraction
     # wave generated from the body and its leg layout, with the posture reflex).
@@ -264,19 +254,18 @@ class WaveCpg(Cpg):
     ``_axial`` and ``_pull_off`` act where the posture reflex (:class:`Posture`) finds the body
     loaded along it, tipping an end over (a wall), or pulled off the surface (a ceiling)."""
     wave_segments: int = _f(1, 16, kind=int, default=3)       # segments contracted at once
-    wave_segments_pull_off: int = _f(0, 16, kind=int, default=0)  # the same where pulled off
-                                                              # (0: wave_segments)
-    wave_overlap_steps: int = _f(0, 8, kind=int, default=2)   # steps of a stride run with the
-                                                              # next stride's first steps
-    wave_overlap_steps_axial: int = _f(-1, 8, kind=int, default=-1)  # the same where axially
-                                                              # loaded (-1: wave_overlap_steps)
-    arrival_fraction: float = _f(0.5, 1.0, default=0.95)      # a legless bar has arrived when
-                                                              # its posterior segment is back to
-                                                              # this fraction of its length
-    arrival_fraction_axial: float = _f(0.0, 1.0, default=0.0)  # the same where axially loaded
-                                                              # (0: arrival_fraction)
-    lower_advance_pull_off_s: float = _f(0.0, 1.0, default=0.0)  # strides started pulled off
-                                                              # lower their legs this much earlier
+    # the same where pulled off (0: wave_segments)
+    wave_segments_pull_off: int = _f(0, 16, kind=int, default=0)
+    # steps of a stride run with the next stride's first steps
+    wave_overlap_steps: int = _f(0, 8, kind=int, default=2)
+    # the same where axially loaded (-1: wave_overlap_steps)
+    wave_overlap_steps_axial: int = _f(-1, 8, kind=int, default=-1)
+    # a legless bar has arrived when its posterior segment is back to this fraction of its length
+    arrival_fraction: float = _f(0.5, 1.0, default=0.95)
+    # the same where axially loaded (0: arrival_fraction)
+    arrival_fraction_axial: float = _f(0.0, 1.0, default=0.0)
+    # strides started pulled off lower their legs this much earlier (s)
+    lower_advance_pull_off_s: float = _f(0.0, 1.0, default=0.0)
 
 
 #: The ``cpg`` section of each gait, by ``cpg.gait``: each holds exactly the keys its gait reads.
@@ -300,20 +289,18 @@ class Posture(_Section):
     """Level-2 posture reflex (:mod:`.control.posture`): the body's response to gravity, sensed
     by accelerometers on the legged bars. The wave gait's: with ``cpg.gait: thesis`` the
     config has none (``Config.posture`` is None) and a key of it is refused."""
-    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # command difference of the bend of
-                                                              # a hanging part per gravity moment
-                                                              # of a hanging 6-segment end
-    span_sag_factor: float = _f(0.0, 10.0, default=1.0)       # x gravity_bend_command for a span
-                                                              # between held bars pulled off
-    span_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # x gravity_bend_command for a span
-                                                              # between held bars loaded axially
-    search_unheld_s: float = _f(0.0, 5.0, default=0.0)        # a lowered leg not down after this
-                                                              # long holds nothing in the bend
-                                                              # (0: off)
-    legless_stance_reset_axial: bool = _f(kind=bool, default=False)  # axially loaded, a legless
-                                                              # bar's arrival resets its segments
-                                                              # to cpg.stance_command, not a
-                                                              # length fit
+    # command difference of the bend of a hanging part per gravity moment of a hanging
+    # 6-segment end
+    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)
+    # x gravity_bend_command for a span between held bars pulled off
+    span_sag_factor: float = _f(0.0, 10.0, default=1.0)
+    # x gravity_bend_command for a span between held bars loaded axially
+    span_buckle_factor: float = _f(0.0, 10.0, default=1.0)
+    # a lowered leg not down after this long holds nothing in the bend (0: off)
+    search_unheld_s: float = _f(0.0, 5.0, default=0.0)
+    # axially loaded, a legless bar's arrival resets its segments to cpg.stance_command, not
+    # a length fit
+    legless_stance_reset_axial: bool = _f(kind=bool, default=False)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -434,7 +421,6 @@ class Config:
     sim: SimParams
     controller: Controller
 
-
     @property
     def plan(self) -> "BodyPlan":
         """The body's layout (:class:`caterpillar_mj.body.BodyPlan`)."""
@@ -494,19 +480,6 @@ def read_builtin_config(name: str) -> dict:
         return read_yaml(path, "config", ConfigError)
 
 
-def _builtin_name(path: str | pathlib.Path) -> str | None:
-    """``path`` as a built-in config name: a ``str`` that is one of :func:`builtin_configs`
-    (a ``pathlib.Path`` always names a file)."""
-    return path if isinstance(path, str) and path in builtin_configs() else None
-
-
-def _known_keys(section: str) -> set[str]:
-    """The keys that ``section`` accepts in a file or an override (``cpg``, ``posture``: those
-    of every gait; :func:`_gait_section` then refuses those of another gait)."""
-    classes = [c for c in _BY_GAIT.get(section, {section: _SECTIONS[section]}).values() if c]
-    return {f.name for cls in classes for f in dataclasses.fields(cls)}
-
-
 def _gait_section(name: str, values: Mapping[str, Any], given: Mapping[str, Any],
                   gait: Any) -> tuple[type | None, dict]:
     """The class of section ``name`` for ``gait`` (:data:`_BY_GAIT`; None: that gait has no
@@ -534,7 +507,9 @@ def _merge(base: dict, top: Mapping) -> dict:
         if not isinstance(value, Mapping):
             raise ConfigError(str(key), f"expected a mapping of keys, got {value!r}")
         section = dict(out.get(key, {}))
-        known = _known_keys(key)
+        # the keys accepted (cpg, posture: every gait's; _gait_section refuses another gait's)
+        classes = [c for c in _BY_GAIT.get(key, {key: _SECTIONS[key]}).values() if c]
+        known = {f.name for cls in classes for f in dataclasses.fields(cls)}
         for sub, v in value.items():
             new = _RENAMED.get(f"{key}.{sub}")
             if new is not None:
@@ -678,17 +653,15 @@ def load_config(path: str | pathlib.Path | None = None,
             override.
     """
     given: dict = {}
-    if path is not None:
-        name = _builtin_name(path)
-        if name is not None:
-            if name != DEFAULT_CONFIG:   # the defaults are merged below
-                given = _merge(given, read_builtin_config(name))
-        elif isinstance(path, str) and path and not any(c in path for c in "./\\") \
-                and not pathlib.Path(path).exists():
-            raise ConfigError("config", f"{path!r} is neither a file nor a built-in config "
-                              f"(built-in: {', '.join(builtin_configs())})")
-        else:
-            given = _merge(given, read_yaml(path, "config", ConfigError))
+    if isinstance(path, str) and path in builtin_configs():   # (a Path always names a file)
+        if path != DEFAULT_CONFIG:   # the defaults are merged below
+            given = _merge(given, read_builtin_config(path))
+    elif isinstance(path, str) and path and not any(c in path for c in "./\\") \
+            and not pathlib.Path(path).exists():
+        raise ConfigError("config", f"{path!r} is neither a file nor a built-in config "
+                          f"(built-in: {', '.join(builtin_configs())})")
+    elif path is not None:
+        given = _merge(given, read_yaml(path, "config", ConfigError))
     given = _merge(given, _dotted_to_nested(overrides))
     return from_dict(_merge(_merge({}, read_builtin_config(DEFAULT_CONFIG)), given), given)
 
