@@ -538,13 +538,11 @@ def _parse_scalar(text: str) -> Any:
 
 def _dotted_to_nested(overrides: Mapping[str, Any] | Sequence[str] | None) -> dict:
     nested: dict[str, dict] = {}
-    if overrides is None:
-        return nested
     items: list[tuple[str, Any]] = []
     if isinstance(overrides, Mapping):
         items = list(overrides.items())
     else:
-        for item in overrides:
+        for item in overrides or ():
             if not isinstance(item, str) or "=" not in item:
                 raise ConfigError("override", f"expected KEY=VALUE, got {item!r}")
             key, value = item.split("=", 1)

@@ -17,6 +17,8 @@ data: the bank reports touchdowns and the world's controller locks them.
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 
 from .legs import Grip, next_state
@@ -239,16 +241,12 @@ class LegBank:
 
 
 def _transition_table() -> np.ndarray:
-    """NEXT[state, lift, contact, path_done] = the new state, from :func:`legs.next_state`."""
+    """NEXT[state, lift, contact, path_done] = the new state, from :func:`legs.next_state`
+    (whose touchdown is entering LOCKED, as update() takes it)."""
     table = np.zeros((4, 2, 2, 2), dtype=np.int8)
-    for state in Grip:
-        for lift in (0, 1):
-            for contact in (0, 1):
-                for done in (0, 1):
-                    new, touchdown = next_state(state, bool(lift), bool(contact), bool(done))
-                    # (entering LOCKED happens only by a touchdown: update() relies on it)
-                    assert touchdown == (new == Grip.LOCKED and state != Grip.LOCKED)
-                    table[state, lift, contact, done] = new
+    for state, lift, contact, done in itertools.product(Grip, (0, 1), (0, 1), (0, 1)):
+        table[state, lift, contact, done] = next_state(state, bool(lift), bool(contact),
+                                                       bool(done))[0]
     return table
 
 

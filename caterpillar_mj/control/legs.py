@@ -26,16 +26,11 @@ def next_state(state: Grip, lift_command: bool, contact: bool, path_done: bool) 
         (new state, touchdown) where touchdown is True exactly on entering LOCKED.
     """
     if state == Grip.LOWERING:
-        if lift_command:
-            return Grip.LIFTING, False
-        if contact:
-            return Grip.LOCKED, True
-        return state, False
-    if state == Grip.LOCKED:
-        return (Grip.LIFTING, False) if lift_command else (state, False)
-    if state == Grip.LIFTING:
-        if not lift_command:
-            return Grip.LOWERING, False
-        return (Grip.LIFTED, False) if path_done else (state, False)
-    # LIFTED
-    return (Grip.LOWERING, False) if not lift_command else (state, False)
+        new = Grip.LIFTING if lift_command else Grip.LOCKED if contact else state
+    elif state == Grip.LOCKED:
+        new = Grip.LIFTING if lift_command else state
+    elif state == Grip.LIFTING:
+        new = (Grip.LIFTED if path_done else state) if lift_command else Grip.LOWERING
+    else:   # LIFTED
+        new = state if lift_command else Grip.LOWERING
+    return new, new == Grip.LOCKED and state != Grip.LOCKED

@@ -306,12 +306,10 @@ class SurfaceMeter:
         mids = site_xpos[index.bar_mid_site]            # (N+1, 3): fresh
         mask = (None if not self._prune else   # exact pruning on long terrains
                 self.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
-        if mask is None:
-            return (projector.project_one(cx, cz),
-                    np.array([projector.project_one(x, z)[2] for x, _, z in mids.tolist()]))
-        return (projector.project_one(cx, cz, np.flatnonzero(mask[0])),
-                np.array([projector.project_one(x, z, np.flatnonzero(row))[2]
-                          for (x, _, z), row in zip(mids.tolist(), mask[1:])]))
+        pieces = [None] * (len(mids) + 1) if mask is None else [np.flatnonzero(r) for r in mask]
+        return (projector.project_one(cx, cz, pieces[0]),
+                np.array([projector.project_one(x, z, k)[2]
+                          for (x, _, z), k in zip(mids.tolist(), pieces[1:])]))
 
 
 def _mean_relative_angle(xmat_xz: np.ndarray, xmat_xx: np.ndarray, tangent_rad) -> np.ndarray:
