@@ -1,7 +1,6 @@
 """The high level: the stride generator (level 1) composed with level 2, the segmental
-ganglia and the body's response to the terrain: the whole-body fitting
-(:mod:`.fitting`) or, where the config has one (the wave gait), the posture reflex
-(:mod:`.posture`).
+ganglia and the body's response to the terrain: the whole-body fitting (:mod:`.fitting`)
+or, where the config has one (the wave gait), the posture reflex (:mod:`.posture`).
 
 The low level only sees what this emits: 2N cable commands in [0, 1] and N+1 leg lift
 commands. Arrivals (touchdowns from the grip state machines, and the legless bars'
@@ -37,8 +36,8 @@ class PendingCommands:
 
 def cable_commands(pending: Sequence[PendingCommands]) -> np.ndarray:
     """The cable commands (k, 2N) of k worlds in one pass: the ganglia's Mode II of every
-    world (:func:`.ganglia.commands_rows`), then the posture reflex's gravity bend of those that
-    have one (:func:`.gravity.bend_many`)."""
+    world (:func:`.ganglia.commands_rows`), then the gravity bend of those with a posture
+    reflex (:func:`.gravity.bend_many`)."""
     out = commands_rows(np.stack([p.level1 for p in pending]),
                         np.stack([p.stance for p in pending]),
                         np.array([[p.ganglia_enabled] for p in pending]))
@@ -52,8 +51,7 @@ class HighLevelController:
     """The stride generator, the ganglia, and the fitting or the posture reflex.
 
     Args:
-        config: model parameters (``cpg``, ``ganglia``, ``fitting``, ``posture`` sections,
-            geometry).
+        config: model parameters (geometry, ``cpg``, ``ganglia``, ``fitting``, ``posture``).
         start_s: time of the first stride (s).
     """
 
@@ -92,13 +90,12 @@ class HighLevelController:
 
     def update(self, state, touchdowns: Sequence[int], liftoffs: Sequence[int] = ()
                ) -> tuple[np.ndarray, np.ndarray]:
-        """One control period: touchdowns end swings and refit stance; then level-1 actions.
+        """One control period: touchdowns end swings and refit stance; then level-1 actions
+        (:meth:`update_rows` of this one world).
 
         Between touchdowns most periods change nothing (the strides' actions are timed
         within steps): then the previous output tuple itself is returned, which
         :class:`~caterpillar_mj.simulation.Simulation` takes as "unchanged".
-
-        It is :meth:`update_rows` of this one world.
         """
         if not touchdowns and state.time_s < self.idle_until_s():
             return self._last[2]
@@ -109,11 +106,10 @@ class HighLevelController:
                     touchdowns: Sequence[Sequence[int]], liftoffs: Sequence[Sequence[int]]
                     ) -> list[tuple[np.ndarray, np.ndarray]]:
         """:meth:`update` of k high levels (one per world) at one control tick, the batch
-        protocol of the core (:meth:`caterpillar_mj.core.Core.tick`): the output tuple of
-        each. Per world its events are handled and its strides advanced
-        (:meth:`begin_update`); what is the same for every world is one array call: the
-        gravity shares of the worlds with a posture reflex (:func:`.gravity.shares`) and
-        the cable commands of all of them (:func:`cable_commands`)."""
+        protocol of :meth:`caterpillar_mj.core.Core.tick`: the output tuple of each. Events
+        and strides are per world (:meth:`begin_update`); the gravity shares of the worlds
+        with a posture reflex (:func:`.gravity.shares`) and the cable commands of all of
+        them (:func:`cable_commands`) are one array call each."""
         sensing = [i for i, h in enumerate(highs) if h.posture is not None]
         shares = dict.fromkeys(range(len(highs)))
         if sensing:
@@ -125,11 +121,11 @@ class HighLevelController:
 
     def begin_update(self, state, touchdowns: Sequence[int],
                      shares: tuple[np.ndarray, np.ndarray] | None = None) -> PendingCommands:
-        """:meth:`update` up to its cable commands: the events handled, the strides advanced, and
-        what the commands are made of (:class:`PendingCommands`); ``shares``: the posture
+        """:meth:`update` up to its cable commands: the events handled, the strides advanced,
+        and what the commands are made of (:class:`PendingCommands`), to be followed by
+        :meth:`finish_update` of their :func:`cable_commands`. ``shares``: the posture
         reflex's gravity shares, if computed for several worlds at once (else from
-        ``state.gravity_m_s2``). Follow with :meth:`finish_update` of their
-        :func:`cable_commands`."""
+        ``state.gravity_m_s2``)."""
         self._mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
         self._now_s = state.time_s
         if self.posture is not None:

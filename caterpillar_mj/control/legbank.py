@@ -1,18 +1,17 @@
 """Legs of many worlds at once: the lift/lower paths and grip state machines as arrays.
 
-:class:`LegBank` holds every leg's path and grip state for W worlds of N+1 legs, in arrays
-with a leading world axis, and advances all of them in one call per control period
-(:meth:`LegBank.update`): the servo targets of every leg on a path, then one transition of
-every grip state machine (thesis Fig. 7.4, :func:`caterpillar_mj.control.legs.next_state`,
-here as array masks). The core (:class:`caterpillar_mj.core.Core`) has one bank for its
-worlds' controllers, so a control tick costs about the same for 64 worlds as for 1.
+:class:`LegBank` holds every leg's path and grip state for W worlds of N+1 legs, with a
+leading world axis, and advances all of them in one call per control period
+(:meth:`LegBank.update`; the grip state machines of thesis Fig. 7.4,
+:func:`caterpillar_mj.control.legs.next_state`, as array masks). The core has one bank for
+its worlds, so a control tick costs about the same for 64 worlds as for 1.
 
 Leg slide coordinates (m): 0 is the nominal (lowered) length, ``+stroke`` lifted, down to
 ``-reach`` extended. A lowering leg follows the cubic path to ``-press`` in
 ``move_time_s``, then keeps extending at ``search_speed_m_s`` until it touches or reaches
 ``-reach``; a leg that locks returns from its touchdown length to ``-press`` along the cubic
-path. The grip itself (pinning a foot to the terrain) needs the terrain and the world's
-data: the bank reports touchdowns and the world's controller locks them.
+path. The bank reports touchdowns; pinning the feet needs the terrain and the world's data
+(:func:`caterpillar_mj.control.lowlevel.lock_feet`).
 """
 
 from __future__ import annotations

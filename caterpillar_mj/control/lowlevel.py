@@ -61,9 +61,8 @@ def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: 
     the (slightly penetrated) foot is, so grip and contact do not fight
     (docs/mujoco_notes.md); near a convex edge along the mean normal
     (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`: the foot hooks over the edge),
-    while ``bank.grip_normal`` keeps the local one. The leg then returns from its touchdown
-    length to nominal (pressed) along the cubic path, pulling or pushing its bar back to
-    standing height.
+    while ``bank.grip_normal`` keeps the local one. The leg then returns to nominal
+    (:meth:`LegBank.start_return`), bringing its bar back to standing height.
     """
     time_s, site_xpos, qpos, mocap_pos, eq_active = fields
     foot = site_xpos[rows, index.foot_site[legs]]                     # (k, 3)
@@ -135,6 +134,11 @@ class LowLevelController:
     def grip_normal(self) -> np.ndarray:
         """(N+1, 2) surface normal (world x, z) where each foot last locked: what it feels."""
         return self.bank.grip_normal[self.world]
+
+    @property
+    def grip_states(self) -> np.ndarray:
+        """Grip state per leg (:class:`Grip` values), (N+1,) int8."""
+        return self.bank.grip[self.world].copy()
 
     def any_locked(self) -> bool:
         """True while at least one foot is locked."""
@@ -297,9 +301,3 @@ class LowLevelController:
         self._coef = np.empty(2 * m)
         self._offset, self._slope = self._coef[:m], self._coef[m:]
         self._out = np.empty(m)
-
-    # --- legs and grips ------------------------------------------------------------------------
-    @property
-    def grip_states(self) -> np.ndarray:
-        """Grip state per leg (:class:`Grip` values), (N+1,) int8."""
-        return self.bank.grip[self.world].copy()

@@ -31,19 +31,12 @@ from ..terrain import Terrain, parse_terrain
 
 @dataclasses.dataclass(frozen=True)
 class SurfaceState:
-    """The body relative to the terrain surface (SI units).
-
-    Attributes:
-        s_m: arc length along the surface of the centre of mass's nearest surface point.
-        height_m: signed distance of the centre of mass from the surface (> 0 body side).
-        velocity_m_s: ds/dt of the centre of mass.
-        orientation_rad: mean over bars of the angle from the local surface tangent to the
-            bar's anterior axis (> 0: toward the surface normal).
-    """
-    s_m: float
-    height_m: float
-    velocity_m_s: float
-    orientation_rad: float
+    """The body relative to the terrain surface (SI units)."""
+    s_m: float              # arc length of the centre of mass's nearest surface point
+    height_m: float         # signed distance of the centre of mass from it (> 0 body side)
+    velocity_m_s: float     # ds/dt of the centre of mass
+    orientation_rad: float  # mean over bars of the angle from the local surface tangent to
+                            # the bar's anterior axis (> 0: toward the surface normal)
 
 
 class WorldView:
@@ -240,17 +233,9 @@ class Physics(WorldView, mujoco.Physics):
         """The caterpillar's :class:`caterpillar_mj.State` (SI units, fresh arrays)."""
         return self.world.state()
 
-    def cable_lengths(self) -> np.ndarray:
-        """Cable lengths (2N,) in m, ordered cable_1_top, cable_1_bottom, ..."""
-        return views.cable_lengths_m(self.model_index, self.data.ptr)
-
     def strut_lengths(self) -> np.ndarray:
         """Strut lengths (N,) in m."""
         return views.strut_lengths_m(self.model_index, self.data.ptr)
-
-    def foot_contacts(self) -> np.ndarray:
-        """(N+1,) bool: foot j touches the terrain."""
-        return views.foot_contacts(self.model_index, self.data.ptr)
 
     def centre_of_mass_velocity(self) -> np.ndarray:
         """Velocity of the whole caterpillar's centre of mass, world (x, z) in m/s."""
@@ -291,10 +276,21 @@ class SurfaceMeter:
             projected.append(p)
             angles.append(a)
         angles = self._line_angle if self._line_angle is not None else np.array(angles)
+        # The mean over bars of the angle from the surface tangent to each bar's anterior
+        # axis, its body x axis (at -pitch in the x-z plane), each wrapped to [-pi, pi).
         bar = index.bar_body * 9
-        orientation = _mean_relative_angle(xmat[:, bar + 2], xmat[:, bar], angles).tolist()
-        return [_surface_state(*p, vx, vz, o) for p, (vx, vz), o in
-                zip(projected, com_vel[:, ::2].tolist(), orientation)]
+        rel = -np.arctan2(xmat[:, bar + 2], xmat[:, bar]) - angles
+        rel = (rel + math.pi) % (2.0 * math.pi) - math.pi
+        orientation = (rel.sum(axis=-1) / rel.shape[-1]).tolist()
+        out = []
+        for (s, height, a0, curvature), (vx, vz), o in zip(projected, com_vel[:, ::2].tolist(),
+                                                           orientation):
+            # A point at height h over an arc of curvature k (> 0 turning toward the body)
+            # moves along the surface at v_t / (1 - k h); (vx, vz): the centre of mass's
+            # subtreelinvel sensor on bar 0 (mj_subtreeVel, with the other sensors each step).
+            scale = max(1.0 - curvature * height, 0.1)
+            out.append(SurfaceState(s, height, (vx * math.cos(a0) + vz * math.sin(a0)) / scale, o))
+        return out
 
     def _project(self, cx: float, cz: float, site_xpos: np.ndarray, index: views.ModelIndex):
         """((s, height, tangent angle, curvature) of the centre of mass (cx, cz), the tangent
@@ -310,25 +306,6 @@ class SurfaceMeter:
         return (projector.project_one(cx, cz, pieces[0]),
                 np.array([projector.project_one(x, z, k)[2]
                           for (x, _, z), k in zip(mids.tolist(), pieces[1:])]))
-
-
-def _mean_relative_angle(xmat_xz: np.ndarray, xmat_xx: np.ndarray, tangent_rad) -> np.ndarray:
-    """Mean over bars (last axis) of the angle (rad) from the surface tangent to each bar's
-    anterior axis: its body x axis, whose angle in the x-z plane is -pitch."""
-    pitch = np.arctan2(xmat_xz, xmat_xx)
-    rel = (-pitch - tangent_rad + math.pi) % (2.0 * math.pi) - math.pi   # to [-pi, pi)
-    return rel.sum(axis=-1) / rel.shape[-1]
-
-
-def _surface_state(s: float, height: float, a0: float, curvature: float, vx: float, vz: float,
-                   orientation: float) -> SurfaceState:
-    # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning toward
-    # the body) moves along the surface at v_t / (1 - k h).
-    scale = max(1.0 - curvature * height, 0.1)
-    # The centre-of-mass velocity (vx, vz): the model's subtreelinvel sensor on bar 0
-    # (MuJoCo's mj_subtreeVel, computed with the other sensors at every step).
-    velocity = (vx * math.cos(a0) + vz * math.sin(a0)) / scale
-    return SurfaceState(s, height, velocity, orientation)
 
 
 def measure(core: Core, meter: SurfaceMeter, ids: np.ndarray
