@@ -1,23 +1,22 @@
 """Level 1: the stride generator (thesis 7.3.1, docs/equations.md section 8).
 
 A stride is N + 1 steps for N segments, written as data: :func:`wave_table` lists, per step,
-the timed :class:`Action` rows of a contraction wave of W segments. Step k ends when bar k-1
-arrives: at the touchdown of its leg (step 1: L0; step k: L(k-1)) or, for a bar without a
-leg, when the segment behind it is lengthened back to ``arrival_fraction`` of its length
-before its swing (a stretch-receptor event, from the cable lengths); never on a clock. The
-next step begins at once; within a step, commands are timed from its start and cut short
-when it ends. The next stride begins with step N + 2 - (overlap) of the current one.
+the timed :class:`Action` rows of a contraction wave of W segments (each bar advances W
+segment shortenings per stride). Step k ends when bar k-1 arrives: at the touchdown of its
+leg (step 1: L0; step k: L(k-1)) or, for a bar without a leg, when the segment behind it is
+lengthened back to ``arrival_fraction`` of its length before its swing (a stretch-receptor
+event, from the cable lengths); never on a clock. The next step begins at once; within a
+step, commands are timed from its start and cut short when it ends. The next stride begins
+with step N + 2 - (overlap) of the current one.
 
 :class:`StrideGenerator` runs either gait (``cpg.gait``): ``thesis``, the thesis table
-(:func:`step_table`, the wave of 3 with a later step N-1), a leg on every bar and an overlap
-of 2 (the next stride begins when L(N-2) lands), where ``contact_feedback`` false (the
-ablation of thesis 9.2) ends each step ``open_loop_margin_s`` after its leg is commanded
-down instead; or ``wave``, the table of ``wave_segments`` for any body and leg layout, whose
-strides follow the decisions of the posture reflex (:mod:`.posture`: the ``_pull_off`` and
-``_axial`` keys). Each bar advances W segment shortenings per stride.
-
-It emits a *level-1 command* per segment (the same for both cables; ``None`` while the
-segment is in stance) and a lift command per bar (a legless bar's drives nothing).
+(:func:`step_table`) with a leg on every bar and an overlap of 2 (the next stride begins
+when L(N-2) lands), where ``contact_feedback`` false (the ablation of thesis 9.2) ends each
+step ``open_loop_margin_s`` after its leg is commanded down instead; or ``wave``, the table
+of ``wave_segments`` for any body and leg layout, whose strides follow the decisions of the
+posture reflex (:mod:`.posture`: the ``_pull_off`` and ``_axial`` keys). It emits a
+*level-1 command* per segment (the same for both cables; ``None`` while the segment is in
+stance) and a lift command per bar (a legless bar's drives nothing).
 """
 
 from __future__ import annotations

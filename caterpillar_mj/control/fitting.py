@@ -1,21 +1,15 @@
 """Level 2, whole-body terrain fitting: every stance segment at once, from the grip normals
-and the bars' orientation sensors (beyond the thesis's one-segment algorithms).
+and the bars' orientation sensors (docs/terrains.md, "The controller": the thesis's Mode I,
+7.3.2, never learns the terrain's shape and stalls at a sharp concave corner).
 
-The thesis's Mode I (7.3.2) fits one or two segments per touchdown to the *measured*
-segment angles; it never learns the terrain's shape, so at a sharp concave corner the body
-bridges the corner and stalls (a 90 degree turn within one 4.4 mm segment). Here, at each
-touchdown:
-
-1. every gripping foot j reports the surface normal n_j where it holds (the prolegs'
-   crochets feel the surface), and every bar its axis a_j relative to gravity (the
-   ``bar_j_zaxis`` framezaxis sensors of the MJCF);
-2. the bar should stand perpendicular to the surface (the thesis's criterion): its wanted
-   pitch is that of n_j; a bar whose foot does not grip takes its neighbours' (interpolated);
-3. the wanted bar pitches p_j + e_j are spread so that no segment bends by more than
-   ``fitting.max_bend_deg`` (a backward pass from the head, then a forward pass): a wall
-   met by the head makes the bars behind it rear up in steps, so the anterior legs reach it;
-4. every segment in stance (not commanded by level 1, both legs locked) gets the
-   single-segment commands (Appendix B) for its wanted bend theta_i = p'_i - p'_(i-1).
+At each touchdown the wanted pitch p_j + e_j of each bar is that of the surface normal n_j
+where its foot grips (the thesis's criterion: the bar perpendicular to the surface; its
+pitch p_j from the ``bar_j_zaxis`` framezaxis sensors), a bar whose foot does not grip
+taking its neighbours' (interpolated). The wanted pitches are spread so that no segment
+bends by more than ``fitting.max_bend_deg`` (a backward pass from the head, then a forward
+pass: a wall met by the head makes the bars behind it rear up in steps), and every segment
+in stance (not commanded by level 1, both legs locked) gets the single-segment commands
+(Appendix B) for its wanted bend theta_i = p'_i - p'_(i-1).
 
 The fitting engages only while the gripping feet's normals differ by more than
 ``fitting.trigger_deg``; on flat ground (and wherever the body lies on one plane) Mode I of
@@ -132,7 +126,6 @@ class NoGroundWatch:
     """Legs lowered that find no ground (a gap, past an edge): after ``no_ground_s`` of
     lowering and searching without a touchdown, the step they end is ended anyway, so the
     gait goes on with that foot unsupported (it keeps searching and grips if it touches).
-
     On ground every lowered foot touches within ~0.1 s, so this never fires there.
 
     Args:

@@ -1,20 +1,16 @@
 """Level 2: the posture reflex, the body's response to gravity (``posture`` section; the
-wave gait's: ``Config.posture`` is None for the thesis gait).
+wave gait's: ``Config.posture`` is None for the thesis gait; docs/manduca.md, "Gravity sense
+and the posture reflex").
 
 At each update the reflex takes from the accelerometers on the legged bars the shares of g
 pulling the body off the surface and tipping an end over at every bar
 (:func:`.gravity.shares`) and, from the bars held by a leg that is down, decides whether the
-body is *pulled off* (a ceiling, past 30 degrees beyond a wall) or *axially loaded* (a wall).
-The stride generator (level 1) asks for these decisions where its strides depend on them
-(the ``cpg`` keys ending in ``_pull_off`` and ``_axial``). The reflex itself:
-
-* bends the cable commands of every hanging part back toward the surface
-  (:meth:`PostureReflex.reflex`, :func:`.gravity.bend_commands`);
-* resets the stance of the segments behind a legless bar that arrives axially loaded
-  (:meth:`PostureReflex.resets_stance`), where a length fit would keep what the weight above
-  compressed;
-* counts a leg lowered ``search_unheld_s`` ago that has not touched down as holding nothing:
-  the surface is out of its reach, and the part around it hangs.
+body is *pulled off* (a ceiling, past 30 degrees beyond a wall) or *axially loaded* (a wall),
+for the stride generator (the ``cpg`` keys ending in ``_pull_off`` and ``_axial``). It bends
+the cable commands of every hanging part back toward the surface (:meth:`PostureReflex.reflex`),
+resets the stance of the segments behind a legless bar that arrives axially loaded, which a
+length fit would keep compressed (:meth:`PostureReflex.resets_stance`), and counts a leg
+lowered ``search_unheld_s`` ago that has not touched down as holding nothing.
 """
 
 from __future__ import annotations

@@ -1,28 +1,25 @@
 """Batched suite environments: many episodes of one task stepped together (dm_env-style).
 
 :class:`BatchedEnvironment` runs ``num_worlds`` episodes of a suite task as the worlds of
-one :class:`caterpillar_mj.core.Core` (one model, ``mujoco.batch`` on C threads), the core
-a single-world suite ``Physics`` is the one-world case of. Each world has its own
-:class:`~caterpillar_mj.suite.Caterpillar` task, the very class of the single-world suite,
-seeing its world through :class:`WorldPhysics`; every step does, as
-``dm_control.rl.control.Environment.step`` does for one episode, but once for all worlds:
+one :class:`caterpillar_mj.core.Core` (one model, ``mujoco.batch`` on C threads), of which a
+single-world suite ``Physics`` is the one-world case. Each world has its own
+:class:`~caterpillar_mj.suite.Caterpillar` task, seeing its world through
+:class:`WorldPhysics`; every step does what ``dm_control.rl.control.Environment.step`` does
+for one episode, once for all worlds:
 
 1. worlds whose previous step was their last start a new episode instead (``FIRST``);
 2. every other world's action is validated and modulates its hierarchy
    (:meth:`Caterpillar.modulate`); one control tick of all of them (:meth:`Core.tick`);
    in direct mode their actions' commands (:meth:`Core.apply_commands`);
 3. one engine call advances them ``n_sub_steps`` physics steps; a world that fails is
-   rolled back to before the step, as the single-world ``Physics.step`` does, and its
-   task ends the episode;
+   rolled back to before the step, as in ``Physics.step``, and its task ends the episode;
 4. one measurement of all of them (:func:`caterpillar_mj.suite.physics.measure`), then each
    task's reward, observation and termination; the time limit truncates (discount 1).
 
 So world *i* of a batch is step for step the single-world environment of the same task,
-config and task seed (native backend), which ``tests/test_gym.py`` checks through the
-Gymnasium vector env built on this class (:class:`caterpillar_mj.gym.CaterpillarVectorEnv`).
-Only the plain-terrain tasks (``crawl``, ``climb_incline``, ``climb_vertical``,
-``crawl_curved``, ``crawl_upside_down``) batch: a hard-ground task draws its terrain and
-parameters per episode, i.e. another model.
+config and task seed (native backend; ``tests/test_gym.py`` checks it through
+:class:`caterpillar_mj.gym.CaterpillarVectorEnv`). Only :data:`BATCHABLE_TASKS` batch: a
+hard-ground task draws its terrain and parameters per episode, i.e. another model.
 """
 
 from __future__ import annotations
@@ -131,7 +128,6 @@ class BatchedEnvironment:
         field = getattr(self.core.engine, "model_field", None)
         self._disableflags = field("opt.disableflags") if field is not None else None
 
-    # --- dm_env-style API ---------------------------------------------------------------------
     def action_spec(self):
         """One world's action spec (the single-world task's)."""
         return self._action_spec
@@ -196,7 +192,6 @@ class BatchedEnvironment:
     def close(self) -> None:
         self.core.close()
 
-    # --- pieces ---------------------------------------------------------------------------------
     def _reset_world(self, w: int) -> dict:
         """dm-control's ``Environment.reset`` of world ``w``: the physics reset (the model's
         defaults, the low level at rest), the task's episode start, then a forward pass

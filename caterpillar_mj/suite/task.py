@@ -26,8 +26,7 @@ ACTION_MODES = ("hierarchy", "direct")
 
 #: Full reward from this velocity along the surface (m/s): the animal's, 8.52 mm per
 #: 2.81 s stride (thesis 8.2.3), ~3.03 mm/s. The thesis controller (1.94 mm/s, Table 8.1)
-#: then earns ~0.57 per step (30 s, zero action), which leaves room to learn. (Before:
-#: 1.5 mm/s, which that crawl already saturated.)
+#: then earns ~0.57 per step (30 s, zero action), which leaves room to learn.
 ANIMAL_VELOCITY_M_S = 8.52e-3 / 2.81
 TARGET_VELOCITY_M_S = ANIMAL_VELOCITY_M_S
 
@@ -108,7 +107,6 @@ class Caterpillar(base.Task):
             raise ValueError("visualize_reward: the caterpillar model has no reward materials "
                              "(its tasks are tagged no_reward_visualization)")
 
-    # --- episode -------------------------------------------------------------------------------
     def initialize_episode(self, physics: Physics) -> None:
         """Perturb the strut lengths, re-lock every foot and start the high level."""
         core, ids = physics._require_core(), np.array([physics.world_id])
