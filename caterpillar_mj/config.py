@@ -1,13 +1,12 @@
 """Validated, frozen model parameters in SI units.
 
-The defaults live in the package data file ``caterpillar_mj/configs/caterpillar.yaml``
-(each value commented with its source; ``models/caterpillar.yaml`` is a generated copy),
-read with :mod:`importlib.resources`, so an installed package needs no source tree.
-:func:`load_config` reads that file, deep-merges an optional user file (or a built-in
-config named by :func:`builtin_configs`) over it, applies dotted overrides such as
-``strut.force_n=0.1`` and returns a frozen :class:`Config`. Every bad value raises
-:class:`ConfigError` (a ``ValueError``) naming the dotted field, the value and the
-allowed range.
+The defaults live in the package data file ``caterpillar_mj/configs/caterpillar.yaml`` (each
+value commented with its source; ``models/caterpillar.yaml`` is a generated copy), read with
+:mod:`importlib.resources`, so an installed package needs no source tree. :func:`load_config`
+reads that file, deep-merges an optional user file (or a built-in config named by
+:func:`builtin_configs`) over it, applies dotted overrides such as ``strut.force_n=0.1`` and
+returns a frozen :class:`Config`. Every bad value raises :class:`ConfigError` (a ``ValueError``)
+naming the dotted field, the value and the allowed range.
 
 Only this module reads YAML.
 """

@@ -91,13 +91,9 @@ def wave_table(n_segments: int, width: int, cpg: Cpg, lower_advance_s: float = 0
 
 def step_table(n_segments: int, p: ThesisCpg) -> tuple[tuple[Action, ...], ...]:
     """The thesis stride as data: ``table[k - 1]`` lists the actions of step k (k = 1 .. N+1).
-
-    It is the wave of 3 segments (:func:`wave_table`): stage 1 (step 1) lifts L0, L1, L2 and
-    shrinks H1-H3; stage 2 (steps 2 .. N-2) relaxes H(k-1), lifts L(k+1), shrinks H(k+2),
-    holds H(k), H(k+1) and lowers L(k-1); stage 3 (steps N-1 .. N+1) is the same rule
-    without legs or segments past the head, except that step N-1 relaxes ``lift_delay_s``
-    and lowers ``lower_delay_step7_s`` into the step (docs/equations.md section 8).
-    """
+    It is the wave of 3 segments (:func:`wave_table`; the thesis's stages 1-3,
+    docs/equations.md section 8), except that step N-1 relaxes ``lift_delay_s`` and lowers
+    ``lower_delay_step7_s`` into the step."""
     n = n_segments
     if n < 4:
         raise ConfigError("geometry.n_segments",

@@ -79,12 +79,9 @@ class HighLevelController:
         return self.cpg.modulation
 
     def reset(self, state) -> tuple[np.ndarray, np.ndarray]:
-        self.cpg.reset()
-        self.ganglia.reset()
-        if self.posture is not None:
-            self.posture.reset()
-        if self.no_ground is not None:
-            self.no_ground.reset()
+        for part in (self.cpg, self.ganglia, self.posture, self.no_ground):
+            if part is not None:
+                part.reset()
         self._last = None
         return self.ganglia.commands(self.cpg.segment_command), self.cpg.leg_lift.copy()
 

@@ -195,12 +195,11 @@ class LegBank:
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """One control period of the worlds ``worlds`` (all if None).
 
-        Writes the servo targets of :meth:`path_targets` into ``ctrl`` (W, nu), then
-        advances every grip state machine: LOWERING -> LIFTING on a lift command or ->
-        LOCKED on foot contact (``sensordata`` (W, nsensor), the touch sensors); LOCKED ->
-        LIFTING on a lift command (its grip ``eq_active`` (W, neq) switched off here);
-        LIFTING -> LOWERING on a lower command or -> LIFTED when its path is done; LIFTED ->
-        LOWERING on a lower command.
+        Writes the servo targets of :meth:`path_targets` into ``ctrl`` (W, nu), then advances
+        every grip state machine: LOWERING -> LIFTING on a lift command or -> LOCKED on foot
+        contact (``sensordata`` (W, nsensor), the touch sensors); LOCKED -> LIFTING on a lift
+        command (its grip ``eq_active`` (W, neq) switched off here); LIFTING -> LOWERING on a
+        lower command or -> LIFTED when its path is done; LIFTED -> LOWERING on a lower command.
 
         Returns:
             (touch_w, touch_j, off_w, off_j): the (world, leg) pairs that touched down (the

@@ -57,12 +57,11 @@ def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: 
     ``field[None]``, or a batch engine's). ``foot_radius_m`` and ``edge_span_m`` (k,) (m):
     the feet's worlds' ``geometry.foot_radius_m`` and ``legs.edge_span_m``.
 
-    The foot centre is pinned one foot radius off the surface point nearest to it, not where
-    the (slightly penetrated) foot is, so grip and contact do not fight
-    (docs/mujoco_notes.md); near a convex edge along the mean normal
-    (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`: the foot hooks over the edge),
-    while ``bank.grip_normal`` keeps the local one. The leg then returns to nominal
-    (:meth:`LegBank.start_return`), bringing its bar back to standing height.
+    The foot centre is pinned one foot radius off the surface point nearest to it, not where the
+    (slightly penetrated) foot is, so grip and contact do not fight (docs/mujoco_notes.md); near
+    a convex edge along the mean normal (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`:
+    the foot hooks over the edge), while ``bank.grip_normal`` keeps the local one. The leg then
+    returns to nominal (:meth:`LegBank.start_return`), bringing its bar back to standing height.
     """
     time_s, site_xpos, qpos, mocap_pos, eq_active = fields
     foot = site_xpos[rows, index.foot_site[legs]]                     # (k, 3)

@@ -38,10 +38,9 @@ class NativeLowLevelController(LowLevelController):
     """Low level of the native backend: commands into ``ctrl``; MuJoCo applies the laws.
 
     Not a physics callback: the simulation installs none for this backend. Bound to one
-    ``MjData`` (``data``), whose cable ``ctrl`` / ``act`` it keeps in step with the
-    commands; it writes them only when a command changes. The tempo (:meth:`set_tempo`)
-    sets the filter time constants in ``dynprm`` (the model's ``actuator_dynprm``, or a
-    batch world's row of it).
+    ``MjData`` (``data``), whose cable ``ctrl`` / ``act`` it keeps in step with the commands; it
+    writes them only when a command changes. The tempo (:meth:`set_tempo`) sets the filter time
+    constants in ``dynprm`` (the model's ``actuator_dynprm``, or a batch world's row of it).
     """
 
     def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain,
@@ -53,11 +52,10 @@ class NativeLowLevelController(LowLevelController):
         if np.any(self._act_adr < 0):
             raise ValueError("the model has no filter state on its cable actuators: build it "
                              "with controller.backend: native")
-        ids = {speed: np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR,
-                                                  names.cable_quadratic(i, s, speed))
-                                for i, s in index.plan.cables()])
-               for speed in ("slow", "fast")}
-        self._slow_act, self._fast_act = ids["slow"], ids["fast"]
+        self._slow_act, self._fast_act = (
+            np.array([mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR,
+                                        names.cable_quadratic(i, s, speed))
+                      for i, s in index.plan.cables()]) for speed in ("slow", "fast"))
         self._slow_adr = np.asarray(model.actuator_actadr[self._slow_act], dtype=np.int64)
         self._fast_adr = np.asarray(model.actuator_actadr[self._fast_act], dtype=np.int64)
         super().__init__(config, index, terrain, legs)

@@ -1,13 +1,12 @@
 """The caterpillar's dm-control ``Physics``: the simulation core behind dm-control's API.
 
-:class:`Physics` is a one-world :class:`caterpillar_mj.core.Core` on dm-control's
-``MjData``, as :class:`caterpillar_mj.Simulation` is on its own (model compilation, the low
-level of either backend, the reset sequence, the control tick and the divergence guard),
-so the same config and seed give bit-identical trajectories through both. It adds
-dm-control's lifetime rules (copies, reloads, pickling) and read-only accessors for the
-task. :class:`WorldView` is what the task reads of its world, here or in a batch
-(:class:`caterpillar_mj.suite.batched.WorldPhysics`); :func:`measure` is its measurement of
-any number of worlds at once.
+:class:`Physics` is a one-world :class:`caterpillar_mj.core.Core` on dm-control's ``MjData``, as
+:class:`caterpillar_mj.Simulation` is on its own (model compilation, the low level of either
+backend, the reset sequence, the control tick and the divergence guard), so the same config and
+seed give bit-identical trajectories through both. It adds dm-control's lifetime rules (copies,
+reloads, pickling) and read-only accessors for the task. :class:`WorldView` is what the task
+reads of its world, here or in a batch (:class:`caterpillar_mj.suite.batched.WorldPhysics`);
+:func:`measure` is its measurement of any number of worlds at once.
 """
 
 from __future__ import annotations
@@ -208,10 +207,9 @@ class Physics(WorldView, mujoco.Physics):
         velocity-dependent fields up to date.
 
         A failed step (the core's divergence guard: MuJoCo warning, non-finite state,
-        overstretched cable, body off the terrain) does not raise: the state goes back to
-        before this call (unless that state was itself non-finite: then it stays as MuJoCo's
-        automatic reset left it) and :attr:`failure` records why, for the task to end the
-        episode.
+        overstretched cable, body off the terrain) does not raise: the state goes back to before
+        this call (unless that state was itself non-finite: then it stays as MuJoCo's automatic
+        reset left it) and :attr:`failure` records why, for the task to end the episode.
 
         Raises:
             RuntimeError: no core is attached.
