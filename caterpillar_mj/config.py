@@ -44,11 +44,9 @@ _YAML11_FLOAT = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
 
 def _f(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False,
        choices: Sequence[str] | None = None, kind: type = float, default: Any = dataclasses.MISSING):
-    """A dataclass field with its validation range stored as metadata.
-
-    ``default``: only for keys added after the default YAML was fixed (a file that omits
-    them gets this value, which keeps the default model as it was).
-    """
+    """A dataclass field with its validation range stored as metadata. ``default``: only for
+    keys added after the default YAML was fixed (a file that omits them gets this value,
+    which keeps the default model as it was)."""
     return dataclasses.field(default=default,
                              metadata={"lo": lo, "hi": hi, "lo_open": lo_open,
                                        "choices": tuple(choices) if choices else None,
@@ -366,11 +364,9 @@ _MIN_MASS_KG = _MIN_INERTIA_KG_M2 = 1e-14
 
 
 def _check_bar_inertia(g: Geometry, m: Masses) -> None:
-    """The bodies the builder makes from these values must be acceptable to MuJoCo.
-
-    A bar gets ``N m / (N + 1) - leg mass`` (builder.bar_masses_kg) and the inertia of a
-    rod of length b and radius r; a leg its own mass.
-    """
+    """The bodies the builder makes from these values must be acceptable to MuJoCo: a bar
+    gets ``N m / (N + 1) - leg mass`` (builder.bar_masses_kg) and the inertia of a rod of
+    length b and radius r; a leg its own mass."""
     n = g.n_segments
     share = n * m.segment_mass_kg / (n + 1)
     m_bar = share - m.leg_mass_kg
@@ -597,10 +593,9 @@ def from_dict(data: Mapping[str, Mapping[str, Any]],
 
     ``given``: the part of ``data`` set by the user (a file, overrides; None: all of it). A
     ``cpg`` or ``posture`` key that the configured gait does not read is a
-    :class:`ConfigError` there and dropped elsewhere (a default of the other gait).
-
-    A ``geometry.scale`` k other than 1 is applied first (:func:`apply_scale`): the config
-    then holds the scaled values and scale 1, so that ``to_dict`` / ``replace`` round-trip.
+    :class:`ConfigError` there and dropped elsewhere (a default of the other gait). A
+    ``geometry.scale`` k other than 1 is applied first (:func:`apply_scale`): the config then
+    holds the scaled values and scale 1, so that ``to_dict`` / ``replace`` round-trip.
     """
     k = data.get("geometry", {}).get("scale", 1.0)
     scaled = apply_scale(data)

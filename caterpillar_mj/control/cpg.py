@@ -122,8 +122,7 @@ class _Stride:
 
 
 class Modulation:
-    """Bounded modulation of the pattern (dm-control ``hierarchy`` action mode): the owner
-    of the tempo.
+    """Bounded modulation of the pattern (dm-control ``hierarchy`` action mode), owner of the tempo.
 
     Attributes:
         frequency_scale: > 1 runs the timed commands of each step faster (0.5 .. 2); the

@@ -87,14 +87,13 @@ class LegBank:
     def reset(self, w: int, time_s: float) -> None:
         """World ``w`` at rest: legged feet locked (the caller pins them), legs lowered and
         on their (finished) path to ``-press``; legless bars LIFTED."""
-        has = self.has_leg
-        self.grip[w] = np.where(has, _LOCKED, _LIFTED)
+        self.grip[w] = np.where(self.has_leg, _LOCKED, _LIFTED)
         self.lift[w] = False
         self.leg_from[w] = self.lowered_m[w]
         self.leg_to[w] = self.lowered_m[w]
         self.leg_t0[w] = time_s
         self.search[w] = False
-        self.moving[w] = has
+        self.moving[w] = self.has_leg
         self.commanded[w] = False
         self.grip_normal[w] = (0.0, 1.0)
 

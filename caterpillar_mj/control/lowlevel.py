@@ -57,11 +57,12 @@ def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: 
     ``field[None]``, or a batch engine's). ``foot_radius_m`` and ``edge_span_m`` (k,) (m):
     the feet's worlds' ``geometry.foot_radius_m`` and ``legs.edge_span_m``.
 
-    The foot centre is pinned one foot radius off the surface point nearest to it, not where the
-    (slightly penetrated) foot is, so grip and contact do not fight (docs/mujoco_notes.md); near
-    a convex edge along the mean normal (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`:
-    the foot hooks over the edge), while ``bank.grip_normal`` keeps the local one. The leg then
-    returns to nominal (:meth:`LegBank.start_return`), bringing its bar back to standing height.
+    The foot centre is pinned one foot radius off the surface point nearest to it, not where
+    the (slightly penetrated) foot is, so grip and contact do not fight
+    (docs/mujoco_notes.md); near a convex edge along the mean normal
+    (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`: the foot hooks over the edge),
+    while ``bank.grip_normal`` keeps the local one. The leg then returns to nominal
+    (:meth:`LegBank.start_return`), bringing its bar back to standing height.
     """
     time_s, site_xpos, qpos, mocap_pos, eq_active = fields
     foot = site_xpos[rows, index.foot_site[legs]]                     # (k, 3)
@@ -205,8 +206,7 @@ class LowLevelController:
 
     def _update_law_coefficients(self) -> None:
         """Coefficients of the callback's linear law ``ctrl = offset + slope * tendon length``
-        for the powers 1, e, e^2 of the filter decay (:func:`laws.decay_polynomial`).
-
+        for the powers 1, e, e^2 of the filter decay (:func:`laws.decay_polynomial`):
         ``_tension_poly`` (3, 6N) holds the offsets (-A for the 2N cables, 0 for the N shear
         tendons), then the slopes (-B, and -2 K_M for the shear torque f = 2M = -2 K_M beta):
         one matrix product per step gives every coefficient.
@@ -245,13 +245,11 @@ class LowLevelController:
     # --- physics callback ----------------------------------------------------------------
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Element laws, every physics step: ``ctrl`` of the cable, shear and strut actuators.
-
         Cables get -T, the elastic part T0 + K (L - L0) of :func:`laws.cable_tension_n` at the
         filtered command; the model adds the damping -C v (cable actuator velocity bias,
         strut joint damping) and the clamps (see :meth:`_bind`). Four numpy operations into
         preallocated buffers and views of ``data``: it runs every step, and each operation
-        costs ~0.7 us there.
-        """
+        costs ~0.7 us there."""
         if data is not self._bound:
             self._bind(model, data)
         dt = data.time - self._t_command

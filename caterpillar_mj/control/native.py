@@ -35,13 +35,11 @@ from .lowlevel import LowLevelController
 
 
 class NativeLowLevelController(LowLevelController):
-    """Low level of the native backend: commands into ``ctrl``; MuJoCo applies the laws.
-
-    Not a physics callback: the simulation installs none for this backend. Bound to one
-    ``MjData`` (``data``), whose cable ``ctrl`` / ``act`` it keeps in step with the commands; it
-    writes them only when a command changes. The tempo (:meth:`set_tempo`) sets the filter time
-    constants in ``dynprm`` (the model's ``actuator_dynprm``, or a batch world's row of it).
-    """
+    """Low level of the native backend: commands into ``ctrl``; MuJoCo applies the laws. Not a
+    physics callback: the simulation installs none for this backend. Bound to one ``MjData``
+    (``data``), whose cable ``ctrl`` / ``act`` it keeps in step with the commands; it writes
+    them only when a command changes. The tempo (:meth:`set_tempo`) sets the filter time
+    constants in ``dynprm`` (the model's ``actuator_dynprm``, or a batch world's row of it)."""
 
     def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain,
                  model: mujoco.MjModel, data: mujoco.MjData, legs=None,

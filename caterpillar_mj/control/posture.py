@@ -71,11 +71,9 @@ class PostureReflex:
         toward the surface by ``gravity_bend_command`` x the share of g
         (:func:`.gravity.bend_commands`). The cable filter lags by ~tau: the legs that the
         next step lifts count as lifted already (:meth:`.cpg.StrideGenerator.held_ahead`).
-
         None where the reflex leaves the commands as they are: no gain, no bar feeling gravity
         pull it off or tip it over (flat ground and gentle slopes: the bend would be 0), or no
-        bar held.
-        """
+        bar held."""
         p = self.params
         if p.gravity_bend_command <= 0.0 or not (self._pull.any() or self._tip.any()):
             return None

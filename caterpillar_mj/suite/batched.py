@@ -235,8 +235,7 @@ class BatchedEnvironment:
             self._write_rows(np.array([w]), {k: np.asarray(v, dtype=np.float64)[None]
                                              for k, v in o.items()})
         stacked = collections.OrderedDict((k, v.copy()) for k, v in self._obs.items())
-        reward = np.zeros(W)
-        discount = np.ones(W)
+        reward, discount = np.zeros(W), np.ones(W)
         for w, (r, d) in rewards.items():
             reward[w], discount[w] = r, d
         return BatchedTimeStep(np.array([int(t) for t in step_type]), reward, discount, stacked)

@@ -126,11 +126,8 @@ class Physics(WorldView, mujoco.Physics):
 
     @classmethod
     def from_xml_string(cls, xml_string, assets=None) -> "Physics":
-        """Compile with no Python control callback installed (MuJoCo refuses otherwise).
-
-        A physics made this way has no core until :meth:`from_config` is used instead: its
-        :meth:`step` raises.
-        """
+        """Compile with no Python control callback installed (MuJoCo refuses otherwise). A
+        physics made this way has no core (use :meth:`from_config`): its :meth:`step` raises."""
         with mjcb.suspended():
             return super().from_xml_string(xml_string, assets=assets)
 
@@ -167,10 +164,8 @@ class Physics(WorldView, mujoco.Physics):
         self.core = None
 
     def copy(self, share_model: bool = False) -> "Physics":
-        """An independent copy: its own ``MjData`` and its own copy of the controller state.
-
-        The task's high level is not part of the physics and is not copied.
-        """
+        """An independent copy: its own ``MjData`` and its own copy of the controller state
+        (the task's high level is not part of the physics and is not copied)."""
         new = super().copy(share_model=share_model)
         new.legacy_step = self.legacy_step
         if self.core is not None:

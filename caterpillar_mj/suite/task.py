@@ -169,11 +169,9 @@ class Caterpillar(base.Task):
         return actions[:, :2 * n], actions[:, 2 * n:] > 0.5
 
     def after_step(self, physics: Physics) -> None:
-        """Measure once per step: state, surface state, reward terms and termination reason.
-
-        The reason is recorded here, not in :meth:`get_termination`, so that a failure on
-        the last step of the time limit (where dm-control does not ask) is recorded too.
-        """
+        """Measure once per step: state, surface state, reward terms and termination reason
+        (recorded here, not in :meth:`get_termination`, so that a failure on the last step of
+        the time limit, where dm-control does not ask, is recorded too)."""
         self.after_step_measured(physics, *self._measure(physics, refresh=True))
 
     def after_step_measured(self, physics: Physics, state: dict[str, np.ndarray],
