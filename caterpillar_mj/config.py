@@ -1,13 +1,12 @@
 """Validated, frozen model parameters in SI units.
 
-The defaults live in the package data file ``caterpillar_mj/configs/caterpillar.yaml``
-(each value commented with its source; ``models/caterpillar.yaml`` is a generated copy),
-read with :mod:`importlib.resources`, so an installed package needs no source tree.
-:func:`load_config` reads that file, deep-merges an optional user file (or a built-in
-config named by :func:`builtin_configs`) over it, applies dotted overrides such as
-``strut.force_n=0.1`` and returns a frozen :class:`Config`. Every bad value raises
-:class:`ConfigError` (a ``ValueError``) naming the dotted field, the value and the
-allowed range.
+The defaults live in the package data file ``caterpillar_mj/configs/caterpillar.yaml`` (each
+value commented with its source; ``models/caterpillar.yaml`` is a generated copy), read with
+:mod:`importlib.resources`, so an installed package needs no source tree. :func:`load_config`
+reads that file, deep-merges an optional user file (or a built-in config named by
+:func:`builtin_configs`) over it, applies dotted overrides such as ``strut.force_n=0.1`` and
+returns a frozen :class:`Config`. Every bad value raises :class:`ConfigError` (a ``ValueError``)
+naming the dotted field, the value and the allowed range.
 
 Only this module reads YAML.
 """
@@ -45,11 +44,9 @@ _YAML11_FLOAT = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)[eE][-+]?\d+")
 
 def _f(lo: float | None = None, hi: float | None = None, *, lo_open: bool = False,
        choices: Sequence[str] | None = None, kind: type = float, default: Any = dataclasses.MISSING):
-    """A dataclass field with its validation range stored as metadata.
-
-    ``default``: only for keys added after the default YAML was fixed (a file that omits
-    them gets this value, which keeps the default model as it was).
-    """
+    """A dataclass field with its validation range stored as metadata. ``default``: only for
+    keys added after the default YAML was fixed (a file that omits them gets this value,
+    which keeps the default model as it was)."""
     return dataclasses.field(default=default,
                              metadata={"lo": lo, "hi": hi, "lo_open": lo_open,
                                        "choices": tuple(choices) if choices else None,
@@ -64,8 +61,15 @@ def _unit(kind: type = float):
     return _f(0.0, 1.0, kind=kind)
 
 
+#: The types checked by ``isinstance``, as the error messages name them.
+_EXPECTED = {int: "an integer", bool: "true or false", str: "a string"}
+
+
 class _Section:
-    """Validation shared by every section: types and ranges from field metadata."""
+    """Validation shared by every section: types and ranges from field metadata, then
+    ``_below``: (key, bound) pairs of the section where the key must be below the bound."""
+
+    _below: tuple[tuple[str, str], ...] = ()
 
     def __post_init__(self):
         section = _SECTION_NAMES.get(type(self), type(self).__name__)
@@ -81,16 +85,12 @@ class _Section:
                 object.__setattr__(self, f.name, value)
                 if not math.isfinite(value):
                     raise ConfigError(name, f"must be finite, got {value!r}")
-            elif kind is int:
-                if isinstance(value, bool) or not isinstance(value, int):
-                    raise ConfigError(name, f"expected an integer, got {value!r}")
-            elif kind is bool:
-                if not isinstance(value, bool):
-                    raise ConfigError(name, f"expected true or false, got {value!r}")
-                continue
-            elif kind is tuple:   # "all" or a list of integers (bar indices)
-                if value == "all":
-                    continue
+            elif kind in _EXPECTED:   # (a bool is an int to isinstance)
+                if isinstance(value, bool) != (kind is bool) or not isinstance(value, kind):
+                    raise ConfigError(name, f"expected {_EXPECTED[kind]}, got {value!r}")
+                if meta["choices"] and value not in meta["choices"]:
+                    raise ConfigError(name, f"{value!r} is not one of {', '.join(meta['choices'])}")
+            elif kind is tuple and value != "all":   # else a list of integers (bar indices)
                 if (not isinstance(value, (list, tuple)) or not value
                         or any(isinstance(v, bool) or not isinstance(v, int) for v in value)):
                     raise ConfigError(name, f"expected 'all' or a non-empty list of bar indices, "
@@ -99,7 +99,6 @@ class _Section:
                     raise ConfigError(name, f"bar indices must be >= 0, increasing and distinct, "
                                       f"got {list(value)!r}")
                 object.__setattr__(self, f.name, tuple(value))
-                continue
             elif isinstance(kind, type) and issubclass(kind, _Section):   # a nested section
                 if isinstance(value, Mapping):
                     known = {g.name for g in dataclasses.fields(kind)}
@@ -113,12 +112,7 @@ class _Section:
                     object.__setattr__(self, f.name, kind(**value))
                 elif not isinstance(value, kind):
                     raise ConfigError(name, f"expected a mapping of keys, got {value!r}")
-                continue
-            elif kind is str:
-                if not isinstance(value, str):
-                    raise ConfigError(name, f"expected a string, got {value!r}")
-                if meta["choices"] and value not in meta["choices"]:
-                    raise ConfigError(name, f"{value!r} is not one of {', '.join(meta['choices'])}")
+            if kind not in (float, int):
                 continue
             lo, hi = meta["lo"], meta["hi"]
             bad_lo = lo is not None and (value <= lo if meta["lo_open"] else value < lo)
@@ -128,6 +122,11 @@ class _Section:
                 lo_s = "-inf" if lo is None else f"{lo:g}"
                 hi_s = "inf)" if hi is None else f"{hi:g}]"
                 raise ConfigError(name, f"{value!r} is outside the allowed range {left}{lo_s}, {hi_s}")
+        for key, bound in self._below:
+            value, limit = getattr(self, key), getattr(self, bound)
+            if value >= limit:
+                raise ConfigError(f"{section}.{key}", f"{value!r} must be below "
+                                  f"{section}.{bound} ({limit!r})")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -140,6 +139,7 @@ class Geometry(_Section):
     leg_length_m: float = _f(0.0, 1.0, lo_open=True)    # h, bar bottom to foot bottom when lowered
     foot_radius_m: float = _f(0.0, 1.0, lo_open=True)
     scale: float = _f(0.4, 3.0, default=1.0)            # size factor k, applied when the config is built
+    _below = (("foot_radius_m", "leg_length_m"),)
 
     @property
     def body_length_m(self) -> float:
@@ -150,12 +150,6 @@ class Geometry(_Section):
     def pin_offset_m(self) -> float:
         """Bar bottom to the grip pin (the foot centre) along the bar: h - foot radius (m)."""
         return self.leg_length_m - self.foot_radius_m
-
-    def __post_init__(self):
-        super().__post_init__()
-        if self.foot_radius_m >= self.leg_length_m:
-            raise ConfigError("geometry.foot_radius_m", f"{self.foot_radius_m!r} must be below "
-                              f"geometry.leg_length_m ({self.leg_length_m!r})")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -175,13 +169,7 @@ class Cable(_Section):
     damping_n_s_m: float = _f(0.0, None)      # C
     filter_tau_s: float = _pos()              # low-pass time constant of the command
     max_tension_n: float = _pos()             # actuator force limit (safety clamp)
-
-    def __post_init__(self):
-        super().__post_init__()
-        if self.rest_length_shrunk_m >= self.rest_length_relaxed_m:
-            raise ConfigError("cable.rest_length_shrunk_m",
-                              f"{self.rest_length_shrunk_m!r} must be below cable.rest_length_relaxed_m "
-                              f"({self.rest_length_relaxed_m!r})")
+    _below = (("rest_length_shrunk_m", "rest_length_relaxed_m"),)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -235,8 +223,7 @@ class Cpg(_Section):
     lift_delay_s: float = _f(0.0, None)       # delay between the lifts of step 1
     lower_delay_step1_s: float = _f(0.0, None)  # when L0 is lowered in step 1
     lower_delay_s: float = _f(0.0, None)      # when the trailing leg is lowered in steps 2-N
-    lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in the last
-                                                              # step, N+1
+    lower_delay_last_s: float = _f(0.0, None, default=0.225)  # when L(N) is lowered in step N+1
     watchdog_s: float = _pos()                # a step longer than this is reported
     # Which stride runs: "thesis" (the 9-step table of thesis 7.3.1) or "wave" (a contraction
     # wave generated from the body and its leg layout, with the posture reflex).
@@ -264,19 +251,18 @@ class WaveCpg(Cpg):
     ``_axial`` and ``_pull_off`` act where the posture reflex (:class:`Posture`) finds the body
     loaded along it, tipping an end over (a wall), or pulled off the surface (a ceiling)."""
     wave_segments: int = _f(1, 16, kind=int, default=3)       # segments contracted at once
-    wave_segments_pull_off: int = _f(0, 16, kind=int, default=0)  # the same where pulled off
-                                                              # (0: wave_segments)
-    wave_overlap_steps: int = _f(0, 8, kind=int, default=2)   # steps of a stride run with the
-                                                              # next stride's first steps
-    wave_overlap_steps_axial: int = _f(-1, 8, kind=int, default=-1)  # the same where axially
-                                                              # loaded (-1: wave_overlap_steps)
-    arrival_fraction: float = _f(0.5, 1.0, default=0.95)      # a legless bar has arrived when
-                                                              # its posterior segment is back to
-                                                              # this fraction of its length
-    arrival_fraction_axial: float = _f(0.0, 1.0, default=0.0)  # the same where axially loaded
-                                                              # (0: arrival_fraction)
-    lower_advance_pull_off_s: float = _f(0.0, 1.0, default=0.0)  # strides started pulled off
-                                                              # lower their legs this much earlier
+    # the same where pulled off (0: wave_segments)
+    wave_segments_pull_off: int = _f(0, 16, kind=int, default=0)
+    # steps of a stride run with the next stride's first steps
+    wave_overlap_steps: int = _f(0, 8, kind=int, default=2)
+    # the same where axially loaded (-1: wave_overlap_steps)
+    wave_overlap_steps_axial: int = _f(-1, 8, kind=int, default=-1)
+    # a legless bar has arrived when its posterior segment is back to this fraction of its length
+    arrival_fraction: float = _f(0.5, 1.0, default=0.95)
+    # the same where axially loaded (0: arrival_fraction)
+    arrival_fraction_axial: float = _f(0.0, 1.0, default=0.0)
+    # strides started pulled off lower their legs this much earlier (s)
+    lower_advance_pull_off_s: float = _f(0.0, 1.0, default=0.0)
 
 
 #: The ``cpg`` section of each gait, by ``cpg.gait``: each holds exactly the keys its gait reads.
@@ -300,20 +286,18 @@ class Posture(_Section):
     """Level-2 posture reflex (:mod:`.control.posture`): the body's response to gravity, sensed
     by accelerometers on the legged bars. The wave gait's: with ``cpg.gait: thesis`` the
     config has none (``Config.posture`` is None) and a key of it is refused."""
-    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)   # command difference of the bend of
-                                                              # a hanging part per gravity moment
-                                                              # of a hanging 6-segment end
-    span_sag_factor: float = _f(0.0, 10.0, default=1.0)       # x gravity_bend_command for a span
-                                                              # between held bars pulled off
-    span_buckle_factor: float = _f(0.0, 10.0, default=1.0)    # x gravity_bend_command for a span
-                                                              # between held bars loaded axially
-    search_unheld_s: float = _f(0.0, 5.0, default=0.0)        # a lowered leg not down after this
-                                                              # long holds nothing in the bend
-                                                              # (0: off)
-    legless_stance_reset_axial: bool = _f(kind=bool, default=False)  # axially loaded, a legless
-                                                              # bar's arrival resets its segments
-                                                              # to cpg.stance_command, not a
-                                                              # length fit
+    # command difference of the bend of a hanging part per gravity moment of a hanging
+    # 6-segment end
+    gravity_bend_command: float = _f(0.0, 1.0, default=0.0)
+    # x gravity_bend_command for a span between held bars pulled off
+    span_sag_factor: float = _f(0.0, 10.0, default=1.0)
+    # x gravity_bend_command for a span between held bars loaded axially
+    span_buckle_factor: float = _f(0.0, 10.0, default=1.0)
+    # a lowered leg not down after this long holds nothing in the bend (0: off)
+    search_unheld_s: float = _f(0.0, 5.0, default=0.0)
+    # axially loaded, a legless bar's arrival resets its segments to cpg.stance_command, not
+    # a length fit
+    legless_stance_reset_axial: bool = _f(kind=bool, default=False)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -380,11 +364,9 @@ _MIN_MASS_KG = _MIN_INERTIA_KG_M2 = 1e-14
 
 
 def _check_bar_inertia(g: Geometry, m: Masses) -> None:
-    """The bodies the builder makes from these values must be acceptable to MuJoCo.
-
-    A bar gets ``N m / (N + 1) - leg mass`` (builder.bar_masses_kg) and the inertia of a
-    rod of length b and radius r; a leg its own mass.
-    """
+    """The bodies the builder makes from these values must be acceptable to MuJoCo: a bar
+    gets ``N m / (N + 1) - leg mass`` (builder.bar_masses_kg) and the inertia of a rod of
+    length b and radius r; a leg its own mass."""
     n = g.n_segments
     share = n * m.segment_mass_kg / (n + 1)
     m_bar = share - m.leg_mass_kg
@@ -433,7 +415,6 @@ class Config:
     fitting: Fitting
     sim: SimParams
     controller: Controller
-
 
     @property
     def plan(self) -> "BodyPlan":
@@ -494,19 +475,6 @@ def read_builtin_config(name: str) -> dict:
         return read_yaml(path, "config", ConfigError)
 
 
-def _builtin_name(path: str | pathlib.Path) -> str | None:
-    """``path`` as a built-in config name: a ``str`` that is one of :func:`builtin_configs`
-    (a ``pathlib.Path`` always names a file)."""
-    return path if isinstance(path, str) and path in builtin_configs() else None
-
-
-def _known_keys(section: str) -> set[str]:
-    """The keys that ``section`` accepts in a file or an override (``cpg``, ``posture``: those
-    of every gait; :func:`_gait_section` then refuses those of another gait)."""
-    classes = [c for c in _BY_GAIT.get(section, {section: _SECTIONS[section]}).values() if c]
-    return {f.name for cls in classes for f in dataclasses.fields(cls)}
-
-
 def _gait_section(name: str, values: Mapping[str, Any], given: Mapping[str, Any],
                   gait: Any) -> tuple[type | None, dict]:
     """The class of section ``name`` for ``gait`` (:data:`_BY_GAIT`; None: that gait has no
@@ -534,7 +502,9 @@ def _merge(base: dict, top: Mapping) -> dict:
         if not isinstance(value, Mapping):
             raise ConfigError(str(key), f"expected a mapping of keys, got {value!r}")
         section = dict(out.get(key, {}))
-        known = _known_keys(key)
+        # the keys accepted (cpg, posture: every gait's; _gait_section refuses another gait's)
+        classes = [c for c in _BY_GAIT.get(key, {key: _SECTIONS[key]}).values() if c]
+        known = {f.name for cls in classes for f in dataclasses.fields(cls)}
         for sub, v in value.items():
             new = _RENAMED.get(f"{key}.{sub}")
             if new is not None:
@@ -563,13 +533,11 @@ def _parse_scalar(text: str) -> Any:
 
 def _dotted_to_nested(overrides: Mapping[str, Any] | Sequence[str] | None) -> dict:
     nested: dict[str, dict] = {}
-    if overrides is None:
-        return nested
     items: list[tuple[str, Any]] = []
     if isinstance(overrides, Mapping):
         items = list(overrides.items())
     else:
-        for item in overrides:
+        for item in overrides or ():
             if not isinstance(item, str) or "=" not in item:
                 raise ConfigError("override", f"expected KEY=VALUE, got {item!r}")
             key, value = item.split("=", 1)
@@ -625,10 +593,9 @@ def from_dict(data: Mapping[str, Mapping[str, Any]],
 
     ``given``: the part of ``data`` set by the user (a file, overrides; None: all of it). A
     ``cpg`` or ``posture`` key that the configured gait does not read is a
-    :class:`ConfigError` there and dropped elsewhere (a default of the other gait).
-
-    A ``geometry.scale`` k other than 1 is applied first (:func:`apply_scale`): the config
-    then holds the scaled values and scale 1, so that ``to_dict`` / ``replace`` round-trip.
+    :class:`ConfigError` there and dropped elsewhere (a default of the other gait). A
+    ``geometry.scale`` k other than 1 is applied first (:func:`apply_scale`): the config then
+    holds the scaled values and scale 1, so that ``to_dict`` / ``replace`` round-trip.
     """
     k = data.get("geometry", {}).get("scale", 1.0)
     scaled = apply_scale(data)
@@ -678,17 +645,15 @@ def load_config(path: str | pathlib.Path | None = None,
             override.
     """
     given: dict = {}
-    if path is not None:
-        name = _builtin_name(path)
-        if name is not None:
-            if name != DEFAULT_CONFIG:   # the defaults are merged below
-                given = _merge(given, read_builtin_config(name))
-        elif isinstance(path, str) and path and not any(c in path for c in "./\\") \
-                and not pathlib.Path(path).exists():
-            raise ConfigError("config", f"{path!r} is neither a file nor a built-in config "
-                              f"(built-in: {', '.join(builtin_configs())})")
-        else:
-            given = _merge(given, read_yaml(path, "config", ConfigError))
+    if isinstance(path, str) and path in builtin_configs():   # (a Path always names a file)
+        if path != DEFAULT_CONFIG:   # the defaults are merged below
+            given = _merge(given, read_builtin_config(path))
+    elif isinstance(path, str) and path and not any(c in path for c in "./\\") \
+            and not pathlib.Path(path).exists():
+        raise ConfigError("config", f"{path!r} is neither a file nor a built-in config "
+                          f"(built-in: {', '.join(builtin_configs())})")
+    elif path is not None:
+        given = _merge(given, read_yaml(path, "config", ConfigError))
     given = _merge(given, _dotted_to_nested(overrides))
     return from_dict(_merge(_merge({}, read_builtin_config(DEFAULT_CONFIG)), given), given)
 

@@ -1,21 +1,22 @@
 """Legs of many worlds at once: the lift/lower paths and grip state machines as arrays.
 
-:class:`LegBank` holds every leg's path and grip state for W worlds of N+1 legs, in arrays
-with a leading world axis, and advances all of them in one call per control period
-(:meth:`LegBank.update`): the servo targets of every leg on a path, then one transition of
-every grip state machine (thesis Fig. 7.4, :func:`caterpillar_mj.control.legs.next_state`,
-here as array masks). The core (:class:`caterpillar_mj.core.Core`) has one bank for its
-worlds' controllers, so a control tick costs about the same for 64 worlds as for 1.
+:class:`LegBank` holds every leg's path and grip state for W worlds of N+1 legs, with a
+leading world axis, and advances all of them in one call per control period
+(:meth:`LegBank.update`; the grip state machines of thesis Fig. 7.4,
+:func:`caterpillar_mj.control.legs.next_state`, as array masks). The core has one bank for
+its worlds, so a control tick costs about the same for 64 worlds as for 1.
 
 Leg slide coordinates (m): 0 is the nominal (lowered) length, ``+stroke`` lifted, down to
 ``-reach`` extended. A lowering leg follows the cubic path to ``-press`` in
 ``move_time_s``, then keeps extending at ``search_speed_m_s`` until it touches or reaches
 ``-reach``; a leg that locks returns from its touchdown length to ``-press`` along the cubic
-path. The grip itself (pinning a foot to the terrain) needs the terrain and the world's
-data: the bank reports touchdowns and the world's controller locks them.
+path. The bank reports touchdowns; pinning the feet needs the terrain and the world's data
+(:func:`caterpillar_mj.control.lowlevel.lock_feet`).
 """
 
 from __future__ import annotations
+
+import itertools
 
 import numpy as np
 
@@ -86,14 +87,13 @@ class LegBank:
     def reset(self, w: int, time_s: float) -> None:
         """World ``w`` at rest: legged feet locked (the caller pins them), legs lowered and
         on their (finished) path to ``-press``; legless bars LIFTED."""
-        has = self.has_leg
-        self.grip[w] = np.where(has, _LOCKED, _LIFTED)
+        self.grip[w] = np.where(self.has_leg, _LOCKED, _LIFTED)
         self.lift[w] = False
         self.leg_from[w] = self.lowered_m[w]
         self.leg_to[w] = self.lowered_m[w]
         self.leg_t0[w] = time_s
         self.search[w] = False
-        self.moving[w] = has
+        self.moving[w] = self.has_leg
         self.commanded[w] = False
         self.grip_normal[w] = (0.0, 1.0)
 
@@ -158,7 +158,12 @@ class LegBank:
         moving = self.moving if worlds is None else self.moving & _rows(worlds, self.nworld)
         if not moving.any():
             return _NONE, _NONE, _EMPTY
-        return self._path_targets(e, moving, e >= self._move_col)
+        w, j = np.nonzero(moving)
+        values = self._all_targets(e)[w, j]
+        ended = (e >= self._move_col) & (moving > self.search)   # not searching, path over
+        if ended.any():
+            self.moving &= ~ended
+        return w, j, values
 
     def _all_targets(self, e: np.ndarray) -> np.ndarray:
         """Target (m) of every leg of every world, (W, N+1), from the elapsed path times
@@ -184,39 +189,26 @@ class LegBank:
                 np.copyto(out, ext, where=past)
         return out
 
-    def _path_targets(self, e: np.ndarray, moving: np.ndarray, done: np.ndarray):
-        w, j = np.nonzero(moving)
-        values = self._all_targets(e)[w, j]
-        ended = done & (moving > self.search)      # on a path, not searching, path over
-        if ended.any():
-            self.moving &= ~ended
-        return w, j, values
-
     def update(self, time_s: np.ndarray, ctrl: np.ndarray, sensordata: np.ndarray,
                eq_active: np.ndarray, worlds: np.ndarray | None = None
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """One control period of the worlds ``worlds`` (all if None).
 
-        Writes the servo target of every leg on a path into ``ctrl`` (W, nu) (a leg whose
-        path has ended, and that does not search, then leaves the moving set), then advances
+        Writes the servo targets of :meth:`path_targets` into ``ctrl`` (W, nu), then advances
         every grip state machine: LOWERING -> LIFTING on a lift command or -> LOCKED on foot
-        contact (``sensordata`` (W, nsensor), the touch sensors); LOCKED -> LIFTING on a
-        lift command (its grip ``eq_active`` (W, neq) switched off here); LIFTING ->
-        LOWERING on a lower command or -> LIFTED when its path is done; LIFTED -> LOWERING
-        on a lower command.
+        contact (``sensordata`` (W, nsensor), the touch sensors); LOCKED -> LIFTING on a lift
+        command (its grip ``eq_active`` (W, neq) switched off here); LIFTING -> LOWERING on a
+        lower command or -> LIFTED when its path is done; LIFTED -> LOWERING on a lower command.
 
         Returns:
             (touch_w, touch_j, off_w, off_j): the (world, leg) pairs that touched down (the
             caller locks them: :meth:`start_return` and the pin) and that lifted off, in
             world-then-leg order.
         """
-        e = np.subtract(time_s[:, None], self.leg_t0, out=self._buf["elapsed"])
-        done = e >= self._move_col
+        w, j, values = self.path_targets(time_s, worlds)
+        ctrl[w, self.leg_act[j]] = values
+        done = self._buf["elapsed"] >= self._move_col   # (the elapsed times path_targets wrote)
         rows = None if worlds is None else _rows(worlds, self.nworld)
-        moving = self.moving if rows is None else self.moving & rows
-        if moving.any():
-            w, j, values = self._path_targets(e, moving, done)
-            ctrl[w, self.leg_act[j]] = values
         # Which grips may change: a lowering foot in contact, a lifting leg whose path is
         # over, or a leg whose command changed (legs.next_state has no other transition).
         g = self.grip
@@ -246,16 +238,12 @@ class LegBank:
 
 
 def _transition_table() -> np.ndarray:
-    """NEXT[state, lift, contact, path_done] = the new state, from :func:`legs.next_state`."""
+    """NEXT[state, lift, contact, path_done] = the new state, from :func:`legs.next_state`
+    (whose touchdown is entering LOCKED, as update() takes it)."""
     table = np.zeros((4, 2, 2, 2), dtype=np.int8)
-    for state in Grip:
-        for lift in (0, 1):
-            for contact in (0, 1):
-                for done in (0, 1):
-                    new, touchdown = next_state(state, bool(lift), bool(contact), bool(done))
-                    # (entering LOCKED happens only by a touchdown: update() relies on it)
-                    assert touchdown == (new == Grip.LOCKED and state != Grip.LOCKED)
-                    table[state, lift, contact, done] = new
+    for state, lift, contact, done in itertools.product(Grip, (0, 1), (0, 1), (0, 1)):
+        table[state, lift, contact, done] = next_state(state, bool(lift), bool(contact),
+                                                       bool(done))[0]
     return table
 
 

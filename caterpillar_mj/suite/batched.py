@@ -1,28 +1,25 @@
 """Batched suite environments: many episodes of one task stepped together (dm_env-style).
 
 :class:`BatchedEnvironment` runs ``num_worlds`` episodes of a suite task as the worlds of
-one :class:`caterpillar_mj.core.Core` (one model, ``mujoco.batch`` on C threads), the core
-a single-world suite ``Physics`` is the one-world case of. Each world has its own
-:class:`~caterpillar_mj.suite.Caterpillar` task, the very class of the single-world suite,
-seeing its world through :class:`WorldPhysics`; every step does, as
-``dm_control.rl.control.Environment.step`` does for one episode, but once for all worlds:
+one :class:`caterpillar_mj.core.Core` (one model, ``mujoco.batch`` on C threads), of which a
+single-world suite ``Physics`` is the one-world case. Each world has its own
+:class:`~caterpillar_mj.suite.Caterpillar` task, seeing its world through
+:class:`WorldPhysics`; every step does what ``dm_control.rl.control.Environment.step`` does
+for one episode, once for all worlds:
 
 1. worlds whose previous step was their last start a new episode instead (``FIRST``);
 2. every other world's action is validated and modulates its hierarchy
    (:meth:`Caterpillar.modulate`); one control tick of all of them (:meth:`Core.tick`);
    in direct mode their actions' commands (:meth:`Core.apply_commands`);
 3. one engine call advances them ``n_sub_steps`` physics steps; a world that fails is
-   rolled back to before the step, as the single-world ``Physics.step`` does, and its
-   task ends the episode;
+   rolled back to before the step, as in ``Physics.step``, and its task ends the episode;
 4. one measurement of all of them (:func:`caterpillar_mj.suite.physics.measure`), then each
    task's reward, observation and termination; the time limit truncates (discount 1).
 
 So world *i* of a batch is step for step the single-world environment of the same task,
-config and task seed (native backend), which ``tests/test_gym.py`` checks through the
-Gymnasium vector env built on this class (:class:`caterpillar_mj.gym.CaterpillarVectorEnv`).
-Only the plain-terrain tasks (``crawl``, ``climb_incline``, ``climb_vertical``,
-``crawl_curved``, ``crawl_upside_down``) batch: a hard-ground task draws its terrain and
-parameters per episode, i.e. another model.
+config and task seed (native backend; ``tests/test_gym.py`` checks it through
+:class:`caterpillar_mj.gym.CaterpillarVectorEnv`). Only :data:`BATCHABLE_TASKS` batch: a
+hard-ground task draws its terrain and parameters per episode, i.e. another model.
 """
 
 from __future__ import annotations
@@ -128,11 +125,9 @@ class BatchedEnvironment:
         self._step_count = np.zeros(num_worlds, dtype=np.int64)
         self._reset_next = np.ones(num_worlds, dtype=bool)
         self._dt = self.core.model.opt.timestep
-        engine_ = self.core.engine
-        field = getattr(engine_, "model_field", None)
+        field = getattr(self.core.engine, "model_field", None)
         self._disableflags = field("opt.disableflags") if field is not None else None
 
-    # --- dm_env-style API ---------------------------------------------------------------------
     def action_spec(self):
         """One world's action spec (the single-world task's)."""
         return self._action_spec
@@ -145,9 +140,7 @@ class BatchedEnvironment:
         """Start a new episode in ``worlds`` (all if None); every world's step is returned,
         ``FIRST`` for the reset ones."""
         ids = np.arange(self.num_worlds) if worlds is None else np.asarray(worlds, dtype=np.int64)
-        obs = {}
-        for w in ids.tolist():
-            obs[w] = self._reset_world(w)
+        obs = {w: self._reset_world(w) for w in ids.tolist()}
         step_type = np.full(self.num_worlds, StepType.MID, dtype=object)
         step_type[ids] = StepType.FIRST
         return self._assemble(obs, {}, step_type)
@@ -185,10 +178,8 @@ class BatchedEnvironment:
                 reward = task.get_reward(phys)
                 scalars.append(task.scalar_observations(surfaces[i], phys.world.data.time))
                 self._step_count[w] += 1
-                if self._step_count[w] >= self._step_limit:
-                    discount = 1.0
-                else:
-                    discount = task.get_termination(phys)
+                limit = self._step_count[w] >= self._step_limit
+                discount = 1.0 if limit else task.get_termination(phys)
                 if discount is not None:
                     step_type[w] = StepType.LAST
                     self._reset_next[w] = True
@@ -201,7 +192,6 @@ class BatchedEnvironment:
     def close(self) -> None:
         self.core.close()
 
-    # --- pieces ---------------------------------------------------------------------------------
     def _reset_world(self, w: int) -> dict:
         """dm-control's ``Environment.reset`` of world ``w``: the physics reset (the model's
         defaults, the low level at rest), the task's episode start, then a forward pass
@@ -212,22 +202,19 @@ class BatchedEnvironment:
         phys.failure = None
         self.core.reset_controllers(ids)
         task.initialize_episode(phys)
-        self._forward_without_actuation(ids)
-        self._step_count[w] = 0
-        self._reset_next[w] = False
-        return task.get_observation(phys)
-
-    def _forward_without_actuation(self, ids: np.ndarray) -> None:
         flags = self._disableflags
         if flags is None:   # an engine without per-world options: a plain forward
             self.core.engine.forward(ids)
-            return
-        before = flags[ids].copy()
-        flags[ids] = before | int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
-        try:
-            self.core.engine.forward(ids)
-        finally:
-            flags[ids] = before
+        else:
+            before = flags[ids].copy()
+            flags[ids] = before | int(mujoco.mjtDisableBit.mjDSBL_ACTUATION)
+            try:
+                self.core.engine.forward(ids)
+            finally:
+                flags[ids] = before
+        self._step_count[w] = 0
+        self._reset_next[w] = False
+        return task.get_observation(phys)
 
     def _write_rows(self, worlds: np.ndarray, rows: dict[str, np.ndarray]) -> None:
         """Observations (key -> (k, ...)) of ``worlds`` into the latest observation of every
@@ -248,15 +235,10 @@ class BatchedEnvironment:
             self._write_rows(np.array([w]), {k: np.asarray(v, dtype=np.float64)[None]
                                              for k, v in o.items()})
         stacked = collections.OrderedDict((k, v.copy()) for k, v in self._obs.items())
-        reward = np.zeros(W)
-        discount = np.ones(W)
+        reward, discount = np.zeros(W), np.ones(W)
         for w, (r, d) in rewards.items():
             reward[w], discount[w] = r, d
         return BatchedTimeStep(np.array([int(t) for t in step_type]), reward, discount, stacked)
-
-    @property
-    def n_sub_steps(self) -> int:
-        return self._n_sub_steps
 
     @property
     def control_timestep(self) -> float:
@@ -264,8 +246,3 @@ class BatchedEnvironment:
 
     def __len__(self) -> int:
         return self.num_worlds
-
-    @property
-    def time_limit_steps(self) -> float:
-        """Steps per episode (dm-control's ``time_limit / control_timestep``)."""
-        return self._step_limit

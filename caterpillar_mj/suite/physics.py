@@ -1,13 +1,12 @@
 """The caterpillar's dm-control ``Physics``: the simulation core behind dm-control's API.
 
-:class:`Physics` is a one-world :class:`caterpillar_mj.core.Core` on dm-control's
-``MjData``, as :class:`caterpillar_mj.Simulation` is on its own (model compilation, the low
-level of either backend, the reset sequence, the control tick and the divergence guard),
-so the same config and seed give bit-identical trajectories through both. It adds
-dm-control's lifetime rules (copies, reloads, pickling) and read-only accessors for the
-task. :class:`WorldView` is what the task reads of its world, here or in a batch
-(:class:`caterpillar_mj.suite.batched.WorldPhysics`); :func:`measure` is its measurement of
-any number of worlds at once.
+:class:`Physics` is a one-world :class:`caterpillar_mj.core.Core` on dm-control's ``MjData``, as
+:class:`caterpillar_mj.Simulation` is on its own (model compilation, the low level of either
+backend, the reset sequence, the control tick and the divergence guard), so the same config and
+seed give bit-identical trajectories through both. It adds dm-control's lifetime rules (copies,
+reloads, pickling) and read-only accessors for the task. :class:`WorldView` is what the task
+reads of its world, here or in a batch (:class:`caterpillar_mj.suite.batched.WorldPhysics`);
+:func:`measure` is its measurement of any number of worlds at once.
 """
 
 from __future__ import annotations
@@ -23,29 +22,20 @@ from dm_control import mujoco
 from .. import mjcb
 from .. import views
 from ..config import Config, default_config
-from ..control.legs import Grip
 from ..control.lowlevel import LowLevelController
 from ..core import Core, SimulationError, State, World, compile_model
 from ..surface import SurfaceProjector
 from ..terrain import Terrain, parse_terrain
 
 
-
 @dataclasses.dataclass(frozen=True)
 class SurfaceState:
-    """The body relative to the terrain surface (SI units).
-
-    Attributes:
-        s_m: arc length along the surface of the centre of mass's nearest surface point.
-        height_m: signed distance of the centre of mass from the surface (> 0 body side).
-        velocity_m_s: ds/dt of the centre of mass.
-        orientation_rad: mean over bars of the angle from the local surface tangent to the
-            bar's anterior axis (> 0: toward the surface normal).
-    """
-    s_m: float
-    height_m: float
-    velocity_m_s: float
-    orientation_rad: float
+    """The body relative to the terrain surface (SI units)."""
+    s_m: float              # arc length of the centre of mass's nearest surface point
+    height_m: float         # signed distance of the centre of mass from it (> 0 body side)
+    velocity_m_s: float     # ds/dt of the centre of mass
+    orientation_rad: float  # mean over bars of the angle from the local surface tangent to
+                            # the bar's anterior axis (> 0: toward the surface normal)
 
 
 class WorldView:
@@ -136,11 +126,8 @@ class Physics(WorldView, mujoco.Physics):
 
     @classmethod
     def from_xml_string(cls, xml_string, assets=None) -> "Physics":
-        """Compile with no Python control callback installed (MuJoCo refuses otherwise).
-
-        A physics made this way has no core until :meth:`from_config` is used instead: its
-        :meth:`step` raises.
-        """
+        """Compile with no Python control callback installed (MuJoCo refuses otherwise). A
+        physics made this way has no core (use :meth:`from_config`): its :meth:`step` raises."""
         with mjcb.suspended():
             return super().from_xml_string(xml_string, assets=assets)
 
@@ -177,10 +164,8 @@ class Physics(WorldView, mujoco.Physics):
         self.core = None
 
     def copy(self, share_model: bool = False) -> "Physics":
-        """An independent copy: its own ``MjData`` and its own copy of the controller state.
-
-        The task's high level is not part of the physics and is not copied.
-        """
+        """An independent copy: its own ``MjData`` and its own copy of the controller state
+        (the task's high level is not part of the physics and is not copied)."""
         new = super().copy(share_model=share_model)
         new.legacy_step = self.legacy_step
         if self.core is not None:
@@ -210,19 +195,16 @@ class Physics(WorldView, mujoco.Physics):
         core.reset_controllers(np.array([0]))
 
     def step(self, nstep: int = 1) -> None:
-        """Advance ``nstep`` physics steps (:meth:`Core.step`: the element laws apply).
-
-        With ``legacy_step`` (False for a physics from :meth:`from_config`, so that it matches
-        :class:`caterpillar_mj.Simulation` bit for bit) a trailing ``mj_step1`` brings position-
-        and velocity-dependent fields up to date. Every step is a full ``mj_step``, so grip
-        toggles and anchors set between steps take effect at the next step, exactly as in
-        :class:`caterpillar_mj.Simulation`.
+        """Advance ``nstep`` full ``mj_step`` physics steps (:meth:`Core.step`: the element
+        laws apply; grip toggles and anchors set between steps take effect at the next step,
+        as in :class:`caterpillar_mj.Simulation`). With ``legacy_step`` (False for a physics
+        from :meth:`from_config`, see there) a trailing ``mj_step1`` brings position- and
+        velocity-dependent fields up to date.
 
         A failed step (the core's divergence guard: MuJoCo warning, non-finite state,
-        overstretched cable, body off the terrain) does not raise: the state goes back to
-        before this call (unless that state was itself non-finite: then it stays as MuJoCo's
-        automatic reset left it) and :attr:`failure` records why, for the task to end the
-        episode.
+        overstretched cable, body off the terrain) does not raise: the state goes back to before
+        this call (unless that state was itself non-finite: then it stays as MuJoCo's automatic
+        reset left it) and :attr:`failure` records why, for the task to end the episode.
 
         Raises:
             RuntimeError: no core is attached.
@@ -244,21 +226,9 @@ class Physics(WorldView, mujoco.Physics):
         """The caterpillar's :class:`caterpillar_mj.State` (SI units, fresh arrays)."""
         return self.world.state()
 
-    def cable_lengths(self) -> np.ndarray:
-        """Cable lengths (2N,) in m, ordered cable_1_top, cable_1_bottom, ..."""
-        return views.cable_lengths_m(self.model_index, self.data.ptr)
-
     def strut_lengths(self) -> np.ndarray:
         """Strut lengths (N,) in m."""
         return views.strut_lengths_m(self.model_index, self.data.ptr)
-
-    def foot_contacts(self) -> np.ndarray:
-        """(N+1,) bool: foot j touches the terrain."""
-        return views.foot_contacts(self.model_index, self.data.ptr)
-
-    def grips_locked(self) -> np.ndarray:
-        """(N+1,) bool: leg j's grip is locked."""
-        return self.world.low.grip_states == int(Grip.LOCKED)
 
     def centre_of_mass_velocity(self) -> np.ndarray:
         """Velocity of the whole caterpillar's centre of mass, world (x, z) in m/s."""
@@ -299,10 +269,21 @@ class SurfaceMeter:
             projected.append(p)
             angles.append(a)
         angles = self._line_angle if self._line_angle is not None else np.array(angles)
+        # The mean over bars of the angle from the surface tangent to each bar's anterior
+        # axis, its body x axis (at -pitch in the x-z plane), each wrapped to [-pi, pi).
         bar = index.bar_body * 9
-        orientation = _mean_relative_angle(xmat[:, bar + 2], xmat[:, bar], angles).tolist()
-        return [_surface_state(*p, vx, vz, o) for p, (vx, vz), o in
-                zip(projected, com_vel[:, ::2].tolist(), orientation)]
+        rel = -np.arctan2(xmat[:, bar + 2], xmat[:, bar]) - angles
+        rel = (rel + math.pi) % (2.0 * math.pi) - math.pi
+        orientation = (rel.sum(axis=-1) / rel.shape[-1]).tolist()
+        out = []
+        for (s, height, a0, curvature), (vx, vz), o in zip(projected, com_vel[:, ::2].tolist(),
+                                                           orientation):
+            # A point at height h over an arc of curvature k (> 0 turning toward the body)
+            # moves along the surface at v_t / (1 - k h); (vx, vz): the centre of mass's
+            # subtreelinvel sensor on bar 0 (mj_subtreeVel, with the other sensors each step).
+            scale = max(1.0 - curvature * height, 0.1)
+            out.append(SurfaceState(s, height, (vx * math.cos(a0) + vz * math.sin(a0)) / scale, o))
+        return out
 
     def _project(self, cx: float, cz: float, site_xpos: np.ndarray, index: views.ModelIndex):
         """((s, height, tangent angle, curvature) of the centre of mass (cx, cz), the tangent
@@ -314,31 +295,10 @@ class SurfaceMeter:
         mids = site_xpos[index.bar_mid_site]            # (N+1, 3): fresh
         mask = (None if not self._prune else   # exact pruning on long terrains
                 self.terrain.candidate_mask(np.vstack([(cx, cz), mids[:, ::2]])))
-        if mask is None:
-            return (projector.project_one(cx, cz),
-                    np.array([projector.project_one(x, z)[2] for x, _, z in mids.tolist()]))
-        return (projector.project_one(cx, cz, np.flatnonzero(mask[0])),
-                np.array([projector.project_one(x, z, np.flatnonzero(row))[2]
-                          for (x, _, z), row in zip(mids.tolist(), mask[1:])]))
-
-
-def _mean_relative_angle(xmat_xz: np.ndarray, xmat_xx: np.ndarray, tangent_rad) -> np.ndarray:
-    """Mean over bars (last axis) of the angle (rad) from the surface tangent to each bar's
-    anterior axis: its body x axis, whose angle in the x-z plane is -pitch."""
-    pitch = np.arctan2(xmat_xz, xmat_xx)
-    rel = _wrap(-pitch - tangent_rad)
-    return rel.sum(axis=-1) / rel.shape[-1]
-
-
-def _surface_state(s: float, height: float, a0: float, curvature: float, vx: float, vz: float,
-                   orientation: float) -> SurfaceState:
-    # Nearest-point rate: a point at height h over an arc of curvature k (> 0 turning toward
-    # the body) moves along the surface at v_t / (1 - k h).
-    scale = max(1.0 - curvature * height, 0.1)
-    # The centre-of-mass velocity (vx, vz): the model's subtreelinvel sensor on bar 0
-    # (MuJoCo's mj_subtreeVel, computed with the other sensors at every step).
-    velocity = (vx * math.cos(a0) + vz * math.sin(a0)) / scale
-    return SurfaceState(s, height, velocity, orientation)
+        pieces = [None] * (len(mids) + 1) if mask is None else [np.flatnonzero(r) for r in mask]
+        return (projector.project_one(cx, cz, pieces[0]),
+                np.array([projector.project_one(x, z, k)[2]
+                          for (x, _, z), k in zip(mids.tolist(), pieces[1:])]))
 
 
 def measure(core: Core, meter: SurfaceMeter, ids: np.ndarray
@@ -359,8 +319,3 @@ def measure(core: Core, meter: SurfaceMeter, ids: np.ndarray
         field("subtree_com")[ids, int(ix.bar_body[0])], field("sensordata")[ids, adr:adr + 3],
         field("xmat")[ids].reshape(ids.size, -1), field("site_xpos")[ids], ix)
     return body, surfaces
-
-
-def _wrap(angle: np.ndarray) -> np.ndarray:
-    """Angles to [-pi, pi)."""
-    return (angle + math.pi) % (2.0 * math.pi) - math.pi
