@@ -95,7 +95,3 @@ class BatchSimulation(Runs):
         """Simulate ``duration_s`` more seconds; one :class:`Trajectory` per world, recorded
         every ``sim.record_period_s`` (a failed world's ends at its failure, ``failed=True``)."""
         return self._run(duration_s, progress, f"batch of {self.nworld} {self.terrain.label}")
-
-    def config_of(self, world: int) -> Config:
-        """The config world ``world`` simulates (its randomization and overrides applied)."""
-        return self.configs[world]

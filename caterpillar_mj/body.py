@@ -54,11 +54,6 @@ class BodyPlan:
         return self.n_segments + 1
 
     @property
-    def n_cables(self) -> int:
-        """Cables of the whole body (2N for the planar body)."""
-        return self.n_segments * len(self.cable_sides)
-
-    @property
     def has_leg(self) -> np.ndarray:
         """(N+1,) bool: bar j carries a leg."""
         return np.array(self.legs, dtype=bool)

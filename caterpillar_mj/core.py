@@ -194,11 +194,10 @@ def is_idle(high: HighLevel, touchdowns: Sequence[int], time_s: float) -> bool:
 
 
 def make_low_level(config: Config, index: views.ModelIndex, terrain: Terrain,
-                   model: mujoco.MjModel, data: mujoco.MjData,
-                   legs=None, dynprm=None) -> LowLevelController:
-    """The low-level controller of ``config.controller.backend`` for ``data`` (``legs``: a
-    row of a shared leg bank, see :class:`LowLevelController`; ``dynprm``: where a native
-    controller sets its filter time constants, by default ``model.actuator_dynprm``)."""
+                   model: mujoco.MjModel, data: mujoco.MjData, legs, dynprm) -> LowLevelController:
+    """The low-level controller of ``config.controller.backend`` for ``data`` (``legs``: its
+    row of the core's leg bank, see :class:`LowLevelController`; ``dynprm``: where a native
+    controller sets its filter time constants, None: ``model.actuator_dynprm``)."""
     if config.controller.backend == "native":
         from .control.native import NativeLowLevelController
         return NativeLowLevelController(config, index, terrain, model, data, legs, dynprm)

@@ -115,17 +115,15 @@ class HighLevelController:
         return [h.finish_update(row) for h, row in zip(highs, cable_commands(pending))]
 
     def begin_update(self, state, touchdowns: Sequence[int],
-                     shares: tuple[np.ndarray, np.ndarray] | None = None) -> PendingCommands:
+                     shares: tuple[np.ndarray, np.ndarray] | None) -> PendingCommands:
         """:meth:`update` up to its cable commands: the events handled, the strides advanced,
         and what the commands are made of (:class:`PendingCommands`), to be followed by
         :meth:`finish_update` of their :func:`cable_commands`. ``shares``: the posture
-        reflex's gravity shares, if computed for several worlds at once (else from
-        ``state.gravity_m_s2``)."""
+        reflex's gravity shares (:meth:`update_rows`; None without a posture reflex)."""
         self._mod = (self.cpg.modulation.frequency_scale, self.cpg.modulation.amplitude_scale)
         self._now_s = state.time_s
         if self.posture is not None:
-            self.posture.sense(*(shares if shares is not None
-                                 else gravity.shares(state.gravity_m_s2)))
+            self.posture.sense(*shares)
         touchdowns = list(touchdowns) + self.cpg.arrivals(state)   # legless bars by stretch
         missing = self.no_ground.due(state.time_s) if self.no_ground is not None else []
         if self.no_ground is not None:   # touched legs are supported again

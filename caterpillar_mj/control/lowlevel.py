@@ -82,23 +82,18 @@ class LowLevelController:
         config: model parameters.
         index: element ids of the compiled model.
         terrain: the surface, to pin grips on it.
-        legs: (bank, world): this controller's legs are row ``world`` of a shared
-            :class:`~caterpillar_mj.control.legbank.LegBank` (a batch of worlds); None: a bank
-            of its own with one world.
+        legs: (bank, world): this controller's legs are row ``world`` of the core's
+            :class:`~caterpillar_mj.control.legbank.LegBank`.
     """
 
     def __init__(self, config: Config, index: views.ModelIndex, terrain: Terrain,
-                 legs: "tuple[LegBank, int] | None" = None):
+                 legs: "tuple[LegBank, int]"):
         self.config = config
         self.index = index
         self.terrain = terrain
         self.law = laws.ElementLaw.from_config(config)
         self._n_cables = 2 * index.n_segments
-        # Leg paths and grips (control.legbank): kp * press ~ the body weight per leg.
-        if legs is None:
-            legs = (LegBank(1, index.plan.has_leg, index.leg_act, index.grip_eq,
-                            index.touch_adr), 0)
-        self.bank, self.world = legs
+        self.bank, self.world = legs   # leg paths, grips: kp * press ~ the body weight per leg
         self._shear_gain = -2.0 * self.law.shear_stiffness_n_m_rad   # f = 2M = -2 K_M beta
         self._law_tendons = np.concatenate([index.cable_tendon, index.shear_tendon])
         self._law_acts = np.concatenate([index.cable_act, index.shear_act])
