@@ -6,7 +6,7 @@ import numpy as np
 from dm_control.rl import control
 
 from ..control.hierarchy import HighLevelController
-from ..core import TickState, is_idle
+from ..core import TickState
 from .physics import Physics
 from .task import Caterpillar
 
@@ -33,15 +33,9 @@ def reference_policy(env: control.Environment):
     last: list = [None, None]   # the hierarchy's latest output tuple and its action
 
     def policy(time_step) -> np.ndarray:
-        if time_step.first():
-            out = high.reset(physics.snapshot())
-        elif is_idle(high, task.touchdowns, physics.data.time):
-            out = last[0]   # the hierarchy would return its last output unchanged
-        else:
-            # What Simulation's control tick passes: the fields the hierarchy reads, the full
-            # snapshot only if it reads another one.
-            out = high.update(TickState(physics.world), task.touchdowns,
-                              task.liftoffs)
+        # (a TickState, as the core's tick passes: the full snapshot only if it is read)
+        out = (high.reset(physics.snapshot()) if time_step.first() else
+               high.update(TickState(physics.world), task.touchdowns, task.liftoffs))
         if out is not last[0]:
             cables, legs = out
             last[:] = out, np.concatenate([np.asarray(cables, dtype=np.float64),
