@@ -16,11 +16,10 @@ from __future__ import annotations
 
 from typing import Any, Mapping, Sequence
 
-from . import randomize
-from .config import Config, default_config
+from .config import Config
 from .core import Core, WorldData
-from .simulation import Runs, Trajectory
-from .terrain import Terrain, parse_terrain
+from .simulation import Runs, Trajectory, draw_worlds
+from .terrain import Terrain
 
 __all__ = ["BatchSimulation", "WorldData"]
 
@@ -55,27 +54,19 @@ class BatchSimulation(Runs):
                  engine: str | None = None,
                  overrides: Sequence[Mapping[str, Any] | None] | None = None,
                  initial_noise_m: float = 0.0):
-        base = config or default_config()
         seeds = [int(s) for s in seeds]
         if overrides is not None and len(overrides) != len(seeds):
             raise ValueError(f"overrides: expected one per seed ({len(seeds)}), got {len(overrides)}")
         if not seeds:
             raise ValueError("seeds: need at least one seed (one world each)")
-        configs, noise = [], []
-        for w, seed in enumerate(seeds):
-            cfg, noise_m = randomize.draw(base, seed)
-            if overrides is not None and overrides[w]:
-                cfg = cfg.replace(**dict(overrides[w]))
-            configs.append(cfg)
-            noise.append(float(initial_noise_m) or noise_m)
-        self.initial_noise_m = noise
-        terrain = parse_terrain(terrain, seed=seeds[0],
-                                body_length_m=configs[0].geometry.body_length_m)
+        configs, self.initial_noise_m, terrain = draw_worlds(config, terrain, seeds,
+                                                             initial_noise_m, overrides)
         if engine == "single":
             raise ValueError("engine: must be one of mujoco, warp, got 'single'")
         core = Core(configs, terrain, engine or configs[0].sim.engine, threads)
         from .control.hierarchy import HighLevelController
-        super().__init__(core, [HighLevelController(cfg) for cfg in core.configs], seeds, noise)
+        super().__init__(core, [HighLevelController(cfg) for cfg in core.configs], seeds,
+                         self.initial_noise_m)
         self.configs, self.terrain, self.models, self.model = (core.configs, core.terrain,
                                                                core.models, core.model)
         self.engine, self.engine_name = core.engine, core.engine_name

@@ -27,6 +27,7 @@ from __future__ import annotations
 import contextlib
 import copy
 import dataclasses
+import math
 import time as _time
 from typing import Iterator, Protocol, Sequence
 
@@ -38,6 +39,7 @@ from . import views
 from .builder import build_model
 from .config import Config
 from .control.legbank import LegBank
+from .control.legs import Grip
 from .control.lowlevel import LowLevelController, lock_feet
 from .engines import (DERIVED_FIELDS, STATE_FIELDS, EngineError, MujocoBatchEngine,
                       SingleEngine)
@@ -428,6 +430,7 @@ def _make_engine(name: str, model: mujoco.MjModel, nworld: int, threads: int | N
 
 
 _NO_EVENTS: tuple[list[int], list[int]] = ([], [])
+_LOCKED = int(Grip.LOCKED)
 
 
 class Core:
@@ -505,6 +508,7 @@ class Core:
             self.worlds.append(World(cfg, terrain, m, wd, ix, low))
         self.steps_per_control = self.worlds[0].steps_per_control
         self._screen_length_m = np.array([w.screen_length_m for w in self.worlds])
+        self._screen_min_m = float(self._screen_length_m.min())
         self._legged = np.flatnonzero(has_leg)
         self._legged_grip_eq = ix.grip_eq[has_leg]
         self._foot_radius_m = np.array([c.geometry.foot_radius_m for c in self.configs])
@@ -611,14 +615,15 @@ class Core:
         sub = None if ids.size == self.nworld else ids
         tw, tj, ow, oj = self.legs.update(time, e.field("ctrl"), e.field("sensordata"),
                                           e.field("eq_active"), sub)
-        self._lock(tw, tj)
         events: dict[int, tuple[list[int], list[int]]] = {}
-        for w, j in zip(tw.tolist(), tj.tolist()):
-            events.setdefault(w, ([], []))[0].append(j)
-        for w, j in zip(ow.tolist(), oj.tolist()):
-            events.setdefault(w, ([], []))[1].append(j)
-        for w, (td, lo) in events.items():
-            self.worlds[w].log_events(td, lo)
+        if tw.size or ow.size:
+            self._lock(tw, tj)
+            for w, j in zip(tw.tolist(), tj.tolist()):
+                events.setdefault(w, ([], []))[0].append(j)
+            for w, j in zip(ow.tolist(), oj.tolist()):
+                events.setdefault(w, ([], []))[1].append(j)
+            for w, (td, lo) in events.items():
+                self.worlds[w].log_events(td, lo)
         active = []
         for w in ids.tolist():
             high = highs[w]
@@ -736,27 +741,34 @@ class Core:
             return failed
         e, ix, worlds = self.engine, self.index, self.worlds
         rows = (lambda a: a) if ids.size == self.nworld else (lambda a: a[ids])
-        qpos, qvel = rows(e.field("qpos")), rows(e.field("qvel"))
-        bad = ~np.isfinite(qpos.sum(axis=1) + qvel.sum(axis=1))
-        long = (rows(e.field("ten_length"))[:, ix.cable_tendon].max(axis=1)
-                > rows(self._screen_length_m))
-        free = ~(rows(e.field("eq_active"))[:, self._legged_grip_eq] > 0).any(axis=1)
-        if self._warnings is not None:
-            reset = np.array([self._warnings().any()])
-        else:
+        if self._warnings is not None:   # (one MjData: its warning counters)
+            reset = None
+        else:   # a world whose time went back: MuJoCo reset it
             reset = rows(e.field("time")) < t_before + 0.5 * k * self.model.opt.timestep
-        flagged = reset | bad | long | free
-        for i in np.flatnonzero(flagged).tolist() if flagged.any() else ():
-            w = int(ids[i])
-            if reset[i] and self._warnings is None:
-                failed[w] = SimulationError("the simulation diverged (MuJoCo reset the world: "
-                                            "NaN, Inf or huge position, velocity or "
-                                            "acceleration)", float(t_before[i]), cause="nan")
-                continue
-            try:
-                worlds[w].check(float(t_before[i]))
-            except SimulationError as exc:
-                failed[w] = exc
+        # First over every world at once (a healthy crawl stops here; LegBank's grips are
+        # the grip constraints), then per world.
+        if ((self._warnings().any() if reset is None else reset.any())
+                or not math.isfinite(e.field("qpos").sum() + e.field("qvel").sum())
+                or e.field("ten_length").take(ix.cable_tendon, axis=1).max() > self._screen_min_m
+                or not (self.legs.grip == _LOCKED).any(axis=1).all()):
+            qpos, qvel = rows(e.field("qpos")), rows(e.field("qvel"))
+            held = (rows(e.field("eq_active"))[:, self._legged_grip_eq] > 0).any(axis=1)
+            if reset is None:
+                reset = np.full(ids.size, bool(self._warnings().any()))
+            flagged = (reset | ~np.isfinite(qpos.sum(axis=1) + qvel.sum(axis=1)) | ~held
+                       | (rows(e.field("ten_length"))[:, ix.cable_tendon].max(axis=1)
+                          > rows(self._screen_length_m)))
+            for i in np.flatnonzero(flagged).tolist():
+                w = int(ids[i])
+                if reset[i] and self._warnings is None:
+                    failed[w] = SimulationError("the simulation diverged (MuJoCo reset the "
+                                                "world: NaN, Inf or huge position, velocity or "
+                                                "acceleration)", float(t_before[i]), cause="nan")
+                    continue
+                try:
+                    worlds[w].check(float(t_before[i]))
+                except SimulationError as exc:
+                    failed[w] = exc
         due = [i for i, w in enumerate(ids.tolist())
                if worlds[w].step_count >= worlds[w].next_terrain_check]
         if due:   # the periodic terrain check, every due world in one projection

@@ -113,6 +113,24 @@ class Trajectory:
         return cls(**arrays, **meta)
 
 
+def draw_worlds(config: Config | None, terrain: "str | Terrain", seeds: Sequence[int],
+                initial_noise_m: float = 0.0, overrides: Sequence | None = None
+                ) -> tuple[list[Config], list[float], Terrain]:
+    """Each world's config (its ``sim.randomize`` draw from its seed, then its
+    ``overrides``), its initial strut-length noise (m: ``initial_noise_m``, or the drawn one
+    where 0), and the terrain (a random profile from the first seed; a default run-up the
+    body's)."""
+    configs, noise = [], []
+    for w, seed in enumerate(seeds):
+        cfg, noise_m = randomize.draw(config or default_config(), seed)
+        if overrides is not None and overrides[w]:
+            cfg = cfg.replace(**dict(overrides[w]))
+        configs.append(cfg)
+        noise.append(float(initial_noise_m) or noise_m)
+    return configs, noise, parse_terrain(terrain, seed=seeds[0],
+                                         body_length_m=configs[0].geometry.body_length_m)
+
+
 class Runs:
     """The run loop and recorder of W worlds on one :class:`Core`: what :class:`Simulation`
     (W = 1) and :class:`caterpillar_mj.batch.BatchSimulation` share.
@@ -159,20 +177,22 @@ class Runs:
         self.failed[:] = False
         self.exceptions = [None] * self.nworld
 
-    def _step(self, n: int) -> None:
-        """Advance every live world ``n`` physics steps, the control ticks as they fall due."""
+    def _step(self, n: int, alive: np.ndarray | None = None) -> None:
+        """Advance every live world (``alive``, if known) ``n`` physics steps, the control
+        ticks as they fall due."""
         core, per_control, remaining = self.core, self.steps_per_control, int(n)
-        while remaining > 0:
-            alive = self.alive
-            if alive.size == 0:
-                return
+        alive = self.alive if alive is None else alive
+        while remaining > 0 and alive.size:
             phase = core.worlds[alive[0]].step_count % per_control
             if phase == 0:
                 core.tick(alive, self.highs)
             k = min(remaining, per_control - phase)
-            for w, exc in core.step(alive, k).items():
-                self.failed[w] = True
-                self.exceptions[w] = exc
+            failed = core.step(alive, k)
+            if failed:
+                for w, exc in failed.items():
+                    self.failed[w] = True
+                    self.exceptions[w] = exc
+                alive = self.alive
             remaining -= k
 
     def _run(self, duration_s: float, progress: bool, desc: str) -> list["Trajectory"]:
@@ -192,12 +212,14 @@ class Runs:
         # compiles a model, which a Python callback would forbid).
         try:
             with self.core.dispatching():
-                rows.record(self.alive)
+                alive = self.alive
+                rows.record(alive)
                 for _ in range(n_samples):
-                    if self.failed.all():
+                    if not alive.size:
                         break
-                    self._step(per_sample)
-                    rows.record(self.alive)
+                    self._step(per_sample, alive)
+                    alive = self.alive
+                    rows.record(alive)
                     if bar is not None:
                         bar.update(1)
         finally:
@@ -231,12 +253,8 @@ class Simulation(Runs):
                  seed: int = 0, high_level: "str | HighLevel | None" = "hierarchy",
                  initial_noise_m: float = 0.0,
                  spec_hook: "Callable[[mujoco.MjSpec], None] | None" = None):
-        # sim.randomize: this run's parameters drawn from the seed (unchanged when disabled)
-        self.config, noise_m = randomize.draw(config or default_config(), seed)
-        # a random profile: the run's seed; a default run-up: the body's
-        self.terrain = parse_terrain(terrain, seed=seed,
-                                     body_length_m=self.config.geometry.body_length_m)
-        self.initial_noise_m = float(initial_noise_m) or noise_m
+        (self.config,), (self.initial_noise_m,), self.terrain = draw_worlds(
+            config, terrain, [seed], initial_noise_m)
         core = Core([self.config], self.terrain, "single", spec_hook=spec_hook)
         if high_level == "hierarchy":
             from .control.hierarchy import HighLevelController
@@ -377,21 +395,36 @@ class _Recorder:
                        views.tension_extremes_n(ix, e.field("history")))),
         }
 
+    def _write(self, sample: int) -> None:
+        """:meth:`_rows` of every world now, written straight into row ``sample`` of the
+        buffers (the same values, without the temporaries)."""
+        core, b = self.sim.core, self.buffers
+        field, ix = core.engine.field, core.index
+        W = core.nworld
+        np.concatenate((field("time")[:, None], field("qpos"), field("qvel"), field("eq_active"),
+                        field("mocap_pos").reshape(W, -1)), axis=1, out=b["state"][sample])
+        field("ten_length").take(self._tendons, axis=1, out=b["ten_length"][sample])
+        field("site_xpos").take(self._sites, axis=1, out=b["site_pos"][sample])
+        sensordata = field("sensordata")
+        sensordata.take(ix.touch_adr, axis=1, out=b["sensordata"][sample])
+        b["com_pos_m"][sample] = field("subtree_com")[:, ix.bar_body[0]]
+        b["grip_state"][sample] = core.legs.grip
+        b["leg_lift_command"][sample] = core.legs.lift
+        b["cable_tension_n"][sample] = views.applied_cable_tensions_n(ix, sensordata)
+        b["cable_tension_max_n"][sample], b["cable_tension_min_n"][sample] = (
+            views.tension_extremes_n(ix, field("history")))
+
     def record(self, alive: np.ndarray) -> None:
         s, sample = self.sim, self.count
         if sample >= self.capacity:
             raise RuntimeError(f"the recorder holds {self.capacity} samples")
-        rows = self._rows()
         if self.buffers is None:
+            rows = self._rows()
             shape = lambda v: (sum(x.shape[1] for x in v),) if isinstance(v, tuple) else v.shape[1:]
             dtype = lambda v: np.float64 if isinstance(v, tuple) else v.dtype
             self.buffers = {k: np.empty((self.capacity, s.nworld) + shape(v), dtype=dtype(v))
                             for k, v in rows.items()}
-        for k, v in rows.items():
-            if isinstance(v, tuple):
-                np.concatenate(v, axis=1, out=self.buffers[k][sample])
-            else:
-                self.buffers[k][sample] = v
+        self._write(sample)
         self.live[sample, alive] = True
         self.count += 1
         buffers, worlds, highs, changes = self.buffers, s.core.worlds, s.highs, self.changes

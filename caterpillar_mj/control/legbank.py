@@ -206,7 +206,8 @@ class LegBank:
             world-then-leg order.
         """
         w, j, values = self.path_targets(time_s, worlds)
-        ctrl[w, self.leg_act[j]] = values
+        if w.size:
+            ctrl[w, self.leg_act[j]] = values
         done = self._buf["elapsed"] >= self._move_col   # (the elapsed times path_targets wrote)
         rows = None if worlds is None else _rows(worlds, self.nworld)
         # Which grips may change: a lowering foot in contact, a lifting leg whose path is

@@ -29,6 +29,8 @@ from typing import Protocol, Sequence
 import mujoco
 import numpy as np
 
+from .. import mjcb
+
 #: Fields that are the worlds' state: writable between calls.
 STATE_FIELDS = ("time", "qpos", "qvel", "act", "ctrl", "mocap_pos", "eq_active")
 #: Fields computed by the engine: read-only host copies.
@@ -130,11 +132,12 @@ class SingleEngine:
     """One world on one ``MjData``: the fields are ``(1, ...)`` views of its arrays.
 
     ``time`` is a ``(1,)`` array that the engine keeps equal to ``data.time``: a value
-    written into it goes into ``data`` at the next call, and every call (and :meth:`sync`,
-    for a change of ``data`` outside the engine) reads ``data.time`` back.
+    written into it goes into ``data`` at the next call, and every call reads ``data.time``
+    back; whoever changes ``data.time`` outside the engine calls :meth:`sync`.
     ``eq_active`` is the data's own ``uint8`` array. The only engine with MuJoCo's warning
     counters (:meth:`warnings`) and a Python physics callback (``callback``: step inside
-    :func:`caterpillar_mj.mjcb.active`, a reset's forward without it).
+    :func:`caterpillar_mj.mjcb.active`, a reset's forward without it); one world has one
+    model, so no per-world model fields.
 
     Args:
         model, data: the compiled model and its data (not owned).
@@ -156,13 +159,6 @@ class SingleEngine:
     def field(self, name: str) -> np.ndarray:
         return self._fields[name]
 
-    def set_model_field(self, name: str, values: np.ndarray) -> None:
-        raise ValueError(f"{name}: one world has one model (no per-world fields)")
-
-    def model_field(self, name: str) -> np.ndarray:
-        """The model's own array ``name`` as ``(1, ...)`` (writes are the model's)."""
-        return getattr(self.model, name)[None]
-
     def warnings(self) -> np.ndarray:
         """MuJoCo's warning counts of the data (``mjNWARNING``,)."""
         return self._warnings
@@ -176,8 +172,6 @@ class SingleEngine:
             self.data.time = self._time[0]
 
     def step(self, ids: np.ndarray | None, nstep: int) -> None:
-        from .. import mjcb
-
         m, d = self.model, self.data
         self._push_time()
         try:
@@ -199,8 +193,6 @@ class SingleEngine:
 
     def forward(self, ids: np.ndarray | None = None) -> None:
         """``mj_forward`` with no Python callback (a reset: the law is at rest)."""
-        from .. import mjcb
-
         self._push_time()
         with mjcb.suspended():
             mujoco.mj_forward(self.model, self.data)

@@ -214,6 +214,7 @@ class Physics(WorldView, mujoco.Physics):
         if self.failure is not None:
             raise SimulationError(f"physics failed earlier ({self.failure}); call reset()",
                                   float(self.data.time), cause="failed")
+        core.engine.sync()   # (dm-control's own calls may have set the data's time)
         failed = core.step(np.array([0]), nstep, rollback=True)
         if failed:
             self.failure = failed[0]
