@@ -1,15 +1,11 @@
 """Many caterpillars of one model at once: :class:`BatchSimulation`.
 
-N worlds (one per seed) of one compiled model are one :class:`caterpillar_mj.core.Core` on
-a batch engine (:mod:`caterpillar_mj.engines`: ``mujoco.batch`` on C threads, or MJWarp):
-the same core, run loop and recorder as a single :class:`caterpillar_mj.Simulation`'s, with
-W worlds instead of one. A failed world stops alone: it is no longer stepped, its
-trajectory ends at the failure with ``failed=True``, and the others go on.
-
-The laws must be MuJoCo actuators (``controller.backend: native``): an engine cannot call
-a Python physics callback. Each world then matches the serial native-backend
-``Simulation`` of its config and seed bit for bit (``mujoco.batch`` is bit-identical to a
-loop over one ``MjData`` per world).
+N worlds (one per seed) are one :class:`caterpillar_mj.core.Core` on a batch engine
+(``mujoco.batch`` on C threads, or MJWarp), with the run loop and recorder of a single
+:class:`caterpillar_mj.Simulation`. A failed world stops alone (its trajectory ends with
+``failed=True``); the others go on. The laws must be MuJoCo actuators (``controller.backend:
+native``); each world then matches the serial native ``Simulation`` of its config and seed
+bit for bit.
 """
 
 from __future__ import annotations

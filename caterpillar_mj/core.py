@@ -1,25 +1,11 @@
 """The simulation core: W worlds of one model over an engine, shared by every entry point.
 
 :class:`Core` holds W caterpillars (W = 1 for :class:`caterpillar_mj.Simulation` and the
-dm-control suite's :class:`caterpillar_mj.suite.Physics`) of one compiled model on an engine
-(:mod:`caterpillar_mj.engines`: one ``MjData``, ``mujoco.batch`` or MJWarp). Whatever is the
-same for every world is one array operation over all of them:
-
-* the legs and grips of every world in one :class:`~caterpillar_mj.control.legbank.LegBank`;
-* the control tick (:meth:`Core.tick`): legs and grips, touchdown / lift-off events, the
-  high level of each world that is not idle (:func:`is_idle`), their cable commands in one
-  call and their leg commands at once;
-* the reset (:meth:`Core.reset_controllers`): the low level at rest, one ``mj_forward``
-  with no Python callback, every foot locked where it stands;
-* stepping (:meth:`Core.step`) and the divergence guard (:meth:`Core._screen`, with its
-  limits as module constants), optionally rolling a failed world back.
-
-What is one world's own (its config, controller state, events and checks) is a
-:class:`World`. The core steps only physics; *when* the control tick runs is the caller's
-loop (the simulation's fixed control period, or dm-control's ``before_step``). The low
-level is the configured backend's (``controller.backend``: ``callback``, the Python element
-law in MuJoCo's control callback, which only the single engine can run; ``native``, MuJoCo's
-actuators).
+suite's :class:`caterpillar_mj.suite.Physics`) on an engine (:mod:`caterpillar_mj.engines`):
+its tick, reset, step, screen and rollback are array operations over the worlds; a
+:class:`World` is what is one world's own (config, low level, events, checks). The core
+steps only physics; *when* the tick runs is the caller's loop. docs/architecture.md has
+the picture.
 """
 
 from __future__ import annotations

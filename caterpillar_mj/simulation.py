@@ -1,13 +1,8 @@
-"""Runs of the simulation core: :class:`Simulation` (one world) and the recorder.
+"""Runs of the simulation core: :class:`Simulation` (one world), the run loop and recorder.
 
-:class:`Simulation` is the one-world case of :class:`caterpillar_mj.core.Core` (model,
-data, low level, reset, control tick, divergence guard), on a single ``MjData``: per
-physics step MuJoCo applies the element laws (the Python callback law through
-:mod:`caterpillar_mj.mjcb`, or the native actuators); every control period the core
-advances the leg/grip state machines, hands touchdown events to the high level and passes
-its commands down. :class:`Runs` is the run loop and recorder it shares with
-:class:`caterpillar_mj.batch.BatchSimulation` (W worlds); recording samples a
-:class:`Trajectory` per world.
+:class:`Simulation` is the one-world case of :class:`caterpillar_mj.core.Core`, on a single
+``MjData``; :class:`Runs` is the run loop and recorder it shares with
+:class:`caterpillar_mj.batch.BatchSimulation` (W worlds), one :class:`Trajectory` per world.
 """
 
 from __future__ import annotations
