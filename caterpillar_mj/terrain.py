@@ -1,36 +1,16 @@
 """Terrains: a planar surface curve in the x-z plane, its MuJoCo geoms and its geometry.
 
-:class:`Terrain` implements :class:`caterpillar_mj.surface.Surface`, what the simulation
-needs of a surface.
+:class:`Terrain` implements :class:`caterpillar_mj.surface.Surface`, what the simulation needs
+of a surface. A terrain is a chain of straight pieces and circular arcs, parametrised by arc
+length ``s`` (metres). The caterpillar always starts on a straight run-up and travels along the
+tangent; its body lies on the side of the surface normal, which is the tangent turned +90
+degrees in the (x, z) plane. On the ceiling (``upside_down``) the tangent points to -x, so the
+normal points down.
 
-A terrain is a chain of straight pieces and circular arcs, parametrised by arc
-length ``s`` (metres). The caterpillar always starts on a straight run-up and
-travels along the tangent; its body lies on the side of the surface normal,
-which is the tangent turned +90 degrees in the (x, z) plane. On the ceiling
-(``upside_down``) the tangent points to -x, so the normal points down.
-
-Terrain strings (parameters in SI units / degrees, defaults in brackets):
-
-* ``flat``: the ground plane z = 0;
-* ``incline:angle_deg=30`` (angle_deg [30] in 0..90, radius_m [0.02] of the rounded
-  transition, run_up_m of flat before it [from the body: :func:`default_run_up_m`, 0.05 for
-  the thesis body, 0.075 for Manduca's] in 0.02..1);
-* ``vertical`` (radius_m, run_up_m as for incline; a 90 degree incline);
-* ``curved`` (radius_m [0.03], angle_deg [30], run_up_m): a bump, concave-convex-concave;
-* ``upside_down``: the underside of a ceiling, gravity unchanged;
-* ``ledge:height_m=0.03`` (height_m [0.03] in 0.005..0.1, radius_m [0.005] of both corners,
-  run_up_m): a concave corner, a wall of ``height_m`` and a convex edge onto a horizontal top;
-* ``step:height_m=0.002`` (height_m [0.002] in -0.002..0.002, > 0 up, < 0 down, run_up_m):
-  a vertical step with sharp edges (corner radius 50 um, a sixth of the foot radius);
-* ``gap:width_m=0.013`` (width_m [0.013] in 0..0.05, run_up_m): the ground is missing for
-  ``width_m`` (sharp edges, nothing below);
-* ``rough:rms_m=0.0003`` (rms_m [0.0003] in 0..0.002 and <= wavelength_m / 10, wavelength_m [0.01] in 0.002..0.1,
-  run_up_m, seed): a random height profile of that RMS and mean wavelength after the run-up,
-  drawn from ``seed`` (by default the run's seed: :func:`parse_terrain`'s ``seed``);
-* or the path of a ``.yaml`` file holding ``{name: ..., params: {...}}``.
-
-The surface geometry (:meth:`Terrain.project`, :meth:`Terrain.frame_at`) is exact; the
-MuJoCo geoms are boxes whose faces follow it within 2 um (:meth:`Terrain.box_geoms`).
+The terrain strings, their parameters (SI units / degrees), defaults and ranges:
+docs/interface.md (Terrains). The surface geometry (:meth:`Terrain.project`,
+:meth:`Terrain.frame_at`) is exact; the MuJoCo geoms are boxes whose faces follow it within
+2 um (:meth:`Terrain.box_geoms`).
 """
 
 from __future__ import annotations
@@ -99,9 +79,7 @@ class Piece:
     def nearest(self, points_xz: np.ndarray, extend_before: bool = False,
                 extend_after: bool = False) -> np.ndarray:
         """Arc length from the start (m) of the nearest point of the piece to each of
-        ``points_xz`` ((n, 2), m).
-
-        Exact for lines and arcs. The result is clipped to ``[0, length_m]`` except where
+        ``points_xz`` ((n, 2), m). Exact for lines and arcs. The result is clipped to ``[0, length_m]`` except where
         ``extend_before`` (ds < 0) / ``extend_after`` (ds > length_m) let a straight piece
         continue beyond its ends (the first and last pieces of a terrain), so that arc length
         stays continuous and monotonic past the modelled surface.
@@ -173,9 +151,7 @@ class Terrain:
 
     def check_fits(self, body_length_m: float) -> None:
         """Raise :class:`TerrainError` unless a body of ``body_length_m`` (tail to head along
-        the surface, m) spawns on the first, straight piece.
-
-        The body is placed along the tangent at ``start_s_m``; a head beyond the run-up would
+        the surface, m) spawns on the first, straight piece. The body is placed along the tangent at ``start_s_m``; a head beyond the run-up would
         start inside the slope or wall (MuJoCo then diverges at once).
         """
         first = self.pieces[0]
@@ -246,11 +222,10 @@ class Terrain:
     def candidate_mask(self, points_xz: np.ndarray, solid_only: bool = False
                        ) -> np.ndarray | None:
         """(n, m) bool: piece k can hold the nearest surface point of point i; None when the
-        terrain has too few pieces to be worth pruning (every piece is a candidate).
-
-        A piece is a candidate when its bounding circle comes within the far side of the
-        nearest one; the first and last pieces (which continue past the modelled surface) are
-        always candidates. Exact: the nearest point among the candidates is the nearest of all.
+        terrain has too few pieces to be worth pruning (every piece is a candidate). A piece is
+        a candidate when its bounding circle comes within the far side of the nearest one; the
+        first and last pieces (which continue past the modelled surface) are always candidates.
+        Exact: the nearest point among the candidates is the nearest of all.
         """
         m = len(self.pieces)
         if m <= _PRUNE_ABOVE_PIECES:
@@ -275,12 +250,11 @@ class Terrain:
 
     def project(self, points_xz: np.ndarray, solid_only: bool = False
                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Nearest surface points of ``points_xz`` (n, 2), exact for the lines and arcs.
-
-        Arc length is continuous along the surface (the pieces join with continuous tangents)
-        and keeps growing linearly past both ends of the modelled surface. Across a gap the
-        missing stretch counts as surface unless ``solid_only`` (then the nearest point of a
-        surface that exists: where a foot can grip).
+        """Nearest surface points of ``points_xz`` (n, 2), exact for the lines and arcs. Arc
+        length is continuous along the surface (the pieces join with continuous tangents) and
+        keeps growing linearly past both ends of the modelled surface. Across a gap the missing
+        stretch counts as surface unless ``solid_only`` (then the nearest point of a surface
+        that exists: where a foot can grip).
 
         Returns:
             (arc lengths s [m] (n,), surface points (n, 2) [m], signed normal distances (n,) [m]:
@@ -309,16 +283,15 @@ class Terrain:
                     normals: np.ndarray | None = None) -> np.ndarray:
         """Directions (k, 2) (world x, z unit vectors) along which feet gripping at arc
         lengths ``s_m`` (k,) (m) are pinned off the surface, one foot radius; ``normals``:
-        the surface normals there (k, 2) if already known (``frames_at(s_m)[2]``).
-
-        Where the surface within ``edge_span_m / 2`` (k,) (m) of a grip turns convex (a piece
-        of negative curvature: a step's top edge, a ledge's edge, the crest of a bump), it is
-        the mean surface normal over that span: the normal of the chord between the surface
-        points ``edge_span_m / 2`` behind and ahead. A foot that lands on a 2 mm riser just
-        below its top edge is then pinned up and over the edge (the proleg hooks its crochets
-        over it) instead of hanging on the vertical face, where the body folded up against
-        the riser. Elsewhere (flat ground, inclines, concave corners, walls, a gap's flat
-        sides) it is the normal at the grip. ``edge_span_m`` 0: always the normal there.
+        the surface normals there (k, 2) if already known (``frames_at(s_m)[2]``). Where the
+        surface within ``edge_span_m / 2`` (k,) (m) of a grip turns convex (a piece of negative
+        curvature: a step's top edge, a ledge's edge, the crest of a bump), it is the mean
+        surface normal over that span: the normal of the chord between the surface points
+        ``edge_span_m / 2`` behind and ahead. A foot that lands on a 2 mm riser just below its
+        top edge is then pinned up and over the edge (the proleg hooks its crochets over it)
+        instead of hanging on the vertical face, where the body folded up against the riser.
+        Elsewhere (flat ground, inclines, concave corners, walls, a gap's flat sides) it is the
+        normal at the grip. ``edge_span_m`` 0: always the normal there.
         """
         s = np.asarray(s_m, dtype=float).reshape(-1)
         span = np.broadcast_to(np.asarray(edge_span_m, dtype=float), s.shape)
@@ -349,14 +322,13 @@ class Terrain:
     def box_geoms(self, max_box_length_m: float = 1.0e-3,
                   max_sagitta_m: float = 2.0e-6) -> list[tuple[np.ndarray, float, float]]:
         """Boxes tiling the surface: (centre xz [m], tangent angle [rad], half length [m]).
-
-        Each box has its face on the surface and its body behind it (away from the normal).
-        A straight piece is one box; an arc is split into chords (at most
-        ``max_box_length_m`` long, m) whose top faces meet at points of the arc, so the faces
-        form a closed polyline (no crack), and which are short enough that a chord departs from
-        the arc by at most ``max_sagitta_m`` (m; sagitta = chord^2 / (8 R)). The default 2 um is
-        a fifth of the 10 um contact width and keeps a grip pinned on the exact arc from pressing
-        into the chord box.
+        Each box has its face on the surface and its body behind it (away from the normal). A
+        straight piece is one box; an arc is split into chords (at most ``max_box_length_m``
+        long, m) whose top faces meet at points of the arc, so the faces form a closed polyline
+        (no crack), and which are short enough that a chord departs from the arc by at most
+        ``max_sagitta_m`` (m; sagitta = chord^2 / (8 R)). The default 2 um is a fifth of the
+        10 um contact width and keeps a grip pinned on the exact arc from pressing into the
+        chord box.
         """
         boxes = []
         for piece in self.pieces:
@@ -529,12 +501,11 @@ def gap(**params) -> Terrain:
 
 def rough_profile(rms_m: float, wavelength_m: float, seed: int
                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The random height profile of ``rough`` over ``ROUGH_LENGTH_M`` after the run-up.
-
-    A sum of :data:`ROUGH_COMPONENTS` sinusoids with wavelengths drawn uniformly in
-    [0.5, 2] x ``wavelength_m`` and uniform phases (``numpy.random.default_rng(seed)``),
-    scaled to RMS ``rms_m`` over the window, faded in and out over one wavelength (a cosine
-    taper), so the surface meets the flat run-up and the flat ground after it tangentially.
+    """The random height profile of ``rough`` over ``ROUGH_LENGTH_M`` after the run-up: a sum
+    of :data:`ROUGH_COMPONENTS` sinusoids with wavelengths drawn uniformly in [0.5, 2] x
+    ``wavelength_m`` and uniform phases (``numpy.random.default_rng(seed)``), scaled to RMS
+    ``rms_m`` over the window, faded in and out over one wavelength (a cosine taper), so the
+    surface meets the flat run-up and the flat ground after it tangentially.
 
     Returns:
         (x [m] from the end of the run-up, height z [m], slope dz/dx) at the knots.
@@ -560,7 +531,6 @@ def rough_profile(rms_m: float, wavelength_m: float, seed: int
 def rough(**params) -> Terrain:
     """A flat run-up, then ``ROUGH_LENGTH_M`` of random profile (:func:`rough_profile`) of
     RMS height ``rms_m`` and mean wavelength ``wavelength_m``, drawn from ``seed``, then flat.
-
     The profile is a chain of circular arcs through the knots' tangent angles (continuous
     tangent; exact projection), rescaled once so that its own RMS height is ``rms_m``.
     """
