@@ -1,35 +1,25 @@
 """Benchmarks: every figure measured in one run, interleaved, median of repeats.
 
-The machine is shared and noisy (up to 2x between identical runs, docs/mujoco_notes.md), so
-absolute speeds are reported but the figures to compare are the *ratios*, each computed
-within one repeat from measurements taken back to back, then the median over repeats.
+The machine is shared and noisy (up to 2x between identical runs, docs/mujoco_notes.md), so absolute
+speeds are reported but the figures to compare are the *ratios*, each computed within one repeat
+from measurements taken back to back, then the median over repeats.
 
-What each figure measures, how, and its target: docs/performance.md. Per repeat, in order:
-(1) ``crawl_callback``, the flat crawl's real-time factor (:func:`_crawl_rtf`); (2) ``bare``,
-its own physics stepped with ``mj_step`` alone (:func:`_tick_states`, :func:`_bare_rtf`;
-controller overhead = 1 - (1) / (2)); (3) ``crawl_native`` and ``bare_native``, the same with
-``controller.backend: native``; (4) ``reference``, dm-control's ``swimmer6``, the machine's
-yardstick (:func:`_reference_rtf`), and ``suite_hierarchy`` / ``suite_direct``, the suite's
-``crawl`` task as a ratio to (1) measured side by side (:func:`_suite_vs_crawl`). Then (5) the
-sweep throughput of :data:`BENCH_SWEEP` with 1 and 2 workers; (6) the peak memory of one
-crawl process (:func:`peak_memory_mib`); (7) :data:`BATCH_WORLDS` batched native crawls on
-:data:`BATCH_THREADS` threads against the serial bare native rate, with their share of wall
-time outside the engine, and the same of the Manduca config (:func:`_batch_rtf`); (8) the
-batched Gymnasium vector env of :data:`VECTOR_WORLDS` worlds against ``async`` with 2
-processes (:func:`_vector_env_times`).
+What each figure (1)-(8) of a repeat measures, how, in which order, and its target:
+docs/performance.md (:func:`_crawl_rtf`, :func:`_tick_states`, :func:`_bare_rtf`,
+:func:`_reference_rtf`, :func:`_suite_vs_crawl`, :data:`BENCH_SWEEP`, :func:`peak_memory_mib`,
+:func:`_batch_rtf` on :data:`BATCH_THREADS` threads, :func:`_vector_env_times`).
 
-``caterpillar-mj bench --baseline DIR`` measures instead this package and the one in the
-checkout ``DIR`` side by side (:func:`compare_with`: the crawls of both backends, the
-64-world batch against serial bare ``mj_step``, the batches' shares outside the engine).
+``caterpillar-mj bench --baseline DIR`` measures instead this package and the one in the checkout
+``DIR`` side by side (:func:`compare_with`: the crawls of both backends, the 64-world batch against
+serial bare ``mj_step``, the batches' shares outside the engine).
 
-``caterpillar-mj bench [--quick] [--json FILE]`` prints the table; ``scripts/benchmark.py``
-does the same. ``python -m caterpillar_mj.bench [--quick] [--json FILE] [--markdown FILE]
-[--readme README.md]`` (``make bench``) also writes the markdown file of the figures,
-``docs/benchmarks.md`` (:func:`format_markdown`: the table with the date, the machine and
-the run's settings), and copies its headline block into README.md's performance section
-(:func:`update_readme`; ``--no-run`` copies the block of an existing file without
-benchmarking). ``tests/test_docs.py`` fails when README's block differs from the file's
-(:func:`readme_mismatch`).
+``caterpillar-mj bench [--quick] [--json FILE]`` prints the table; ``scripts/benchmark.py`` does the
+same. ``python -m caterpillar_mj.bench [--quick] [--json FILE] [--markdown FILE] [--readme
+README.md]`` (``make bench``) also writes the markdown file of the figures, ``docs/benchmarks.md``
+(:func:`format_markdown`: the table with the date, the machine and the run's settings), and copies
+its headline block into README.md's performance section (:func:`update_readme`; ``--no-run`` copies
+the block of an existing file without benchmarking). ``tests/test_docs.py`` fails when README's
+block differs from the file's (:func:`readme_mismatch`).
 """
 
 from __future__ import annotations
@@ -113,10 +103,10 @@ BATCH_WORLDS, BATCH_THREADS = 64, 2
 
 def _batch_rtf(config: Config, nworld: int, threads: int, duration_s: float,
                held: bool = True) -> tuple[float, float, float]:
-    """(aggregate RTF of ``BatchSimulation.run``, the share of its wall time spent outside
-    the engine's ``step`` (controller, screen, recorder), aggregate RTF of its engine stepping
-    the same worlds as long again with the controls held; NaN unless ``held``):
-    construction and reset excluded."""
+    """(aggregate RTF of ``BatchSimulation.run``, the share of its wall time spent outside the
+    engine's ``step`` (controller, screen, recorder), aggregate RTF of its engine stepping the same
+    worlds as long again with the controls held; NaN unless ``held``): construction and reset
+    excluded."""
     from .batch import BatchSimulation
 
     sim = BatchSimulation(config, "flat", list(range(nworld)), threads=threads)
@@ -200,15 +190,13 @@ SUITE_CHUNK_S = 0.5
 
 def _suite_vs_crawl(config: Config, action_mode: str, duration_s: float,
                     chunk_s: float = SUITE_CHUNK_S) -> tuple[float, float]:
-    """(RTF of the suite, its speed as a ratio to the crawl's), measured side by side.
-
-    The dm-control ``crawl`` task stepped with ``env.step`` (hierarchy mode with the zero
-    action, direct mode driven by :func:`caterpillar_mj.suite.reference_policy`: both the
-    thesis crawl) and ``Simulation.run`` on the same config alternate ``chunk_s`` of
-    simulated time each, so that both see the same load of the shared machine (compilation
-    and reset excluded). The RTF is simulated / wall time; the ratio is that of simulated /
-    CPU time (``time.process_time``) of the two, which time slices lost to other processes
-    do not disturb.
+    """(RTF of the suite, its speed as a ratio to the crawl's), measured side by side. The
+    dm-control ``crawl`` task stepped with ``env.step`` (hierarchy mode with the zero action, direct
+    mode driven by :func:`caterpillar_mj.suite.reference_policy`: both the thesis crawl) and
+    ``Simulation.run`` on the same config alternate ``chunk_s`` of simulated time each, so that both
+    see the same load of the shared machine (compilation and reset excluded). The RTF is simulated /
+    wall time; the ratio is that of simulated / CPU time (``time.process_time``) of the two, which
+    time slices lost to other processes do not disturb.
     """
     from . import suite
     from .simulation import Simulation
@@ -299,12 +287,12 @@ SIDE_BY_SIDE_KEYS = {
 
 def compare_with(baseline: "str | os.PathLike", repeats: int = 5, crawl_s: float = 10.0,
                  log: Callable[[str], None] | None = None) -> dict[str, Any]:
-    """This package against the one in the directory ``baseline`` (another checkout, e.g.
-    ``git worktree add /tmp/base main``), side by side: per repeat one child process of
-    each, alternately (this one first in even repeats), measures the crawls of both
-    backends, the bare native ``mj_step`` rate and the native batches of
-    :data:`BATCH_WORLDS` worlds (thesis and Manduca bodies) over ``crawl_s`` simulated
-    seconds. Returns the medians of each side, and of the per-repeat ratios this / baseline.
+    """This package against the one in the directory ``baseline`` (another checkout, e.g. ``git
+    worktree add /tmp/base main``), side by side: per repeat one child process of each, alternately
+    (this one first in even repeats), measures the crawls of both backends, the bare native
+    ``mj_step`` rate and the native batches of :data:`BATCH_WORLDS` worlds (thesis and Manduca
+    bodies) over ``crawl_s`` simulated seconds. Returns the medians of each side, and of the
+    per-repeat ratios this / baseline.
 
     Raises:
         ValueError: ``baseline`` holds no ``caterpillar_mj`` package.
