@@ -1,12 +1,11 @@
 """Augmented Random Search (Mania, Guy and Recht 2018, ARS V2-t) on the caterpillar tasks.
 
-A baseline learner in numpy (docs/baselines.md). The policy is linear in a feature
-vector z: the Gymnasium observation of :mod:`caterpillar_mj.gym`, normalised by the
-running mean and standard deviation of every state visited in training (V2), followed
-by ``2 * CLOCK_HARMONICS`` clock features ``sin / cos(2 pi k t / CLOCK_PERIOD_S)`` (also
-normalised) and a constant 1 (not normalised: the policy's bias). Its output u = M z is
-clipped to [-1, 1] and mapped onto the action box, ``a = mid + half * u`` (hierarchy:
-``a = u``; direct: ``a = (1 + u) / 2``).
+A baseline learner in numpy (docs/baselines.md). The policy is linear in a feature vector z: the
+Gymnasium observation of :mod:`caterpillar_mj.gym`, normalised by the running mean and standard
+deviation of every state visited in training (V2), followed by ``2 * CLOCK_HARMONICS`` clock
+features ``sin / cos(2 pi k t / CLOCK_PERIOD_S)`` (also normalised) and a constant 1 (not
+normalised: the policy's bias). Its output u = M z is clipped to [-1, 1] and mapped onto the action
+box, ``a = mid + half * u`` (hierarchy: ``a = u``; direct: ``a = (1 + u) / 2``).
 
 One iteration (V2-t): draw N directions delta_k (Gaussian, the shape of M); run one
 episode with ``M + nu delta_k`` and one with ``M - nu delta_k`` (same task seed, so the

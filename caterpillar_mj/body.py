@@ -1,11 +1,10 @@
 """The body plan: the layout every part of the package reads of a body.
 
-A :class:`BodyPlan` says how many segments a body has, which cables each segment carries
-and on which side, about which axes its segments bend, and which bars carry a leg. The
-names (:mod:`caterpillar_mj.names`), the builder, the model index
-(:class:`caterpillar_mj.views.ModelIndex`), the low level and the suite's action and
-observation specs read the layout from it; a new body is a new plan (and the builder's
-geometry for it).
+A :class:`BodyPlan` says how many segments a body has, which cables each segment carries and on
+which side, about which axes its segments bend, and which bars carry a leg. The names
+(:mod:`caterpillar_mj.names`), the builder, the model index
+(:class:`caterpillar_mj.views.ModelIndex`), the low level and the suite's action and observation
+specs read the layout from it; a new body is a new plan (and the builder's geometry for it).
 
 Index conventions: segment ``i`` (1..N) joins bar ``i - 1`` to bar ``i``; bar 0 is the
 tail. Every cable array of the package is segment-major: the cables of segment 1 in

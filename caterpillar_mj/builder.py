@@ -1,12 +1,11 @@
 """Config + terrain -> ``mujoco.MjSpec`` -> MJCF text / ``MjModel``. Pure and deterministic.
 
-Kinematic tree (no loops, docs/equations.md section 1): a planar root on ``bar_0`` (slide x,
-slide z, hinge y, all in world axes); every ``bar_i`` is a child of ``bar_{i-1}``
-through three joints, ``strut_i_hinge_posterior`` (at the posterior bar's
-midpoint), ``strut_i_slide`` (along the strut) and ``strut_i_hinge_anterior``
-(at the anterior bar's midpoint). Each leg is a slide along its bar's axis.
-Cables are spatial tendons between bar ends; ``shear_i`` is the fixed tendon
-``beta_i = (q_posterior - q_anterior) / 2`` on which the internal torque acts.
+Kinematic tree (no loops, docs/equations.md section 1): a planar root on ``bar_0`` (slide x, slide
+z, hinge y, all in world axes); every ``bar_i`` is a child of ``bar_{i-1}`` through three joints,
+``strut_i_hinge_posterior`` (at the posterior bar's midpoint), ``strut_i_slide`` (along the strut)
+and ``strut_i_hinge_anterior`` (at the anterior bar's midpoint). Each leg is a slide along its bar's
+axis. Cables are spatial tendons between bar ends; ``shear_i`` is the fixed tendon ``beta_i =
+(q_posterior - q_anterior) / 2`` on which the internal torque acts.
 
 Actuators, by backend:
   * ``callback`` (reference): ``motor`` actuators whose ``ctrl`` the Python
@@ -157,10 +156,9 @@ def build_spec(config: Config | None = None, terrain: "str | Terrain" = "flat",
         body.ipos = [0, 0, 0]
         body.inertia = [i_bar, i_bar, i_axial]
         body.explicitinertial = True
-        # The bar touches the terrain boxes (frictionless: condim 1), so that the body cannot
-        # fold through a wall at a corner, a step or an edge; over the flat ground plane it
-        # stays free (the thesis model, unchanged: the tail bar sags onto the plane when L0
-        # lifts).
+        # The bar touches the terrain boxes (frictionless: condim 1), so that the body cannot fold
+        # through a wall at a corner, a step or an edge; over the flat ground plane it stays free
+        # (the thesis model, unchanged: the tail bar sags onto the plane when L0 lifts).
         body.add_geom(default=visual, name=f"{names.bar(j)}_geom",
                       type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=[0, 0, -b / 2, 0, 0, b / 2],
                       size=[g.bar_radius_m, 0, 0], rgba=list(_RGBA_BAR),
@@ -298,11 +296,10 @@ def _callback_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
 def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
     """The element laws as ``general`` actuators (see :mod:`control.native`).
 
-    Cable (tendon length L, velocity v, filtered command cf = actuator state):
-    force = gain(L) * cf + bias(L, v) - dK dL (q_slow + q_fast), with gain = g0 - dK L,
-    bias = -T0 + Kr L0r - Kr L - C v; q_slow and q_fast are the states of two more filter
-    actuators on the tendon (time constants tau and tau / 2) whose sum is cf^2. Struts:
-    gain 0, bias F_s0 - C v.
+    Cable (tendon length L, velocity v, filtered command cf = actuator state): force = gain(L) *
+    cf + bias(L, v) - dK dL (q_slow + q_fast), with gain = g0 - dK L, bias = -T0 + Kr L0r - Kr L -
+    C v; q_slow and q_fast are the states of two more filter actuators on the tendon (time
+    constants tau and tau / 2) whose sum is cf^2. Struts: gain 0, bias F_s0 - C v.
     """
     n, tau = config.geometry.n_segments, config.cable.filter_tau_s
     co = laws.cable_coefficients(laws.ElementLaw.from_config(config))

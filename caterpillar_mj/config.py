@@ -286,8 +286,7 @@ class Posture(_Section):
     """Level-2 posture reflex (:mod:`.control.posture`): the body's response to gravity, sensed
     by accelerometers on the legged bars. The wave gait's: with ``cpg.gait: thesis`` the
     config has none (``Config.posture`` is None) and a key of it is refused."""
-    # command difference of the bend of a hanging part per gravity moment of a hanging
-    # 6-segment end
+    # command difference of the bend of a hanging part per gravity moment of a hanging 6-segment end
     gravity_bend_command: float = _f(0.0, 1.0, default=0.0)
     # x gravity_bend_command for a span between held bars pulled off
     span_sag_factor: float = _f(0.0, 10.0, default=1.0)

@@ -1,9 +1,8 @@
 """Analytic relations of one segment (thesis 6.2-6.3, Appendix A/B; docs/equations.md sections 1, 4, 5, 9).
 
-Symbols: b bar length (m), s strut length (m), theta bending angle (rad, > 0 when the
-top cable is the longer), beta shear angle (rad), L1 / L2 top / bottom cable lengths (m),
-h leg length below the bar bottom (m), alpha segment angle (rad, pi/2 for a rectangle).
-All functions accept numpy arrays.
+Symbols: b bar length (m), s strut length (m), theta bending angle (rad, > 0 when the top cable is
+the longer), beta shear angle (rad), L1 / L2 top / bottom cable lengths (m), h leg length below the
+bar bottom (m), alpha segment angle (rad, pi/2 for a rectangle). All functions accept numpy arrays.
 """
 
 from __future__ import annotations

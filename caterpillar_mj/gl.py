@@ -1,9 +1,8 @@
 """Pick MuJoCo's OpenGL backend: headless EGL by default, OSMesa as an automatic fallback.
 
-``MUJOCO_GL`` is read once, when mujoco is first imported, so this module runs
-first from ``caterpillar_mj/__init__.py`` and only sets ``MUJOCO_GL=egl`` where
-the user has not chosen a backend. Importing it costs nothing else: no probe, no
-subprocess.
+``MUJOCO_GL`` is read once, when mujoco is first imported, so this module runs first from
+``caterpillar_mj/__init__.py`` and only sets ``MUJOCO_GL=egl`` where the user has not chosen a
+backend. Importing it costs nothing else: no probe, no subprocess.
 
 The backend is checked lazily, the first time something renders
 (:func:`render_backend`, cached for the process):
@@ -143,8 +142,7 @@ def _probe_child(backend: str) -> tuple[str | None, str]:
 def render_backend() -> Backend:
     """The backend to render with, probed on first use and cached for the process.
 
-    Costs about 0.1-0.4 s the first time (one 8x8 frame; plus a child process when EGL
-    fails).
+    Costs about 0.1-0.4 s the first time (one 8x8 frame; plus a child process when EGL fails).
 
     Raises:
         BackendError: no backend works; the message names the packages to install.

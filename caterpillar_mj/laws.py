@@ -5,10 +5,9 @@ Every user of the laws takes them from here: the callback backend's per-step law
 :func:`quadratic_states`), the recorded tensions and the experiments. Pure, vectorised
 numpy; imports nothing of the controllers (the model builder uses it too).
 
-Sign convention: an axial force F > 0 is compression (pushes the bar ends apart),
-L is the element length (m) and v = dL/dt (m/s). The general law is
-``F = F0 + K (L0 - L) - C v``; a strut has K = 0 and F0 = F_s0; a cable has
-F0 = -F_s0 / 2 and only pulls (F <= 0). Cable tension is T = -F >= 0.
+Sign convention: an axial force F > 0 is compression (pushes the bar ends apart), L is the element
+length (m) and v = dL/dt (m/s). The general law is ``F = F0 + K (L0 - L) - C v``; a strut has K = 0
+and F0 = F_s0; a cable has F0 = -F_s0 / 2 and only pulls (F <= 0). Cable tension is T = -F >= 0.
 
 K and L0 follow the *filtered* command cf in [0, 1]: ``tau dcf/dt = c - cf``;
 c = 0 is relaxed (low K, long L0), c = 1 shrunken (high K, short L0).
@@ -133,9 +132,8 @@ class CableCoefficients:
 
     force = (gain0 + gain1 L) cf + bias0 + bias1 L + bias2 v + quadratic_n * cf^2
 
-    The cable law T = T0 + K(cf) (L - L0(cf)) + C v with K = Kr + dK cf and
-    L0 = L0r - dL cf expands to
-    ``-T = (-T0 + Kr L0r) - Kr L - C v + cf (dK L0r - Kr dL - dK L) - dK dL cf^2``.
+    The cable law T = T0 + K(cf) (L - L0(cf)) + C v with K = Kr + dK cf and L0 = L0r - dL cf expands
+    to ``-T = (-T0 + Kr L0r) - Kr L - C v + cf (dK L0r - Kr dL - dK L) - dK dL cf^2``.
     """
     gain0_n: float
     gain1_n_m: float

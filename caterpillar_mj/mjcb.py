@@ -1,12 +1,10 @@
 """The one place that touches MuJoCo's process-global ``mjcb_control`` slot.
 
-``mujoco.set_mjcb_control`` holds a single callback for every model in the
-process, and while any Python callback is installed no model can be compiled
-(docs/mujoco_notes.md). So one dispatcher routes each call to the controller
-registered for the ``MjData`` it is called with, and it is installed only for
-the duration of a step call (:func:`active`) and restored afterwards. Several
-simulations, dm-control environments, model compilation and renderers in one
-process keep working.
+``mujoco.set_mjcb_control`` holds a single callback for every model in the process, and while any
+Python callback is installed no model can be compiled (docs/mujoco_notes.md). So one dispatcher
+routes each call to the controller registered for the ``MjData`` it is called with, and it is
+installed only for the duration of a step call (:func:`active`) and restored afterwards. Several
+simulations, dm-control environments, model compilation and renderers in one process keep working.
 """
 
 from __future__ import annotations

@@ -1,16 +1,14 @@
 """Terrains: a planar surface curve in the x-z plane, its MuJoCo geoms and its geometry.
 
-:class:`Terrain` implements :class:`caterpillar_mj.surface.Surface`, what the simulation needs
-of a surface. A terrain is a chain of straight pieces and circular arcs, parametrised by arc
-length ``s`` (metres). The caterpillar always starts on a straight run-up and travels along the
-tangent; its body lies on the side of the surface normal, which is the tangent turned +90
-degrees in the (x, z) plane. On the ceiling (``upside_down``) the tangent points to -x, so the
-normal points down.
+:class:`Terrain` implements :class:`caterpillar_mj.surface.Surface`, what the simulation needs of a
+surface. A terrain is a chain of straight pieces and circular arcs, parametrised by arc length ``s``
+(metres). The caterpillar always starts on a straight run-up and travels along the tangent; its body
+lies on the side of the surface normal, which is the tangent turned +90 degrees in the (x, z) plane.
+On the ceiling (``upside_down``) the tangent points to -x, so the normal points down.
 
-The terrain strings, their parameters (SI units / degrees), defaults and ranges:
-docs/interface.md (Terrains). The surface geometry (:meth:`Terrain.project`,
-:meth:`Terrain.frame_at`) is exact; the MuJoCo geoms are boxes whose faces follow it within
-2 um (:meth:`Terrain.box_geoms`).
+The terrain strings, their parameters (SI units / degrees), defaults and ranges: docs/interface.md
+(Terrains). The surface geometry (:meth:`Terrain.project`, :meth:`Terrain.frame_at`) is exact; the
+MuJoCo geoms are boxes whose faces follow it within 2 um (:meth:`Terrain.box_geoms`).
 """
 
 from __future__ import annotations
@@ -78,11 +76,11 @@ class Piece:
 
     def nearest(self, points_xz: np.ndarray, extend_before: bool = False,
                 extend_after: bool = False) -> np.ndarray:
-        """Arc length from the start (m) of the nearest point of the piece to each of
-        ``points_xz`` ((n, 2), m). Exact for lines and arcs. The result is clipped to ``[0, length_m]`` except where
-        ``extend_before`` (ds < 0) / ``extend_after`` (ds > length_m) let a straight piece
-        continue beyond its ends (the first and last pieces of a terrain), so that arc length
-        stays continuous and monotonic past the modelled surface.
+        """Arc length from the start (m) of the nearest point of the piece to each of ``points_xz``
+        ((n, 2), m). Exact for lines and arcs. The result is clipped to ``[0, length_m]`` except
+        where ``extend_before`` (ds < 0) / ``extend_after`` (ds > length_m) let a straight piece
+        continue beyond its ends (the first and last pieces of a terrain), so that arc length stays
+        continuous and monotonic past the modelled surface.
         """
         a0, k = self.start_angle_rad, self.curvature_1_m
         rel = points_xz - np.asarray(self.start_xz)
@@ -150,9 +148,10 @@ class Terrain:
         return sum(p.length_m for p in self.pieces)
 
     def check_fits(self, body_length_m: float) -> None:
-        """Raise :class:`TerrainError` unless a body of ``body_length_m`` (tail to head along
-        the surface, m) spawns on the first, straight piece. The body is placed along the tangent at ``start_s_m``; a head beyond the run-up would
-        start inside the slope or wall (MuJoCo then diverges at once).
+        """Raise :class:`TerrainError` unless a body of ``body_length_m`` (tail to head along the
+        surface, m) spawns on the first, straight piece. The body is placed along the tangent at
+        ``start_s_m``; a head beyond the run-up would start inside the slope or wall (MuJoCo then
+        diverges at once).
         """
         first = self.pieces[0]
         room = first.length_m - self.start_s_m
@@ -323,12 +322,11 @@ class Terrain:
                   max_sagitta_m: float = 2.0e-6) -> list[tuple[np.ndarray, float, float]]:
         """Boxes tiling the surface: (centre xz [m], tangent angle [rad], half length [m]).
         Each box has its face on the surface and its body behind it (away from the normal). A
-        straight piece is one box; an arc is split into chords (at most ``max_box_length_m``
-        long, m) whose top faces meet at points of the arc, so the faces form a closed polyline
-        (no crack), and which are short enough that a chord departs from the arc by at most
-        ``max_sagitta_m`` (m; sagitta = chord^2 / (8 R)). The default 2 um is a fifth of the
-        10 um contact width and keeps a grip pinned on the exact arc from pressing into the
-        chord box.
+        straight piece is one box; an arc is split into chords (at most ``max_box_length_m`` long,
+        m) whose top faces meet at points of the arc, so the faces form a closed polyline (no
+        crack), and which are short enough that a chord departs from the arc by at most
+        ``max_sagitta_m`` (m; sagitta = chord^2 / (8 R)). The default 2 um is a fifth of the 10 um
+        contact width and keeps a grip pinned on the exact arc from pressing into the chord box.
         """
         boxes = []
         for piece in self.pieces:

@@ -220,11 +220,10 @@ class StrideGenerator:
         return held
 
     def arrivals(self, state) -> list[int]:
-        """Legless bars that arrive now, from the cable lengths of ``state`` (the stretch
-        receptors, read each period): in the step that lowers them, once lowered, the
-        segment behind is back to ``arrival_fraction`` (axially loaded:
-        ``arrival_fraction_axial`` where set) of its length before its swing or has stopped
-        lengthening (shorter than one control period before)."""
+        """Legless bars that arrive now, from the cable lengths of ``state`` (the stretch receptors,
+        read each period): in the step that lowers them, once lowered, the segment behind is back to
+        ``arrival_fraction`` (axially loaded: ``arrival_fraction_axial`` where set) of its length
+        before its swing or has stopped lengthening (shorter than one control period before)."""
         if self.has_leg.all():
             return []
         self._previous = self._lengths

@@ -5,10 +5,9 @@ fits H1 to the target angle (90 deg); when Lk lands (k >= 2), the two-segments
 algorithm sets Hk and H(k-1) to the average of their measured angles. The result
 is stored as the segments' stance commands (s1, s2) for the top / bottom cables.
 
-Mode II (swing): level-1 command c (the same for both cables) is combined with the
-stored stance commands, A1 = c + (s1 - s2)/2, A2 = c + (s2 - s1)/2, each bounded to
-[0, 1] (eq. 7.3, 7.4): level 1 sets the mean contraction, the stance half-difference
-keeps the terrain bend.
+Mode II (swing): level-1 command c (the same for both cables) is combined with the stored stance
+commands, A1 = c + (s1 - s2)/2, A2 = c + (s2 - s1)/2, each bounded to [0, 1] (eq. 7.3, 7.4): level 1
+sets the mean contraction, the stance half-difference keeps the terrain bend.
 """
 
 from __future__ import annotations

@@ -1,13 +1,12 @@
 """The posture reflex's (:mod:`.posture`) gravity sense and bend, as array functions.
 
-The accelerometers ``bar_j_gravity`` (builder) read, at rest, g pointing away from the
-ground in their bars' frames: +z of the bar on flat ground, 0 on a wall, -z on a ceiling.
-From each bar's reading the reflex takes two shares of g (:func:`pull_and_tip`): how much
-of it pulls the body off the surface, and how much tips an end above the bar over. The bend
-of a hanging part back toward the surface weighs them with the gravity moments the segments
-carry (:func:`hanging_moments`) and shifts the cable commands (:func:`bend_commands`).
-Every function takes arrays whose last axis runs over bars (N+1) or segments (N) and any
-leading axes, so one call serves one world or a batch of them.
+The accelerometers ``bar_j_gravity`` (builder) read, at rest, g pointing away from the ground in
+their bars' frames: +z of the bar on flat ground, 0 on a wall, -z on a ceiling. From each bar's
+reading the reflex takes two shares of g (:func:`pull_and_tip`): how much of it pulls the body off
+the surface, and how much tips an end above the bar over. The bend of a hanging part back toward the
+surface weighs them with the gravity moments the segments carry (:func:`hanging_moments`) and shifts
+the cable commands (:func:`bend_commands`). Every function takes arrays whose last axis runs over
+bars (N+1) or segments (N) and any leading axes, so one call serves one world or a batch of them.
 """
 
 from __future__ import annotations
@@ -67,12 +66,11 @@ def _neighbours(held: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def hanging_moments(held: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Gravity moments the segments carry, in units of one segment's weight x one segment
-    length, from the bars ``held`` (..., N+1) bool by a leg that is down: (rear, front,
-    span), each (..., N). A free end of m segments out to its tip carries m^2 / 2 (rear:
-    behind the first held bar, front: ahead of the last); a span of L segments between two
-    held bars carries x (L - x) / 2 at x from one end; 0 elsewhere (and everywhere when no
-    bar is held)."""
+    """Gravity moments the segments carry, in units of one segment's weight x one segment length,
+    from the bars ``held`` (..., N+1) bool by a leg that is down: (rear, front, span), each (...,
+    N). A free end of m segments out to its tip carries m^2 / 2 (rear: behind the first held bar,
+    front: ahead of the last); a span of L segments between two held bars carries x (L - x) / 2 at x
+    from one end; 0 elsewhere (and everywhere when no bar is held)."""
     held = np.asarray(held, dtype=bool)
     return _moments(held, *_neighbours(held))
 

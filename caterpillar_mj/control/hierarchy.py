@@ -88,10 +88,9 @@ class HighLevelController:
     def update(self, state, touchdowns: Sequence[int], liftoffs: Sequence[int] = ()
                ) -> tuple[np.ndarray, np.ndarray]:
         """One control period: touchdowns end swings and refit stance; then level-1 actions
-        (:meth:`update_rows` of this one world). Between touchdowns most periods change
-        nothing (the strides' actions are timed within steps): then the previous output tuple
-        itself is returned, which :class:`~caterpillar_mj.simulation.Simulation` takes as
-        "unchanged"."""
+        (:meth:`update_rows` of this one world). Between touchdowns most periods change nothing (the
+        strides' actions are timed within steps): then the previous output tuple itself is returned,
+        which :class:`~caterpillar_mj.simulation.Simulation` takes as "unchanged"."""
         if not touchdowns and state.time_s < self.idle_until_s():
             return self._last[2]
         return self.update_rows([self], [state], [touchdowns], [liftoffs])[0]

@@ -6,12 +6,11 @@ leading world axis, and advances all of them in one call per control period
 :func:`caterpillar_mj.control.legs.next_state`, as array masks). The core has one bank for
 its worlds, so a control tick costs about the same for 64 worlds as for 1.
 
-Leg slide coordinates (m): 0 is the nominal (lowered) length, ``+stroke`` lifted, down to
-``-reach`` extended. A lowering leg follows the cubic path to ``-press`` in
-``move_time_s``, then keeps extending at ``search_speed_m_s`` until it touches or reaches
-``-reach``; a leg that locks returns from its touchdown length to ``-press`` along the cubic
-path. The bank reports touchdowns; pinning the feet needs the terrain and the world's data
-(:func:`caterpillar_mj.control.lowlevel.lock_feet`).
+Leg slide coordinates (m): 0 is the nominal (lowered) length, ``+stroke`` lifted, down to ``-reach``
+extended. A lowering leg follows the cubic path to ``-press`` in ``move_time_s``, then keeps
+extending at ``search_speed_m_s`` until it touches or reaches ``-reach``; a leg that locks returns
+from its touchdown length to ``-press`` along the cubic path. The bank reports touchdowns; pinning
+the feet needs the terrain and the world's data (:func:`caterpillar_mj.control.lowlevel.lock_feet`).
 """
 
 from __future__ import annotations
@@ -166,10 +165,9 @@ class LegBank:
         return w, j, values
 
     def _all_targets(self, e: np.ndarray) -> np.ndarray:
-        """Target (m) of every leg of every world, (W, N+1), from the elapsed path times
-        ``e`` (s): :meth:`targets` on whole arrays, into preallocated buffers (each numpy
-        call costs about a microsecond whatever its size, so one tick costs about the same
-        for 1 world as for 64)."""
+        """Target (m) of every leg of every world, (W, N+1), from the elapsed path times ``e`` (s):
+        :meth:`targets` on whole arrays, into preallocated buffers (each numpy call costs about a
+        microsecond whatever its size, so one tick costs about the same for 1 world as for 64)."""
         b = self._buf
         u = np.divide(e, self._move_col, out=b["u"])
         np.maximum(u, 0.0, out=u)

@@ -57,12 +57,11 @@ def lock_feet(terrain: Terrain, index: views.ModelIndex, bank: LegBank, worlds: 
     ``field[None]``, or a batch engine's). ``foot_radius_m`` and ``edge_span_m`` (k,) (m):
     the feet's worlds' ``geometry.foot_radius_m`` and ``legs.edge_span_m``.
 
-    The foot centre is pinned one foot radius off the surface point nearest to it, not where
-    the (slightly penetrated) foot is, so grip and contact do not fight
-    (docs/mujoco_notes.md); near a convex edge along the mean normal
-    (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`: the foot hooks over the edge),
-    while ``bank.grip_normal`` keeps the local one. The leg then returns to nominal
-    (:meth:`LegBank.start_return`), bringing its bar back to standing height.
+    The foot centre is pinned one foot radius off the surface point nearest to it, not where the
+    (slightly penetrated) foot is, so grip and contact do not fight (docs/mujoco_notes.md); near a
+    convex edge along the mean normal (:meth:`~caterpillar_mj.terrain.Terrain.pin_normals`: the foot
+    hooks over the edge), while ``bank.grip_normal`` keeps the local one. The leg then returns to
+    nominal (:meth:`LegBank.start_return`), bringing its bar back to standing height.
     """
     time_s, site_xpos, qpos, mocap_pos, eq_active = fields
     foot = site_xpos[rows, index.foot_site[legs]]                     # (k, 3)
@@ -155,11 +154,10 @@ class LowLevelController:
     def set_tempo(self, tempo: float, time_s: float) -> None:
         """Run the low level's clocks ``tempo`` times faster from ``time_s`` (1 = as configured).
 
-        The command filter's time constant becomes ``cable.filter_tau_s / tempo`` and the leg
-        paths take ``legs.move_time_s / tempo`` (search at ``search_speed_m_s * tempo``).
-        The elapsed times of the running filter and leg paths are rescaled, so the filtered
-        commands and leg targets at ``time_s`` do not jump. The task's ``frequency`` action
-        sets it (docs/suite.md).
+        The command filter's time constant becomes ``cable.filter_tau_s / tempo`` and the leg paths
+        take ``legs.move_time_s / tempo`` (search at ``search_speed_m_s * tempo``). The elapsed
+        times of the running filter and leg paths are rescaled, so the filtered commands and leg
+        targets at ``time_s`` do not jump. The task's ``frequency`` action sets it (docs/suite.md).
 
         Raises:
             ValueError: ``tempo`` is not a finite number > 0.
@@ -241,10 +239,9 @@ class LowLevelController:
     def __call__(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """Element laws, every physics step: ``ctrl`` of the cable, shear and strut actuators.
         Cables get -T, the elastic part T0 + K (L - L0) of :func:`laws.cable_tension_n` at the
-        filtered command; the model adds the damping -C v (cable actuator velocity bias,
-        strut joint damping) and the clamps (see :meth:`_bind`). Four numpy operations into
-        preallocated buffers and views of ``data``: it runs every step, and each operation
-        costs ~0.7 us there."""
+        filtered command; the model adds the damping -C v (cable actuator velocity bias, strut joint
+        damping) and the clamps (see :meth:`_bind`). Four numpy operations into preallocated buffers
+        and views of ``data``: it runs every step, and each operation costs ~0.7 us there."""
         if data is not self._bound:
             self._bind(model, data)
         dt = data.time - self._t_command

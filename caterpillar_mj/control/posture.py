@@ -65,15 +65,14 @@ class PostureReflex:
                     and self.legless[bar] and self.axially_loaded(held))
 
     def reflex(self, cpg, time_s: float) -> gravity.Reflex | None:
-        """The gravity bend at ``time_s`` (s) of the stride generator ``cpg``'s body, as data
-        for :func:`.gravity.bend_many` (a batch bends every world's commands in one call):
-        every segment not held at both ends by a leg that is down hangs, and is bent back
-        toward the surface by ``gravity_bend_command`` x the share of g
-        (:func:`.gravity.bend_commands`). The cable filter lags by ~tau: the legs that the
-        next step lifts count as lifted already (:meth:`.cpg.StrideGenerator.held_ahead`).
-        None where the reflex leaves the commands as they are: no gain, no bar feeling gravity
-        pull it off or tip it over (flat ground and gentle slopes: the bend would be 0), or no
-        bar held."""
+        """The gravity bend at ``time_s`` (s) of the stride generator ``cpg``'s body, as data for
+        :func:`.gravity.bend_many` (a batch bends every world's commands in one call): every segment
+        not held at both ends by a leg that is down hangs, and is bent back toward the surface by
+        ``gravity_bend_command`` x the share of g (:func:`.gravity.bend_commands`). The cable filter
+        lags by ~tau: the legs that the next step lifts count as lifted already
+        (:meth:`.cpg.StrideGenerator.held_ahead`). None where the reflex leaves the commands as they
+        are: no gain, no bar feeling gravity pull it off or tip it over (flat ground and gentle
+        slopes: the bend would be 0), or no bar held."""
         p = self.params
         if p.gravity_bend_command <= 0.0 or not (self._pull.any() or self._tip.any()):
             return None

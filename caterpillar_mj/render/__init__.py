@@ -1,18 +1,16 @@
 """Offline video of a recorded :class:`~caterpillar_mj.simulation.Trajectory`.
 
-Rendering never steps physics. The model is rebuilt from the trajectory's own
-config and terrain; for every frame the recorded ``qpos``, ``mocap_pos`` and
-``eq_active`` are written into a fresh ``MjData``, ``mj_forward`` places the
-bodies and tendons, element colours are set from the recorded forces, and
-``mujoco.Renderer`` draws the frame offscreen. Frames are written with mediapy
-(Debian's ``ffmpeg``) to a temporary file beside the target, renamed into place
-only when complete, so no partial video is ever left behind.
+Rendering never steps physics. The model is rebuilt from the trajectory's own config and terrain;
+for every frame the recorded ``qpos``, ``mocap_pos`` and ``eq_active`` are written into a fresh
+``MjData``, ``mj_forward`` places the bodies and tendons, element colours are set from the recorded
+forces, and ``mujoco.Renderer`` draws the frame offscreen. Frames are written with mediapy (Debian's
+``ffmpeg``) to a temporary file beside the target, renamed into place only when complete, so no
+partial video is ever left behind.
 
-Frame ``k`` shows time ``t0 + k / fps``: continuous quantities (joint positions,
-tensions, forces) are interpolated linearly between recorded samples (every
-joint is a hinge or a slide, so ``qpos`` interpolates exactly); discrete ones
-(grip states, stride count, active grips) are taken from the last sample at or
-before that time. A trajectory spanning ``D`` seconds gives ``floor(D * fps)``
+Frame ``k`` shows time ``t0 + k / fps``: continuous quantities (joint positions, tensions, forces)
+are interpolated linearly between recorded samples (every joint is a hinge or a slide, so ``qpos``
+interpolates exactly); discrete ones (grip states, stride count, active grips) are taken from the
+last sample at or before that time. A trajectory spanning ``D`` seconds gives ``floor(D * fps)``
 frames.
 
 Colours:

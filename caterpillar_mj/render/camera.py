@@ -57,14 +57,13 @@ def _rolling_max(x: np.ndarray, window: int) -> np.ndarray:
 class FollowCamera:
     """Free camera that follows the caterpillar along any terrain.
 
-    It looks along +y (at the side of the planar body) at the centre of the body's
-    bounding box, averaged over ``_FOLLOW_SMOOTH_S`` (the body lurches forward each
-    step), from a distance at which the body's extent (its largest over
-    ``_FOLLOW_ZOOM_S``, so that the zoom does not breathe with every stride) fills
-    ``_FOLLOW_FILL`` of the frame. The surface normal under the centre of mass
-    (``Terrain.project`` / ``frame_at``) sets the elevation: slightly down at a floor,
-    level at a wall, slightly up at a ceiling. MuJoCo's free camera cannot roll, so
-    inclines look inclined and gravity stays down.
+    It looks along +y (at the side of the planar body) at the centre of the body's bounding box,
+    averaged over ``_FOLLOW_SMOOTH_S`` (the body lurches forward each step), from a distance at
+    which the body's extent (its largest over ``_FOLLOW_ZOOM_S``, so that the zoom does not breathe
+    with every stride) fills ``_FOLLOW_FILL`` of the frame. The surface normal under the centre of
+    mass (``Terrain.project`` / ``frame_at``) sets the elevation: slightly down at a floor, level at
+    a wall, slightly up at a ceiling. MuJoCo's free camera cannot roll, so inclines look inclined
+    and gravity stays down.
 
     Args:
         time_s: sample times (s), (T,).

@@ -20,9 +20,8 @@ from .video import render_trajectory_to_file
 def cli_render(args: argparse.Namespace, config: Config) -> int:
     """``caterpillar-mj render``: simulate (or load) a trajectory and write its video.
 
-    Every argument, the output path and the OpenGL backend are checked before anything
-    is simulated. ``args``: terrain, duration, seed, trajectory (.npz or None), out,
-    width, height, fps, camera.
+    Every argument, the output path and the OpenGL backend are checked before anything is simulated.
+    ``args``: terrain, duration, seed, trajectory (.npz or None), out, width, height, fps, camera.
 
     Returns:
         0 on success, 1 if the simulation failed (the video of its partial trajectory is

@@ -30,9 +30,8 @@ def _ramp(low: Sequence[float], high: Sequence[float], frac: np.ndarray) -> np.n
 
 
 def cable_style(tension_n: np.ndarray, full_n: float) -> tuple[np.ndarray, np.ndarray]:
-    """(rgba (k, 4), width factor (k,)) of cables of tensions ``tension_n`` (N, (k,)): slack
-    cables grey at half width; taut ones from pale to deep red (at ``full_n``, N), 0.8x to
-    1.6x width."""
+    """(rgba (k, 4), width factor (k,)) of cables of tensions ``tension_n`` (N, (k,)): slack cables
+    grey at half width; taut ones from pale to deep red (at ``full_n``, N), 0.8x to 1.6x width."""
     tension_n = np.asarray(tension_n, dtype=float)
     frac = tension_n / full_n
     rgba = _ramp(_RGB_CABLE_LOW, _RGB_CABLE_HIGH, frac)

@@ -20,9 +20,8 @@ def write_video(frames: Iterable[np.ndarray], path: "str | os.PathLike", fps: in
     """Write ``frames`` ((height, width, 3) uint8, all one size, even width and height) to the
     ``.mp4`` ``path`` at ``fps`` frames per second; returns how many were written.
 
-    Through a hidden temporary file in the same folder, renamed to ``path`` only once every
-    frame is encoded; on any error (or interrupt) it is removed, so ``path`` is either
-    complete or untouched.
+    Through a hidden temporary file in the same folder, renamed to ``path`` only once every frame is
+    encoded; on any error (or interrupt) it is removed, so ``path`` is either complete or untouched.
     """
     import mediapy
 

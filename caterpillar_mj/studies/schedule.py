@@ -1,23 +1,21 @@
 """The stride schedule per CPG step: legs lifted and segments contracting, measured beside the
 thesis's schedule (7.3, Fig. 7.7, 8.2.1, 9.2).
 
-Thesis schedule (within one stride, N = 8): step 1 lifts L0-L2 and shrinks H1-H3 (Fig. 7.7);
-in step k = 2..6 L(k-1) is being lowered, L(k) and L(k+1) are up, H(k)..H(k+2) are
-contracted and H(k-1) extends; in stage 3 (steps 7-9) the legs and segments past the head
-drop out. 7.3: "In each step, up to three segments are in various stages of contraction and
-up to 3 legs are off the ground"; 9.2: "In our model, only three segments are contracted at
-a time". 8.2.1: "the next stride begins when leg L6 touches the ground", i.e. while the
-previous stride is in steps 8-9 (L7, L8 up, H8 held): legs of both strides are up together
-(5 at most: L7, L8 and the new L0-L2), and H8 is still held when the new stride shrinks
-H1, H2, H3 at 0, ``lift_delay_s``, 2 ``lift_delay_s`` into its step 1. So by the thesis's
-own timing the count of contracted segments stays 3 only if step 8 ends (H8 relaxes at the
-start of step 9) before H3 starts to shrink: step 8 shorter than 2 ``lift_delay_s``.
+Thesis schedule (within one stride, N = 8): step 1 lifts L0-L2 and shrinks H1-H3 (Fig. 7.7); in step
+k = 2..6 L(k-1) is being lowered, L(k) and L(k+1) are up, H(k)..H(k+2) are contracted and H(k-1)
+extends; in stage 3 (steps 7-9) the legs and segments past the head drop out. 7.3: "In each step, up
+to three segments are in various stages of contraction and up to 3 legs are off the ground"; 9.2:
+"In our model, only three segments are contracted at a time". 8.2.1: "the next stride begins when
+leg L6 touches the ground", i.e. while the previous stride is in steps 8-9 (L7, L8 up, H8 held):
+legs of both strides are up together (5 at most: L7, L8 and the new L0-L2), and H8 is still held
+when the new stride shrinks H1, H2, H3 at 0, ``lift_delay_s``, 2 ``lift_delay_s`` into its step 1.
+So by the thesis's own timing the count of contracted segments stays 3 only if step 8 ends (H8
+relaxes at the start of step 9) before H3 starts to shrink: step 8 shorter than 2 ``lift_delay_s``.
 
-Measured: for every stride after the settling time and each of its steps, the legs commanded
-up and the segments contracting (mean cable command >= 0.5, as
-:func:`caterpillar_mj.metrics.compute_metrics` counts them), from all strides at once; the
-table lists the most at any sample of the step and the leg / segment sets of the stride's own
-schedule.
+Measured: for every stride after the settling time and each of its steps, the legs commanded up and
+the segments contracting (mean cable command >= 0.5, as
+:func:`caterpillar_mj.metrics.compute_metrics` counts them), from all strides at once; the table
+lists the most at any sample of the step and the leg / segment sets of the stride's own schedule.
 """
 
 from __future__ import annotations

@@ -1,18 +1,16 @@
 """Caterpillar domain of the dm-control suite: crawl and climb with the thesis robot.
 
-The domain module in the layout of ``dm_control/suite/swimmer.py``: ``SUITE``, the task
-factories with dm-control's signature and :func:`make_environment`. The pieces live in
-their own modules: :mod:`.physics` (the ``Physics`` on the simulation core), :mod:`.task`
-(the ``Caterpillar`` task) and :mod:`.reference` (the thesis hierarchy as a direct-mode
-policy). Tasks, actions, observations, rewards and termination are tabled in
-``docs/suite.md``.
+The domain module in the layout of ``dm_control/suite/swimmer.py``: ``SUITE``, the task factories
+with dm-control's signature and :func:`make_environment`. The pieces live in their own modules:
+:mod:`.physics` (the ``Physics`` on the simulation core), :mod:`.task` (the ``Caterpillar`` task)
+and :mod:`.reference` (the thesis hierarchy as a direct-mode policy). Tasks, actions, observations,
+rewards and termination are tabled in ``docs/suite.md``.
 
-Factories take ``(time_limit=30.0, random=None, environment_kwargs=None)`` like every
-dm-control task, plus keyword-only ``action_mode`` (``"hierarchy"`` default, or
-``"direct"``) and ``config`` (a :class:`caterpillar_mj.Config`; default: the package's
-``caterpillar.yaml``). The agent acts every control period, ``config.sim.control_period_s``
-(10 ms by default: ``n_sub_steps`` = control period / ``sim.timestep_s`` = 8 physics steps
-per action).
+Factories take ``(time_limit=30.0, random=None, environment_kwargs=None)`` like every dm-control
+task, plus keyword-only ``action_mode`` (``"hierarchy"`` default, or ``"direct"``) and ``config`` (a
+:class:`caterpillar_mj.Config`; default: the package's ``caterpillar.yaml``). The agent acts every
+control period, ``config.sim.control_period_s`` (10 ms by default: ``n_sub_steps`` = control period
+/ ``sim.timestep_s`` = 8 physics steps per action).
 """
 
 from __future__ import annotations

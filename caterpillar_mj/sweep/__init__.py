@@ -27,23 +27,21 @@ Output folder::
     DIR/summary.png        velocity per terrain (mean +- std), and velocity vs slope angle if several
     DIR/spread.csv         per terrain: runs, runs ok, velocity mean and std (mm/s) over seeds
 
-Rerunning a spec skips every run whose file exists (failed runs included: they are
-deterministic); killing a sweep loses at most the runs in flight. On SIGTERM or Ctrl-C the
-local backend stops its worker processes before exiting; after a SIGKILL the workers notice
-that their parent is gone and exit within a second. A rerun removes temporary files left in
-``runs/`` by a writer that was killed (one sweep per output folder at a time). A run that diverges
-(``trajectory.failed``) or raises is recorded with ``status`` ``failed`` / ``error``
-and its message; it does not stop the sweep.
+Rerunning a spec skips every run whose file exists (failed runs included: they are deterministic);
+killing a sweep loses at most the runs in flight. On SIGTERM or Ctrl-C the local backend stops its
+worker processes before exiting; after a SIGKILL the workers notice that their parent is gone and
+exit within a second. A rerun removes temporary files left in ``runs/`` by a writer that was killed
+(one sweep per output folder at a time). A run that diverges (``trajectory.failed``) or raises is
+recorded with ``status`` ``failed`` / ``error`` and its message; it does not stop the sweep.
 
-Backends: ``local`` (``concurrent.futures.ProcessPoolExecutor`` with the ``spawn``
-start method: MuJoCo state does not survive ``fork`` reliably) and ``dask``
-(``dask.distributed``: a ``LocalCluster`` of single-threaded worker processes, or an
-existing cluster at ``scheduler``, e.g. one started by ``dask-jobqueue`` on SLURM;
-its workers need ``caterpillar_mj`` installed). Results are collected by this
-process, so cluster workers need no shared file system. ``threads`` runs the crawls as
-threads of this process: with ``controller.backend: native`` in the spec's overrides
-(MuJoCo computes the laws and releases the GIL while stepping) that is as fast as
-``local`` without a process per run.
+Backends: ``local`` (``concurrent.futures.ProcessPoolExecutor`` with the ``spawn`` start method:
+MuJoCo state does not survive ``fork`` reliably) and ``dask`` (``dask.distributed``: a
+``LocalCluster`` of single-threaded worker processes, or an existing cluster at ``scheduler``, e.g.
+one started by ``dask-jobqueue`` on SLURM; its workers need ``caterpillar_mj`` installed). Results
+are collected by this process, so cluster workers need no shared file system. ``threads`` runs the
+crawls as threads of this process: with ``controller.backend: native`` in the spec's overrides
+(MuJoCo computes the laws and releases the GIL while stepping) that is as fast as ``local`` without
+a process per run.
 """
 
 from __future__ import annotations
