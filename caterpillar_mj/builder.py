@@ -8,10 +8,10 @@ axis. Cables are spatial tendons between bar ends; ``shear_i`` is the fixed tend
 (q_posterior - q_anterior) / 2`` on which the internal torque acts.
 
 Actuators, by backend:
-  * ``callback`` (reference): ``motor`` actuators whose ``ctrl`` the Python
-    impedance law writes at every physics step.
-  * ``native``: ``general`` actuators with ``filterexact`` dynamics whose gain and
-    bias express the same law; Python only writes commands (see ``control.native``).
+  * ``callback`` (reference): ``motor`` actuators whose ``ctrl`` the Python impedance law writes at
+    every physics step.
+  * ``native``: ``general`` actuators with ``filterexact`` dynamics whose gain and bias express the
+    same law; Python only writes commands (see ``control.native``).
 Element damping C: in the callback backend a tendon / joint damping, so that the
 ``implicitfast`` integrator treats it implicitly (explicit damping of 0.5 N s/m
 on ~0.1 g bodies is unstable at a 0.5 ms step); in the native backend the velocity

@@ -25,9 +25,9 @@ def pull_and_tip(unit: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     are 0 for a bar without a sensor (a NaN reading):
 
     * pull (..., k): the share of g pulling the body off the surface, 0..1;
-    * tip (..., k): the share tipping an end above the bar over, -1..1 (+ toward the head).
-      An end above its support tips over unless gravity presses it on the surface: fully on
-      a wall, not on a 60 degree slope (along 0.87, pressing 0.5: 0.87 - 2 x 0.5 < 0).
+    * tip (..., k): the share tipping an end above the bar over, -1..1 (+ toward the head). An end
+      above its support tips over unless gravity presses it on the surface: fully on a wall, not on
+      a 60 degree slope (along 0.87, pressing 0.5: 0.87 - 2 x 0.5 < 0).
     """
     u = np.asarray(unit, dtype=float)
     normal, along = u[..., 2], u[..., 0]

@@ -4,20 +4,19 @@
 from :func:`caterpillar_mj.laws.cable_coefficients`; the derivation is in
 ``docs/performance.md``, "Native backend"):
 
-* each cable as a ``general`` actuator on its tendon with ``filterexact`` dynamics: ``ctrl``
-  is the command c, ``act`` the filtered command cf, and gain and bias are affine in the
-  length, so its force is the cable law but for the term -dK dL cf^2;
-* that term as two more ``filterexact`` actuators on the tendon with gain -dK dL: after a
-  command change at t_c (a = cf_c - c, e = exp(-(t - t_c)/tau)), cf^2 = (c^2 + 2 c a e) +
-  a^2 e^2, a filter of time constant tau with target c^2 started at c^2 + 2 c a
-  (``..._quadratic_slow``) plus one of tau / 2 with target 0 started at a^2
-  (``..._quadratic_fast``). Python sets their ``ctrl`` and ``act`` at each command change
-  only; MuJoCo integrates both exactly;
-* tension only: the tendon's ``actuatorfrcrange = [-Tmax, 0]`` clamps the sum of the three
-  cable actuators, damping included (the callback backend also clamps the elastic part to
-  [0, Tmax]: the two differ only for a slack cable being stretched);
-* each strut as a ``general`` actuator with gain 0 and bias ``F_s0 - C v``; the internal
-  torque as the stiffness ``2 K_M`` of the fixed shear tendon.
+* each cable as a ``general`` actuator on its tendon with ``filterexact`` dynamics: ``ctrl`` is the
+  command c, ``act`` the filtered command cf, and gain and bias are affine in the length, so its
+  force is the cable law but for the term -dK dL cf^2;
+* that term as two more ``filterexact`` actuators on the tendon with gain -dK dL: after a command
+  change at t_c (a = cf_c - c, e = exp(-(t - t_c)/tau)), cf^2 = (c^2 + 2 c a e) + a^2 e^2, a filter
+  of time constant tau with target c^2 started at c^2 + 2 c a (``..._quadratic_slow``) plus one of
+  tau / 2 with target 0 started at a^2 (``..._quadratic_fast``). Python sets their ``ctrl`` and
+  ``act`` at each command change only; MuJoCo integrates both exactly;
+* tension only: the tendon's ``actuatorfrcrange = [-Tmax, 0]`` clamps the sum of the three cable
+  actuators, damping included (the callback backend also clamps the elastic part to [0, Tmax]: the
+  two differ only for a slack cable being stretched);
+* each strut as a ``general`` actuator with gain 0 and bias ``F_s0 - C v``; the internal torque as
+  the stiffness ``2 K_M`` of the fixed shear tendon.
 
 Legs and grips are handled as in the callback backend, at the control period.
 """

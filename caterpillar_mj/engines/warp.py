@@ -7,41 +7,40 @@ is (tendons, ``filterexact`` actuators, ``connect`` grips, plane contacts).
 
 How it maps the interface onto MJWarp:
 
-* **Host arrays are the truth.** Every :meth:`~WarpEngine.step` and
-  :meth:`~WarpEngine.forward` first pushes the state fields of *all* worlds (and each world's
-  solver warm start) to the device, runs there, then pulls the state and derived fields of the
-  worlds it advanced. A write to a state field therefore takes effect at the next call.
-* **Worlds outside ``ids`` do not advance**: MJWarp steps every world of its ``Data``, so all
-  are stepped on the device, but only the worlds in ``ids`` are pulled back; the others keep
-  their host state (and warm start) and are pushed over the device copy at the next call. A
-  call costs the same for any ``ids``.
-* **Derived fields**: ``mujoco_warp.step`` is ``forward`` then the integrator, like
-  ``mj_step``, so after :meth:`~WarpEngine.step` the derived fields are those of the state
-  before the last substep; after :meth:`~WarpEngine.forward` those of the current state.
-* **Precision**: MJWarp computes in float32. The host arrays are float64; a value that
-  went through the device is a float32 value (a float32 -> float64 -> float32 round trip is
-  exact, so pushing back unchanged values adds no error). ``time`` is kept in float64 on the
-  host (``timestep`` added once per substep, as ``mj_step`` does), not read from the device's
-  float32 clock; ``ctrl``, ``mocap_pos`` and ``eq_active`` are inputs and are not read back.
-  Measured from a 2 s crawling state over 1 s: sites and slide joints within 8e-7 m of
-  MuJoCo C, hinge angles within 1.5e-4 rad (a leg contact that flickers every substep makes
-  a short strut's two hinges chatter against each other in float32).
+* **Host arrays are the truth.** Every :meth:`~WarpEngine.step` and :meth:`~WarpEngine.forward`
+  first pushes the state fields of *all* worlds (and each world's solver warm start) to the device,
+  runs there, then pulls the state and derived fields of the worlds it advanced. A write to a state
+  field therefore takes effect at the next call.
+* **Worlds outside ``ids`` do not advance**: MJWarp steps every world of its ``Data``, so all are
+  stepped on the device, but only the worlds in ``ids`` are pulled back; the others keep their host
+  state (and warm start) and are pushed over the device copy at the next call. A call costs the same
+  for any ``ids``.
+* **Derived fields**: ``mujoco_warp.step`` is ``forward`` then the integrator, like ``mj_step``, so
+  after :meth:`~WarpEngine.step` the derived fields are those of the state before the last substep;
+  after :meth:`~WarpEngine.forward` those of the current state.
+* **Precision**: MJWarp computes in float32. The host arrays are float64; a value that went through
+  the device is a float32 value (a float32 -> float64 -> float32 round trip is exact, so pushing
+  back unchanged values adds no error). ``time`` is kept in float64 on the host (``timestep`` added
+  once per substep, as ``mj_step`` does), not read from the device's float32 clock; ``ctrl``,
+  ``mocap_pos`` and ``eq_active`` are inputs and are not read back. Measured from a 2 s crawling
+  state over 1 s: sites and slide joints within 8e-7 m of MuJoCo C, hinge angles within 1.5e-4 rad
+  (a leg contact that flickers every substep makes a short strut's two hinges chatter against each
+  other in float32).
 * **eq_active** is float on the host (1.0 on, 0.0 off) and bool on the device.
-* **Failures**: after each call the advanced worlds are checked for a bad state (NaN, inf or
-  ``|x| > 1e10`` in ``qpos``/``qvel``/``act``, the bound of ``mj_checkPos``/``mj_checkVel``)
-  and for a contact or constraint buffer overflow (contacts are a pool shared by all
-  worlds, so an overflow marks every world that was advanced). Such worlds raise
-  :class:`~caterpillar_mj.engines.EngineError` and keep the state they had before the call;
-  the other worlds advance.
-* **Per-world model fields** (:meth:`~WarpEngine.set_model_field`, names as
-  ``mujoco.batch``: ``geom_friction``, ``opt.timestep``): MJWarp's batchable model arrays
-  (leading ``*`` dimension: ``geom_friction``, ``body_mass``, ``body_inertia``,
-  ``actuator_gainprm``, ``actuator_biasprm``, ``*_invweight0``, ``opt.timestep`` ...) are
-  replaced by ``(nworld, ...)`` arrays. A field MJWarp's ``Model`` lacks is unused by its
-  physics (``dof_M0``) and is accepted; one it has without a per-world array raises
-  ``NotImplementedError``. As with ``mujoco.batch``, nothing derived is recomputed: the
-  caller passes consistent values (``BatchSimulation`` passes every field in which the
-  worlds' compiled models differ).
+* **Failures**: after each call the advanced worlds are checked for a bad state (NaN, inf or ``|x| >
+  1e10`` in ``qpos``/``qvel``/``act``, the bound of ``mj_checkPos``/``mj_checkVel``) and for a
+  contact or constraint buffer overflow (contacts are a pool shared by all worlds, so an overflow
+  marks every world that was advanced). Such worlds raise
+  :class:`~caterpillar_mj.engines.EngineError` and keep the state they had before the call; the
+  other worlds advance.
+* **Per-world model fields** (:meth:`~WarpEngine.set_model_field`, names as ``mujoco.batch``:
+  ``geom_friction``, ``opt.timestep``): MJWarp's batchable model arrays (leading ``*`` dimension:
+  ``geom_friction``, ``body_mass``, ``body_inertia``, ``actuator_gainprm``, ``actuator_biasprm``,
+  ``*_invweight0``, ``opt.timestep`` ...) are replaced by ``(nworld, ...)`` arrays. A field MJWarp's
+  ``Model`` lacks is unused by its physics (``dof_M0``) and is accepted; one it has without a
+  per-world array raises ``NotImplementedError``. As with ``mujoco.batch``, nothing derived is
+  recomputed: the caller passes consistent values (``BatchSimulation`` passes every field in which
+  the worlds' compiled models differ).
 * **Threads**: on Warp's CPU device each kernel runs on one thread.
 
 On a CUDA device each distinct ``nstep`` is captured once as a CUDA graph (``graph=True``;
