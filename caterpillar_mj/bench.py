@@ -196,8 +196,7 @@ def _suite_vs_crawl(config: Config, action_mode: str, duration_s: float,
     ``Simulation.run`` on the same config alternate ``chunk_s`` of simulated time each, so that both
     see the same load of the shared machine (compilation and reset excluded). The RTF is simulated /
     wall time; the ratio is that of simulated / CPU time (``time.process_time``) of the two, which
-    time slices lost to other processes do not disturb.
-    """
+    time slices lost to other processes do not disturb."""
     from . import suite
     from .simulation import Simulation
 

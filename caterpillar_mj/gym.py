@@ -9,17 +9,11 @@ obs, info = env.reset(seed=0)
 obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
 ```
 
-Every task of :data:`caterpillar_mj.suite.SUITE` is registered, its name in CamelCase:
-``crawl`` -> ``caterpillar_mj/Crawl-v0``, ``climb_vertical`` -> ``ClimbVertical-v0``,
-and so on; :func:`register_all` registers tasks added to ``SUITE`` after this import.
-:class:`CaterpillarEnv` wraps the dm-control environment of :func:`caterpillar_mj.suite.load`
-(same physics, actions, reward and termination) and changes only the interface, as
-docs/suite.md tables it: the action a ``Box`` of the dm-control spec's bounds; the
-observation one flat float64 ``Box`` (:attr:`CaterpillarEnv.observation_layout` gives each
-key's slice); ``terminated`` at an end with discount 0 (detached, simulation failure:
-``info["termination_reason"]``), ``truncated`` at the time limit; ``reset(seed=s)`` reseeds
-the task (the same seed and actions give the same episode); ``render()`` (``render_mode=
-"rgb_array"``) an (height, width, 3) uint8 frame of the tracking camera.
+Every task of :data:`caterpillar_mj.suite.SUITE` is registered, its name in CamelCase
+(``crawl`` -> ``caterpillar_mj/Crawl-v0``); :func:`register_all` registers tasks added to ``SUITE``
+after this import. :class:`CaterpillarEnv` wraps the dm-control environment of
+:func:`caterpillar_mj.suite.load` (same physics, actions, reward and termination) and changes only
+the interface: action, observation, episode end, seeding and rendering as docs/suite.md tables them.
 """
 
 from __future__ import annotations

@@ -82,8 +82,7 @@ def scene_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
 def write_models(config: Config | None = None, out: str | os.PathLike | None = None) -> list[pathlib.Path]:
     """Write ``caterpillar.xml`` (robot only), one ``scene_<terrain>.xml`` per terrain (default
     parameters), each of which includes the robot file (:func:`scene_xml`), and ``caterpillar.yaml``
-    (:func:`config_yaml`) into ``out`` (default :data:`MODELS_DIR`); returns the paths written.
-    """
+    (:func:`config_yaml`) into ``out`` (default :data:`MODELS_DIR`); returns the paths written."""
     config = config or default_config()
     out = pathlib.Path(out) if out is not None else MODELS_DIR
     out.mkdir(parents=True, exist_ok=True)

@@ -80,8 +80,7 @@ class Piece:
         ((n, 2), m). Exact for lines and arcs. The result is clipped to ``[0, length_m]`` except
         where ``extend_before`` (ds < 0) / ``extend_after`` (ds > length_m) let a straight piece
         continue beyond its ends (the first and last pieces of a terrain), so that arc length stays
-        continuous and monotonic past the modelled surface.
-        """
+        continuous and monotonic past the modelled surface."""
         a0, k = self.start_angle_rad, self.curvature_1_m
         rel = points_xz - np.asarray(self.start_xz)
         if k == 0.0:
@@ -151,8 +150,7 @@ class Terrain:
         """Raise :class:`TerrainError` unless a body of ``body_length_m`` (tail to head along the
         surface, m) spawns on the first, straight piece. The body is placed along the tangent at
         ``start_s_m``; a head beyond the run-up would start inside the slope or wall (MuJoCo then
-        diverges at once).
-        """
+        diverges at once)."""
         first = self.pieces[0]
         room = first.length_m - self.start_s_m
         if self.infinite_plane or body_length_m <= room + 1e-12:
@@ -224,8 +222,7 @@ class Terrain:
         terrain has too few pieces to be worth pruning (every piece is a candidate). A piece is
         a candidate when its bounding circle comes within the far side of the nearest one; the
         first and last pieces (which continue past the modelled surface) are always candidates.
-        Exact: the nearest point among the candidates is the nearest of all.
-        """
+        Exact: the nearest point among the candidates is the nearest of all."""
         m = len(self.pieces)
         if m <= _PRUNE_ABOVE_PIECES:
             return None
@@ -290,8 +287,7 @@ class Terrain:
         top edge is then pinned up and over the edge (the proleg hooks its crochets over it)
         instead of hanging on the vertical face, where the body folded up against the riser.
         Elsewhere (flat ground, inclines, concave corners, walls, a gap's flat sides) it is the
-        normal at the grip. ``edge_span_m`` 0: always the normal there.
-        """
+        normal at the grip. ``edge_span_m`` 0: always the normal there."""
         s = np.asarray(s_m, dtype=float).reshape(-1)
         span = np.broadcast_to(np.asarray(edge_span_m, dtype=float), s.shape)
         out = (self.frames_at(s)[2] if normals is None else np.asarray(normals)).copy()
@@ -326,8 +322,7 @@ class Terrain:
         m) whose top faces meet at points of the arc, so the faces form a closed polyline (no
         crack), and which are short enough that a chord departs from the arc by at most
         ``max_sagitta_m`` (m; sagitta = chord^2 / (8 R)). The default 2 um is a fifth of the 10 um
-        contact width and keeps a grip pinned on the exact arc from pressing into the chord box.
-        """
+        contact width and keeps a grip pinned on the exact arc from pressing into the chord box."""
         boxes = []
         for piece in self.pieces:
             if not piece.solid:
@@ -530,8 +525,7 @@ def rough(**params) -> Terrain:
     """A flat run-up, then ``ROUGH_LENGTH_M`` of random profile (:func:`rough_profile`) of
     RMS height ``rms_m`` and mean wavelength ``wavelength_m``, drawn from ``seed``, then flat.
     The profile is a chain of circular arcs through the knots' tangent angles (continuous
-    tangent; exact projection), rescaled once so that its own RMS height is ``rms_m``.
-    """
+    tangent; exact projection), rescaled once so that its own RMS height is ``rms_m``."""
     _no_params("rough", params, ("rms_m", "wavelength_m", "run_up_m", "seed"))
     rms = _float_param(params, "rms_m", 3.0e-4, 0.0, 0.002, "rough")
     wave = _float_param(params, "wavelength_m", 0.01, 0.002, 0.1, "rough")

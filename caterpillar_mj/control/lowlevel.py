@@ -202,8 +202,7 @@ class LowLevelController:
         for the powers 1, e, e^2 of the filter decay (:func:`laws.decay_polynomial`):
         ``_tension_poly`` (3, 6N) holds the offsets (-A for the 2N cables, 0 for the N shear
         tendons), then the slopes (-B, and -2 K_M for the shear torque f = 2M = -2 K_M beta):
-        one matrix product per step gives every coefficient.
-        """
+        one matrix product per step gives every coefficient."""
         minus_a, minus_b = laws.decay_polynomial(self.command, self._cf_start, self.law)
         shear_a, shear_b = np.zeros((2, 3, self.index.n_segments))
         shear_b[0] = self._shear_gain

@@ -10,16 +10,11 @@ env = suite.load("caterpillar", "climb_incline")                 # after the imp
 ```
 
 Tasks: ``crawl``, ``climb_incline``, ``climb_vertical``, ``crawl_curved``, ``climb_corner``,
-``climb_ledge``, ``cross_step``, ``cross_gap``, ``crawl_rough``,
-``crawl_upside_down`` (:data:`SUITE`). Actions, observations, reward and termination
-are tabled in ``docs/suite.md``.
+``climb_ledge``, ``cross_step``, ``cross_gap``, ``crawl_rough``, ``crawl_upside_down``
+(:data:`SUITE`). Actions, observations, reward and termination are tabled in ``docs/suite.md``.
 
-Registration with dm-control is a convenience: dm-control has no public API for
-third-party domains, so importing this package adds the domain to the private
-``dm_control.suite._DOMAINS`` dict and rebuilds the public tuples built from it at
-dm-control's import (``ALL_TASKS``, ``BENCHMARKING``, ``EASY``, ``HARD``, ``EXTRA``,
-``NO_REWARD_VIZ``, ``REWARD_VIZ``, ``TASKS_BY_DOMAIN``). No dm-control file is
-edited. Should a dm-control release change those internals, :func:`load` keeps
+Importing this package registers the domain with dm-control, a convenience, through its private
+internals (docs/suite.md says which). Should a dm-control release change them, :func:`load` keeps
 working and a warning says that the registration was skipped.
 """
 
