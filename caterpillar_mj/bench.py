@@ -286,11 +286,11 @@ SIDE_BY_SIDE_KEYS = {
 
 def compare_with(baseline: "str | os.PathLike", repeats: int = 5, crawl_s: float = 10.0,
                  log: Callable[[str], None] | None = None) -> dict[str, Any]:
-    """This package against the one in the directory ``baseline`` (another checkout, e.g. ``git
-    worktree add /tmp/base main``), side by side: per repeat one child process of each, alternately
-    (this one first in even repeats), measures the crawls of both backends, the bare native
-    ``mj_step`` rate and the native batches of :data:`BATCH_WORLDS` worlds (thesis and Manduca
-    bodies) over ``crawl_s`` simulated seconds. Returns the medians of each side, and of the
+    """This package against the one in the directory ``baseline`` (another checkout, e.g.
+    ``git worktree add /tmp/base main``), side by side: per repeat one child process of each,
+    alternately (this one first in even repeats), measures the crawls of both backends, the bare
+    native ``mj_step`` rate and the native batches of :data:`BATCH_WORLDS` worlds (thesis and
+    Manduca bodies) over ``crawl_s`` simulated seconds. Returns the medians of each side, and of the
     per-repeat ratios this / baseline.
 
     Raises:

@@ -4,8 +4,8 @@ Kinematic tree (no loops, docs/equations.md section 1): a planar root on ``bar_0
 z, hinge y, all in world axes); every ``bar_i`` is a child of ``bar_{i-1}`` through three joints,
 ``strut_i_hinge_posterior`` (at the posterior bar's midpoint), ``strut_i_slide`` (along the strut)
 and ``strut_i_hinge_anterior`` (at the anterior bar's midpoint). Each leg is a slide along its bar's
-axis. Cables are spatial tendons between bar ends; ``shear_i`` is the fixed tendon ``beta_i =
-(q_posterior - q_anterior) / 2`` on which the internal torque acts.
+axis. Cables are spatial tendons between bar ends; ``shear_i`` is the fixed tendon
+``beta_i = (q_posterior - q_anterior) / 2`` on which the internal torque acts.
 
 Actuators, by backend:
   * ``callback`` (reference): ``motor`` actuators whose ``ctrl`` the Python impedance law writes at
@@ -274,13 +274,11 @@ def _actuators(spec: mujoco.MjSpec, config: Config) -> None:
 
 
 def _callback_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
-    """Actuators whose ``ctrl`` (a force, N or N m) the Python law writes.
-
-    A cable's force is ``ctrl - C v``: ``ctrl`` = -T, the elastic tension the callback
-    computes, clamped by the ctrlrange to T in [0, Tmax]; the damping -C v is the affine
-    velocity bias (integrated implicitly by ``implicitfast``); the tendon's
-    ``actuatorfrcrange`` [-Tmax, 0] keeps the sum tension-only.
-    """
+    """Actuators whose ``ctrl`` (a force, N or N m) the Python law writes. A cable's force is
+    ``ctrl - C v``: ``ctrl`` = -T, the elastic tension the callback computes, clamped by the
+    ctrlrange to T in [0, Tmax]; the damping -C v is the affine velocity bias (integrated
+    implicitly by ``implicitfast``); the tendon's ``actuatorfrcrange`` [-Tmax, 0] keeps the sum
+    tension-only."""
     n, fmax = config.geometry.n_segments, config.cable.max_tension_n
     for cable in config.plan.cable_names():
         spec.add_actuator(name=cable, target=cable, trntype=mujoco.mjtTrn.mjTRN_TENDON,
@@ -294,13 +292,11 @@ def _callback_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
 
 
 def _native_element_actuators(spec: mujoco.MjSpec, config: Config) -> None:
-    """The element laws as ``general`` actuators (see :mod:`control.native`).
-
-    Cable (tendon length L, velocity v, filtered command cf = actuator state): force = gain(L) *
-    cf + bias(L, v) - dK dL (q_slow + q_fast), with gain = g0 - dK L, bias = -T0 + Kr L0r - Kr L -
-    C v; q_slow and q_fast are the states of two more filter actuators on the tendon (time
-    constants tau and tau / 2) whose sum is cf^2. Struts: gain 0, bias F_s0 - C v.
-    """
+    """The element laws as ``general`` actuators (see :mod:`control.native`). Cable (tendon length
+    L, velocity v, filtered command cf = actuator state): force = gain(L) * cf + bias(L, v) - dK dL
+    (q_slow + q_fast), with gain = g0 - dK L, bias = -T0 + Kr L0r - Kr L - C v; q_slow and q_fast
+    are the states of two more filter actuators on the tendon (time constants tau and tau / 2) whose
+    sum is cf^2. Struts: gain 0, bias F_s0 - C v."""
     n, tau = config.geometry.n_segments, config.cable.filter_tau_s
     co = laws.cable_coefficients(laws.ElementLaw.from_config(config))
     A = mujoco.mjtGain, mujoco.mjtBias

@@ -588,14 +588,12 @@ def apply_scale(data: Mapping[str, Mapping[str, Any]]) -> dict:
 
 def from_dict(data: Mapping[str, Mapping[str, Any]],
               given: Mapping[str, Mapping[str, Any]] | None = None) -> Config:
-    """Build a :class:`Config` from a complete nested dict, validating every field.
-
-    ``given``: the part of ``data`` set by the user (a file, overrides; None: all of it). A
-    ``cpg`` or ``posture`` key that the configured gait does not read is a
-    :class:`ConfigError` there and dropped elsewhere (a default of the other gait). A
-    ``geometry.scale`` k other than 1 is applied first (:func:`apply_scale`): the config then
-    holds the scaled values and scale 1, so that ``to_dict`` / ``replace`` round-trip.
-    """
+    """Build a :class:`Config` from a complete nested dict, validating every field. ``given``: the
+    part of ``data`` set by the user (a file, overrides; None: all of it). A ``cpg`` or ``posture``
+    key that the configured gait does not read is a :class:`ConfigError` there and dropped elsewhere
+    (a default of the other gait). A ``geometry.scale`` k other than 1 is applied first
+    (:func:`apply_scale`): the config then holds the scaled values and scale 1, so that ``to_dict``
+    / ``replace`` round-trip."""
     k = data.get("geometry", {}).get("scale", 1.0)
     scaled = apply_scale(data)
     if scaled.get("geometry", {}).get("scale", 1.0) != k:   # k was applied: name it on errors
@@ -634,9 +632,6 @@ def load_config(path: str | pathlib.Path | None = None,
             (:func:`builtin_configs`, e.g. ``"caterpillar"``), given as a ``str``; a
             ``pathlib.Path`` or ``"./name"`` always names a file.
         overrides: ``{"strut.force_n": 0.1}`` or ``["strut.force_n=0.1", ...]``.
-
-    Returns:
-        A validated, frozen :class:`Config`.
 
     Raises:
         ConfigError: naming the field, the value and the allowed range; or a ``cpg`` or

@@ -37,12 +37,10 @@ def segment_area_m2(s_m, bar_length_m, beta_rad=0.0):
 
 
 def single_segment_lengths(l1_m, l2_m, target_angle_rad, bar_length_m, leg_length_m):
-    """Appendix B single-segment algorithm: new cable lengths for a target segment angle.
-
-    The feet are pinned a distance d = L2 + 2 h cos(alpha) apart; the segment is an isosceles
-    trapezoid. For the target alpha': L1' = d - 2 (h + b) cos(alpha'), L2' = d - 2 h cos(alpha');
-    returns (L1', L2') in metres.
-    """
+    """Appendix B single-segment algorithm: new cable lengths for a target segment angle. The feet
+    are pinned a distance d = L2 + 2 h cos(alpha) apart; the segment is an isosceles trapezoid. For
+    the target alpha': L1' = d - 2 (h + b) cos(alpha'), L2' = d - 2 h cos(alpha'); returns
+    (L1', L2') in metres."""
     b, h = bar_length_m, leg_length_m
     alpha = segment_angle_rad(l1_m, l2_m, b)
     d = np.asarray(l2_m) + 2 * h * np.cos(alpha)
@@ -91,9 +89,7 @@ def shear_angle_under_lateral_force_rad(force_n, strut_length_m, shear_stiffness
 
 def tetanic_fraction(time_s, tau_s, stiffness_relaxed_n_m, stiffness_shrunk_n_m):
     """Isometric tension rise at L = L0r after a 0 -> 1 command step, as a fraction of its peak.
-
-    cf = 1 - exp(-t / tau); f = (r cf + cf^2) / (1 + r) with r = Kmin / (Kmax - Kmin).
-    """
+    cf = 1 - exp(-t / tau); f = (r cf + cf^2) / (1 + r) with r = Kmin / (Kmax - Kmin)."""
     cf = 1.0 - np.exp(-np.asarray(time_s) / tau_s)
     r = stiffness_relaxed_n_m / (stiffness_shrunk_n_m - stiffness_relaxed_n_m)
     return (r * cf + cf ** 2) / (1 + r)

@@ -77,11 +77,9 @@ class Backend:
 
 
 def child_env(backend: str) -> dict[str, str]:
-    """Environment for a child process that must render with ``backend``.
-
-    ``PYOPENGL_PLATFORM`` is set too: importing mujoco's EGL module sets it to ``egl``
-    in this process's environment, and a child would inherit that.
-    """
+    """Environment for a child process that must render with ``backend``. ``PYOPENGL_PLATFORM`` is
+    set too: importing mujoco's EGL module sets it to ``egl`` in this process's environment, and a
+    child would inherit that."""
     return {**os.environ, "MUJOCO_GL": backend, "PYOPENGL_PLATFORM": backend}
 
 

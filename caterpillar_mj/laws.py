@@ -155,11 +155,9 @@ def cable_coefficients(law: ElementLaw) -> CableCoefficients:
 
 
 def quadratic_states(command: np.ndarray, filtered: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Start values (slow, fast) of the two cf^2 filters after a command change to ``command``
-    from the filter state ``filtered``: c^2 + 2 c a and a^2 with a = cf - c (sum = cf^2).
-
-    With e = exp(-(t - t_c) / tau), cf^2 = (c^2 + 2 c a e) + a^2 e^2: a filter of time
-    constant tau toward c^2 and one of tau / 2 toward 0.
-    """
+    """Start values (slow, fast) of the two cf^2 filters after a command change to ``command`` from
+    the filter state ``filtered``: c^2 + 2 c a and a^2 with a = cf - c (sum = cf^2). With
+    e = exp(-(t - t_c) / tau), cf^2 = (c^2 + 2 c a e) + a^2 e^2: a filter of time constant tau
+    toward c^2 and one of tau / 2 toward 0."""
     a = filtered - command
     return command * command + 2.0 * command * a, a * a

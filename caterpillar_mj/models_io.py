@@ -38,15 +38,13 @@ def _fmt(values, digits: int = 12) -> str:
 
 def scene_xml(config: Config | None = None, terrain: "str | Terrain" = "flat",
               robot_file: str = ROBOT_FILE) -> str:
-    """``scene_<terrain>.xml``: the robot file included, plus what the terrain needs.
-
-    The scene adds the terrain geoms, a light and, where the body does not start where the
-    robot file places it (on flat ground at the origin), a keyframe ``start`` whose root
-    joint values (``root_x``, ``root_z``, ``root_pitch``) put it on the terrain's run-up:
-    load it with ``mujoco.mj_resetDataKeyframe(model, data, 0)``. After that reset the body
-    stands exactly as in the model that :func:`caterpillar_mj.build_model` compiles for the
-    same terrain (the simulation's own model; a test checks it).
-    """
+    """``scene_<terrain>.xml``: the robot file included, plus what the terrain needs. The scene adds
+    the terrain geoms, a light and, where the body does not start where the robot file places it (on
+    flat ground at the origin), a keyframe ``start`` whose root joint values (``root_x``,
+    ``root_z``, ``root_pitch``) put it on the terrain's run-up: load it with
+    ``mujoco.mj_resetDataKeyframe(model, data, 0)``. After that reset the body stands exactly as in
+    the model that :func:`caterpillar_mj.build_model` compiles for the same terrain (the
+    simulation's own model; a test checks it)."""
     config = config or default_config()
     terrain = parse_terrain(terrain, body_length_m=config.geometry.body_length_m)
     spec = build_spec(config, terrain)

@@ -75,11 +75,9 @@ class Surface(Protocol):
 
 
 class SurfaceProjector:
-    """Exact projection onto ``terrain``'s pieces (lines and arcs), one point at a time.
-
-    Past both ends of the modelled surface the first / last straight piece continues, as in
-    :meth:`Terrain.project`.
-    """
+    """Exact projection onto ``terrain``'s pieces (lines and arcs), one point at a time. Past both
+    ends of the modelled surface the first / last straight piece continues, as in
+    :meth:`Terrain.project`."""
 
     def __init__(self, terrain: "Terrain"):
         self._terrain = terrain

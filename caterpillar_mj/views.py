@@ -119,12 +119,10 @@ class ModelIndex:
 
 def _history_values(model: mujoco.MjModel, sensors: list[int]) -> np.ndarray:
     """(len(sensors), k) addresses in ``data.history`` of the k values that scalar sensors
-    ``sensors`` (each with ``nsample`` = k) hold of their last k physics steps.
-
-    MuJoCo's buffer of such a sensor, from ``sensor_historyadr``, is 2 + 2k numbers: two of
-    bookkeeping (the second the ring cursor), the k sample times, then the k values, in ring
-    order (docs/mujoco_notes.md). The order does not matter to the extremes read from it.
-    """
+    ``sensors`` (each with ``nsample`` = k) hold of their last k physics steps. MuJoCo's buffer of
+    such a sensor, from ``sensor_historyadr``, is 2 + 2k numbers: two of bookkeeping (the second the
+    ring cursor), the k sample times, then the k values, in ring order (docs/mujoco_notes.md). The
+    order does not matter to the extremes read from it."""
     k = {int(model.sensor_history[i, 0]) for i in sensors}
     if len(k) != 1 or min(k) < 1 or (model.sensor_dim[sensors] != 1).any():
         raise ValueError(f"sensors {sensors}: expected scalar sensors with one nsample >= 1")
@@ -135,14 +133,12 @@ def _history_values(model: mujoco.MjModel, sensors: list[int]) -> np.ndarray:
 # --- reads (all return fresh arrays) ------------------------------------------------------
 
 def applied_cable_tensions_n(ix: ModelIndex, sensordata: np.ndarray) -> np.ndarray:
-    """(..., 2N) tension (N) each cable applied in the last physics step, from its tension
-    sensor in ``data.sensordata`` (or a batch's rows of it, (..., nsensordata)).
-
-    After ``mj_step`` this is the force of the step just taken (computed from the state
-    before it, as every derived quantity of ``MjData`` after a step); after ``mj_forward``,
-    of the current state. In the callback backend a reset's ``mj_forward`` runs without the
-    law, so there it reads 0 (:func:`caterpillar_mj.core.cable_tensions_n` knows).
-    """
+    """(..., 2N) tension (N) each cable applied in the last physics step, from its tension sensor in
+    ``data.sensordata`` (or a batch's rows of it, (..., nsensordata)). After ``mj_step`` this is the
+    force of the step just taken (computed from the state before it, as every derived quantity of
+    ``MjData`` after a step); after ``mj_forward``, of the current state. In the callback backend a
+    reset's ``mj_forward`` runs without the law, so there it reads 0
+    (:func:`caterpillar_mj.core.cable_tensions_n` knows)."""
     return -sensordata[..., ix.tension_adr]
 
 
@@ -247,11 +243,9 @@ def segment_areas_m2(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
 
 
 def quad_areas_m2(top: np.ndarray, bot: np.ndarray) -> np.ndarray:
-    """Areas of the quads (bot_{i-1}, bot_i, top_i, top_{i-1}); top/bot (..., N+1, 2) in m.
-
-    The shoelace formula of a quadrilateral p0 p1 p2 p3 reduces to half the cross product
-    of its diagonals: |(p2 - p0) x (p3 - p1)| / 2.
-    """
+    """Areas of the quads (bot_{i-1}, bot_i, top_i, top_{i-1}); top/bot (..., N+1, 2) in m. The
+    shoelace formula of a quadrilateral p0 p1 p2 p3 reduces to half the cross product of its
+    diagonals: |(p2 - p0) x (p3 - p1)| / 2."""
     d1 = top[..., 1:, :] - bot[..., :-1, :]     # p2 - p0
     d2 = top[..., :-1, :] - bot[..., 1:, :]     # p3 - p1
     return 0.5 * np.abs(d1[..., 0] * d2[..., 1] - d1[..., 1] * d2[..., 0])

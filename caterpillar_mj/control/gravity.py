@@ -93,19 +93,16 @@ def _moments(held: np.ndarray, before: np.ndarray, after: np.ndarray
 
 def bend_commands(commands: np.ndarray, held: np.ndarray, pull: np.ndarray, tip: np.ndarray,
                   gain, sag_factor, buckle_factor) -> np.ndarray:
-    """Cable commands (..., 2N) with the gravity bend (see
-    :meth:`.posture.PostureReflex.reflex`) for the bars ``held`` (..., N+1) bool and the
-    shares ``pull`` / ``tip`` (..., N+1) of :func:`pull_and_tip`.
-
-    At a free end (a cantilever, convex on its ventral side) the ventral (bottom) cable
-    shortens and the dorsal one lengthens by ``gain`` x the end's share; in a span between
-    two held bars (which sags, concave ventrally) the reverse. An end reads the sensor of
+    """Cable commands (..., 2N) with the gravity bend (see :meth:`.posture.PostureReflex.reflex`)
+    for the bars ``held`` (..., N+1) bool and the shares ``pull`` / ``tip`` (..., N+1) of
+    :func:`pull_and_tip`. At a free end (a cantilever, convex on its ventral side) the ventral
+    (bottom) cable shortens and the dorsal one lengthens by ``gain`` x the end's share; in a span
+    between two held bars (which sags, concave ventrally) the reverse. An end reads the sensor of
     the bar it hangs from; a span the mean of its two bars: it sags when pulled off (x
-    ``sag_factor``) and buckles away from the surface when gravity along it compresses it
-    (a wall; x ``buckle_factor``, counted where the body is not pulled off). A pair that
-    would leave [0, 1] is shifted back, keeping its difference. Rows with no held bar are
-    returned unchanged. The gains are scalars or arrays broadcasting against (..., 1).
-    """
+    ``sag_factor``) and buckles away from the surface when gravity along it compresses it (a wall; x
+    ``buckle_factor``, counted where the body is not pulled off). A pair that would leave [0, 1] is
+    shifted back, keeping its difference. Rows with no held bar are returned unchanged. The gains
+    are scalars or arrays broadcasting against (..., 1)."""
     held = np.asarray(held, dtype=bool)
     n = held.shape[-1] - 1
     out = np.array(commands, dtype=float).reshape(held.shape[:-1] + (n, 2))

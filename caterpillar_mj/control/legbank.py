@@ -31,7 +31,6 @@ class LegBank:
     """Leg paths and grips of ``nworld`` worlds with ``has_leg.size`` bars each.
 
     Args:
-        nworld: number of worlds.
         has_leg: (N+1,) bool, the bars that carry a leg (the same layout in every world).
         leg_act: (N+1,) actuator id of each leg's servo (-1 where none).
         grip_eq: (N+1,) equality id of each leg's grip (-1 where none).
@@ -167,7 +166,7 @@ class LegBank:
     def _all_targets(self, e: np.ndarray) -> np.ndarray:
         """Target (m) of every leg of every world, (W, N+1), from the elapsed path times ``e`` (s):
         :meth:`targets` on whole arrays, into preallocated buffers (each numpy call costs about a
-        microsecond whatever its size, so one tick costs about the same for 1 world as for 64)."""
+        microsecond whatever its size: see the module docstring)."""
         b = self._buf
         u = np.divide(e, self._move_col, out=b["u"])
         np.maximum(u, 0.0, out=u)
@@ -190,13 +189,12 @@ class LegBank:
     def update(self, time_s: np.ndarray, ctrl: np.ndarray, sensordata: np.ndarray,
                eq_active: np.ndarray, worlds: np.ndarray | None = None
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """One control period of the worlds ``worlds`` (all if None).
-
-        Writes the servo targets of :meth:`path_targets` into ``ctrl`` (W, nu), then advances
-        every grip state machine: LOWERING -> LIFTING on a lift command or -> LOCKED on foot
-        contact (``sensordata`` (W, nsensor), the touch sensors); LOCKED -> LIFTING on a lift
-        command (its grip ``eq_active`` (W, neq) switched off here); LIFTING -> LOWERING on a
-        lower command or -> LIFTED when its path is done; LIFTED -> LOWERING on a lower command.
+        """One control period of the worlds ``worlds`` (all if None): writes the servo targets of
+        :meth:`path_targets` into ``ctrl`` (W, nu), then advances every grip state machine:
+        LOWERING -> LIFTING on a lift command or -> LOCKED on foot contact (``sensordata`` (W,
+        nsensor), the touch sensors); LOCKED -> LIFTING on a lift command (its grip ``eq_active``
+        (W, neq) switched off here); LIFTING -> LOWERING on a lower command or -> LIFTED when its
+        path is done; LIFTED -> LOWERING on a lower command.
 
         Returns:
             (touch_w, touch_j, off_w, off_j): the (world, leg) pairs that touched down (the

@@ -27,9 +27,9 @@ How it maps the interface onto MJWarp:
   (a leg contact that flickers every substep makes a short strut's two hinges chatter against each
   other in float32).
 * **eq_active** is float on the host (1.0 on, 0.0 off) and bool on the device.
-* **Failures**: after each call the advanced worlds are checked for a bad state (NaN, inf or ``|x| >
-  1e10`` in ``qpos``/``qvel``/``act``, the bound of ``mj_checkPos``/``mj_checkVel``) and for a
-  contact or constraint buffer overflow (contacts are a pool shared by all worlds, so an overflow
+* **Failures**: after each call the advanced worlds are checked for a bad state (NaN, inf or
+  ``|x| > 1e10`` in ``qpos``/``qvel``/``act``, the bound of ``mj_checkPos``/``mj_checkVel``) and for
+  a contact or constraint buffer overflow (contacts are a pool shared by all worlds, so an overflow
   marks every world that was advanced). Such worlds raise
   :class:`~caterpillar_mj.engines.EngineError` and keep the state they had before the call; the
   other worlds advance.
@@ -73,11 +73,9 @@ def _import_warp():
 
 
 def _bound_nconmax(model: mujoco.MjModel) -> int:
-    """Contacts one world can have at most (each colliding geom pair, up to 4 contacts each).
-
-    Used only to size MJWarp's contact buffers: a pair is counted when the two geoms' contype
-    and conaffinity match and they are on different bodies (an over-estimate of the filter).
-    """
+    """Contacts one world can have at most (each colliding geom pair, up to 4 contacts each). Used
+    only to size MJWarp's contact buffers: a pair is counted when the two geoms' contype and
+    conaffinity match and they are on different bodies (an over-estimate of the filter)."""
     ct, ca = model.geom_contype, model.geom_conaffinity
     hit = ((ct[:, None] & ca[None, :]) | (ca[:, None] & ct[None, :])) != 0
     hit &= model.geom_bodyid[:, None] != model.geom_bodyid[None, :]

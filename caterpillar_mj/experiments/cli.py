@@ -25,13 +25,11 @@ def run_experiment(name: str, config: Config) -> ExperimentResult:
 
 
 def cli_segment(args, config: Config) -> int:
-    """``caterpillar-mj segment EXPERIMENT [--json FILE]``.
-
-    Prints measured vs predicted with PASS/FAIL per quantity and writes ``--json``
-    atomically. Returns 0 whenever the experiment ran (a FAIL is a finding about the
-    model, reported in the table and in the JSON ``passed`` fields, not a failure of the
-    command); a diverging simulation raises :class:`SimulationError` (exit code 1 in the CLI).
-    """
+    """``caterpillar-mj segment EXPERIMENT [--json FILE]``. Prints measured vs predicted with
+    PASS/FAIL per quantity and writes ``--json`` atomically. Returns 0 whenever the experiment ran
+    (a FAIL is a finding about the model, reported in the table and in the JSON ``passed`` fields,
+    not a failure of the command); a diverging simulation raises :class:`SimulationError` (exit code
+    1 in the CLI)."""
     if args.json is not None and not pathlib.Path(args.json).resolve().parent.is_dir():
         raise ValueError(f"--json: folder {pathlib.Path(args.json).resolve().parent} does not exist")
     result = run_experiment(args.experiment, config)

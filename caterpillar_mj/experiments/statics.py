@@ -143,13 +143,11 @@ def axial(config: Config, load_fraction: float = LOAD_FRACTION,
 
 def _bending_comparison(config: Config, load, overload, theta: float):
     """Settle under ``load`` and compare with the bent-segment prediction at angle ``theta``:
-    (sample, measured, predicted, tolerance), the dicts with the same keys.
-
-    Prediction (eq. 6.18): s = L0, cable lengths L0 +- b sin(theta/2), tensions
-    F_s0/2 -+ K b sin(theta/2); a cable goes slack under ``load`` only where a predicted
-    tension is <= 0, and always under ``overload``. Tolerance: 10 % of the length change
-    (lengths), of theta (angle) and of K times the length change (tensions).
-    """
+    (sample, measured, predicted, tolerance), the dicts with the same keys. Prediction (eq. 6.18):
+    s = L0, cable lengths L0 +- b sin(theta/2), tensions F_s0/2 -+ K b sin(theta/2); a cable goes
+    slack under ``load`` only where a predicted tension is <= 0, and always under ``overload``.
+    Tolerance: 10 % of the length change (lengths), of theta (angle) and of K times the length
+    change (tensions)."""
     rest, k, law = _stance(config)
     b = config.geometry.bar_length_m
     sample, _ = _settled(config, load)

@@ -20,11 +20,9 @@ THESIS_T80_S = 0.56
 
 def tetanic_times_s(time_s: np.ndarray, tension_n: np.ndarray,
                     fractions=(0.5, 0.8)) -> list[float]:
-    """Times (s, from the first sample) at which the tension rise first reaches each fraction of its peak.
-
-    The rise is T(t) - T(t_0), normalised by its maximum over the record; crossing times are
-    interpolated linearly between samples.
-    """
+    """Times (s, from the first sample) at which the tension rise first reaches each fraction of its
+    peak. The rise is T(t) - T(t_0), normalised by its maximum over the record; crossing times are
+    interpolated linearly between samples."""
     t = np.asarray(time_s, dtype=float)
     rise = np.asarray(tension_n, dtype=float) - float(tension_n[0])
     f = rise / rise.max()

@@ -18,11 +18,9 @@ from .options import RenderError, VIDEO_SUFFIX, VideoOptions, validate_video_pat
 
 def write_video(frames: Iterable[np.ndarray], path: "str | os.PathLike", fps: int) -> int:
     """Write ``frames`` ((height, width, 3) uint8, all one size, even width and height) to the
-    ``.mp4`` ``path`` at ``fps`` frames per second; returns how many were written.
-
-    Through a hidden temporary file in the same folder, renamed to ``path`` only once every frame is
-    encoded; on any error (or interrupt) it is removed, so ``path`` is either complete or untouched.
-    """
+    ``.mp4`` ``path`` at ``fps`` frames per second; returns how many were written. Through a hidden
+    temporary file in the same folder, renamed to ``path`` only once every frame is encoded; on any
+    error (or interrupt) it is removed, so ``path`` is either complete or untouched."""
     import mediapy
 
     path = validate_video_path(path)

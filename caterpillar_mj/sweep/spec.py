@@ -33,7 +33,6 @@ class Run:
         terrain_label: canonical label with every parameter (part of the hash).
         terrain_name: terrain kind (``flat``, ``incline``, ...).
         terrain_params: every parameter of the terrain.
-        seed: random seed.
         duration_s: simulated time (s).
         overrides: dotted config overrides of this run.
         config: the resolved ``Config.to_dict()``.

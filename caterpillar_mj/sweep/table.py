@@ -30,10 +30,8 @@ def table_columns(spec: SweepSpec) -> list[str]:
 
 
 def build_table(spec: SweepSpec, out_dir: str | os.PathLike) -> list[dict]:
-    """One row per run of ``spec`` that has a result file, in spec order (values as text).
-
-    Timings are left out so that the table depends only on the runs' results.
-    """
+    """One row per run of ``spec`` that has a result file, in spec order (values as text). Timings
+    are left out so that the table depends only on the runs' results."""
     out_dir = pathlib.Path(out_dir)
     columns = table_columns(spec)
     rows = []
