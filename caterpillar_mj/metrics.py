@@ -2,47 +2,47 @@
 
 Everything is measured after ``settle_s`` (thesis 8.2.2: steady state after 5 s).
 Definitions:
-  * stride length: displacement of the L0 foot along the surface between consecutive touchdowns of
-    L0 (m);
+  * stride length: displacement of the L0 foot along the surface between consecutive
+    touchdowns of L0 (m);
   * stride period: time between consecutive stride starts (lift-offs of L0) (s);
-  * stride duration: from the lift-off of L0 to the touchdown of L(N) of the same stride (s) (L(N):
-    the most anterior leg where ``legs.layout`` leaves bars without legs);
+  * stride duration: from the lift-off of L0 to the touchdown of L(N) of the same stride (s)
+    (L(N): the most anterior leg where ``legs.layout`` leaves bars without legs);
   * velocity: centre-of-mass progress along the surface per second (m/s);
-  * swing of segment Hi: from the lift-off of L(i-1) to the next touchdown of Li; stance: the rest
-    of the cycle (a bar without a leg lifts off and touches down when its lift command rises and
-    falls: it is in the moving window of the wave); stance length: mean strut length in stance; min
-    swing length: mean over swings of the minimum strut length; length change: (stance - min) /
-    stance;
+  * swing of segment Hi: from the lift-off of L(i-1) to the next touchdown of Li; stance:
+    the rest of the cycle (a bar without a leg lifts off and touches down when its lift
+    command rises and falls: it is in the moving window of the wave); stance length: mean
+    strut length in stance; min swing length:
+    mean over swings of the minimum strut length; length change: (stance - min) / stance;
   * duty factor (thesis footnote 12): swing time / step time;
   * area change: (max - min) / max of the body area;
-  * cable force change: max |T - F_s0/2| / (F_s0/2) over both H3 cables, T the tension they applied
-    at every physics step after settling (the recorded extremes between samples: a peak lasts less
-    than a sampling period);
-  * cable force change vs standing (``cable_force_change_standing``): max over the two H3 cables of
-    |T - T_rest| / T_rest, where T_rest is that cable's tension measured on the standing model (same
-    config, flat ground, every foot locked, stance commands, after ``STANDING_S``; thesis Fig. 8.5
-    "resting force"). Gravity makes T_rest differ from F_s0/2 when the stance command's rest length
-    is not the standing length;
+  * cable force change: max |T - F_s0/2| / (F_s0/2) over both H3 cables, T the tension they
+    applied at every physics step after settling (the recorded extremes between samples: a
+    peak lasts less than a sampling period);
+  * cable force change vs standing (``cable_force_change_standing``): max over the two H3
+    cables of |T - T_rest| / T_rest, where T_rest is that cable's tension measured on the
+    standing model (same config, flat ground, every foot locked, stance commands, after
+    ``STANDING_S``; thesis Fig. 8.5 "resting force"). Gravity makes T_rest differ from
+    F_s0/2 when the stance command's rest length is not the standing length;
   * centre-of-mass height (Fig. 8.3): distance of the centre of mass from the surface;
-    ``com_height_stage{1,2,3}_m`` are its means over the thesis's stages (8.2.1) of every stride
-    that starts after settling and completes: stage 1 = step 1, stage 2 = steps 2..N-2, stage 3 =
-    steps N-1..N+1 (L(N) lifts, the three anterior segments extend one per step, the stride ends at
-    L(N)'s touchdown), each step k of a stride ending at the touchdown of L(k-1) (7.3;
-    :func:`stride_steps`). Strides overlap (the next starts at L(N-2)'s touchdown), so stage 3 of
-    one stride and stage 1 of the next share their time; ``com_height_range_m`` is the max - min
-    after settling;
-  * max legs lifted: most legs commanded up at once (strides overlap, so up to 5; bars without a leg
-    do not count);
-  * max segments contracting: most segments at once, from the first stride that starts after
-    settling, whose strut is shorter than halfway between that segment's stance length and its min
-    swing length (``contracted_below_m`` of its per-segment row; a segment that has not swung after
-    settling never counts). The count depends on the threshold: one a quarter of the range below the
-    stance length counts one segment more for part of the crawl (thesis body: 4 for 28 % of the
-    time);
-  * detached: at some sample no foot was locked, or the centre of mass was more than 3 bar lengths
-    from the surface, or more than 1 bar length behind it (fell through a gap or swung under an
-    edge; the most a crawl that stays on its side reaches is -1.6 mm, around a ledge's edge, against
-    -6.9 to -8.0 mm for the bodies that fell into a gap).
+    ``com_height_stage{1,2,3}_m`` are its means over the thesis's stages (8.2.1) of every
+    stride that starts after settling and completes: stage 1 = step 1, stage 2 = steps
+    2..N-2, stage 3 = steps N-1..N+1 (L(N) lifts, the three anterior segments extend one per
+    step, the stride ends at L(N)'s touchdown), each step k of a stride ending at the
+    touchdown of L(k-1) (7.3; :func:`stride_steps`). Strides overlap (the next starts at
+    L(N-2)'s touchdown), so stage 3 of one stride and stage 1 of the next share their
+    time; ``com_height_range_m`` is the max - min after settling;
+  * max legs lifted: most legs commanded up at once (strides overlap, so up to 5; bars
+    without a leg do not count);
+  * max segments contracting: most segments at once, from the first stride that starts
+    after settling, whose strut is shorter than halfway between that segment's stance length
+    and its min swing length (``contracted_below_m`` of its per-segment row; a segment that
+    has not swung after settling never counts). The count depends on the threshold: one a
+    quarter of the range below the stance length counts one segment more for part of the
+    crawl (thesis body: 4 for 28 % of the time);
+  * detached: at some sample no foot was locked, or the centre of mass was more than
+    3 bar lengths from the surface, or more than 1 bar length behind it (fell through a gap
+    or swung under an edge; the most a crawl that stays on its side reaches is -1.6 mm,
+    around a ledge's edge, against -6.9 to -8.0 mm for the bodies that fell into a gap).
 """
 
 from __future__ import annotations

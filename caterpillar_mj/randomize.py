@@ -6,8 +6,8 @@ run from ``numpy.random.default_rng([seed, 0x72616e64])`` (a stream of its own):
 * ``legs.friction`` x U(1 - ``friction_frac``, 1 + ``friction_frac``);
 * ``masses.segment_mass_kg`` x U(1 +- ``bar_mass_frac``) (every bar's share of the body mass);
 * ``strut.force_n`` x U(1 +- ``strut_force_frac``);
-* ``cable.stiffness_relaxed_n_m`` and ``cable.stiffness_shrunk_n_m`` x the same U(1 +-
-  ``cable_stiffness_frac``) (their ratio, which fits the thesis's Table 8.2, is kept);
+* ``cable.stiffness_relaxed_n_m`` and ``cable.stiffness_shrunk_n_m`` x the same
+  U(1 +- ``cable_stiffness_frac``) (their ratio, which fits the thesis's Table 8.2, is kept);
 
 and the initial strut lengths get N(0, ``initial_noise_m``) noise (:class:`Simulation`'s
 ``initial_noise_m``). The drawn config has ``sim.randomize.enabled: false``: it is the

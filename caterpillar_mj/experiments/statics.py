@@ -178,8 +178,9 @@ def bending_torque(config: Config, load_fraction: float = LOAD_FRACTION,
                    torque_n_m: float | None = None) -> ExperimentResult:
     """Bending torque at the anterior bar (thesis eq. 6.16, Fig. 6.15b).
 
-    Prediction: s = L0, theta = asin(2M/(K b^2)), L_1,2 = s +- b sin(theta/2) (6.18), T_1,2 = F_s0/2
-    +- K b sin(theta/2); beyond |M| = (F_s0 b/2) cos(theta/2) the bottom cable (M > 0) goes slack.
+    Prediction: s = L0, theta = asin(2M/(K b^2)), L_1,2 = s +- b sin(theta/2) (6.18),
+    T_1,2 = F_s0/2 +- K b sin(theta/2); beyond |M| = (F_s0 b/2) cos(theta/2) the bottom
+    cable (M > 0) goes slack.
 
     Args:
         load_fraction: the torque as a fraction of the limit F_s0 b / 2.

@@ -19,10 +19,10 @@ positions; 5.1.2: "used as supports"). The model's legs are servos (``legs.kp_n_
 a grounded bar can slide along its leg, and that is a cheaper way to bend H7 than either
 shearing it or bending the chain. So the rig runs twice:
 
-* rigid legs (the thesis's assumption): after settling, every locked leg's lift slide is fixed where
-  it stands by a joint equality (``RIGID_TIMESTEP_S``: K_M x100 needs a finer step). Measured
-  against :func:`linear_chain_rad`, the quasi-static small-angle model of the same chain (pinned
-  bars, rigid legs, cables and K_M; gravity left out);
+* rigid legs (the thesis's assumption): after settling, every locked leg's lift slide is
+  fixed where it stands by a joint equality (``RIGID_TIMESTEP_S``: K_M x100 needs a finer
+  step). Measured against :func:`linear_chain_rad`, the quasi-static small-angle model of
+  the same chain (pinned bars, rigid legs, cables and K_M; gravity left out);
 * the model's leg servo (the crawl's legs): K_M barely matters.
 """
 

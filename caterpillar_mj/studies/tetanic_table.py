@@ -4,12 +4,12 @@ The isometric experiment is :func:`caterpillar_mj.experiments.tetanic` (both bar
 cables at the relaxed rest length, command 0 -> 1 for 2 s). Its times to 50 % and 80 % of
 the peak force are compared with both rows of Table 8.2:
 
-* the thesis's model cable (0.26 s, 0.56 s). ``cable.filter_tau_s`` (0.305 s) and the stiffness
-  ratio K_max / K_min (50 / 35) were solved from this row, so agreement here is a check of the
-  implementation, not a prediction;
-* the caterpillar muscle (Woods et al., 0.27 s, 0.41 s), which nothing was fitted to: the 50 % time
-  agrees, the 80 % time is later in the model by 0.15 s in the thesis's own table (0.56 - 0.41), and
-  the test checks that this model reproduces that discrepancy.
+* the thesis's model cable (0.26 s, 0.56 s). ``cable.filter_tau_s`` (0.305 s) and the
+  stiffness ratio K_max / K_min (50 / 35) were solved from this row, so agreement here is a
+  check of the implementation, not a prediction;
+* the caterpillar muscle (Woods et al., 0.27 s, 0.41 s), which nothing was fitted to: the
+  50 % time agrees, the 80 % time is later in the model by 0.15 s in the thesis's own table
+  (0.56 - 0.41), and the test checks that this model reproduces that discrepancy.
 """
 
 from __future__ import annotations

@@ -9,8 +9,8 @@ rewards and termination are tabled in ``docs/suite.md``.
 Factories take ``(time_limit=30.0, random=None, environment_kwargs=None)`` like every dm-control
 task, plus keyword-only ``action_mode`` (``"hierarchy"`` default, or ``"direct"``) and ``config`` (a
 :class:`caterpillar_mj.Config`; default: the package's ``caterpillar.yaml``). The agent acts every
-control period, ``config.sim.control_period_s`` (10 ms by default: ``n_sub_steps`` = control period
-/ ``sim.timestep_s`` = 8 physics steps per action).
+control period, ``config.sim.control_period_s`` (10 ms by default: ``n_sub_steps`` = control
+period / ``sim.timestep_s`` = 8 physics steps per action).
 """
 
 from __future__ import annotations
