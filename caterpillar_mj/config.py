@@ -592,8 +592,8 @@ def from_dict(data: Mapping[str, Mapping[str, Any]],
     part of ``data`` set by the user (a file, overrides; None: all of it). A ``cpg`` or ``posture``
     key that the configured gait does not read is a :class:`ConfigError` there and dropped elsewhere
     (a default of the other gait). A ``geometry.scale`` k other than 1 is applied first
-    (:func:`apply_scale`): the config then holds the scaled values and scale 1, so that ``to_dict``
-    / ``replace`` round-trip."""
+    (:func:`apply_scale`): the config then holds the scaled values and scale 1, so that
+    ``to_dict`` / ``replace`` round-trip."""
     k = data.get("geometry", {}).get("scale", 1.0)
     scaled = apply_scale(data)
     if scaled.get("geometry", {}).get("scale", 1.0) != k:   # k was applied: name it on errors
