@@ -1,13 +1,12 @@
 """The posture reflex's (:mod:`.posture`) gravity sense and bend, as array functions.
 
-The accelerometers ``bar_j_gravity`` (builder) read, at rest, g pointing away from the
-ground in their bars' frames: +z of the bar on flat ground, 0 on a wall, -z on a ceiling.
-From each bar's reading the reflex takes two shares of g (:func:`pull_and_tip`): how much
-of it pulls the body off the surface, and how much tips an end above the bar over. The bend
-of a hanging part back toward the surface weighs them with the gravity moments the segments
-carry (:func:`hanging_moments`) and shifts the cable commands (:func:`bend_commands`).
-Every function takes arrays whose last axis runs over bars (N+1) or segments (N) and any
-leading axes, so one call serves one world or a batch of them.
+The accelerometers ``bar_j_gravity`` (builder) read, at rest, g pointing away from the ground in
+their bars' frames: +z of the bar on flat ground, 0 on a wall, -z on a ceiling. From each bar's
+reading the reflex takes two shares of g (:func:`pull_and_tip`): how much of it pulls the body off
+the surface, and how much tips an end above the bar over. The bend of a hanging part back toward the
+surface weighs them with the gravity moments the segments carry (:func:`hanging_moments`) and shifts
+the cable commands (:func:`bend_commands`). Every function takes arrays whose last axis runs over
+bars (N+1) or segments (N) and any leading axes, so one call serves one world or a batch of them.
 """
 
 from __future__ import annotations
@@ -26,9 +25,9 @@ def pull_and_tip(unit: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     are 0 for a bar without a sensor (a NaN reading):
 
     * pull (..., k): the share of g pulling the body off the surface, 0..1;
-    * tip (..., k): the share tipping an end above the bar over, -1..1 (+ toward the head).
-      An end above its support tips over unless gravity presses it on the surface: fully on
-      a wall, not on a 60 degree slope (along 0.87, pressing 0.5: 0.87 - 2 x 0.5 < 0).
+    * tip (..., k): the share tipping an end above the bar over, -1..1 (+ toward the head). An end
+      above its support tips over unless gravity presses it on the surface: fully on a wall, not on
+      a 60 degree slope (along 0.87, pressing 0.5: 0.87 - 2 x 0.5 < 0).
     """
     u = np.asarray(unit, dtype=float)
     normal, along = u[..., 2], u[..., 0]
@@ -67,12 +66,11 @@ def _neighbours(held: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def hanging_moments(held: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Gravity moments the segments carry, in units of one segment's weight x one segment
-    length, from the bars ``held`` (..., N+1) bool by a leg that is down: (rear, front,
-    span), each (..., N). A free end of m segments out to its tip carries m^2 / 2 (rear:
-    behind the first held bar, front: ahead of the last); a span of L segments between two
-    held bars carries x (L - x) / 2 at x from one end; 0 elsewhere (and everywhere when no
-    bar is held)."""
+    """Gravity moments the segments carry, in units of one segment's weight x one segment length,
+    from the bars ``held`` (..., N+1) bool by a leg that is down: (rear, front, span), each (...,
+    N). A free end of m segments out to its tip carries m^2 / 2 (rear: behind the first held bar,
+    front: ahead of the last); a span of L segments between two held bars carries x (L - x) / 2 at x
+    from one end; 0 elsewhere (and everywhere when no bar is held)."""
     held = np.asarray(held, dtype=bool)
     return _moments(held, *_neighbours(held))
 
@@ -95,19 +93,16 @@ def _moments(held: np.ndarray, before: np.ndarray, after: np.ndarray
 
 def bend_commands(commands: np.ndarray, held: np.ndarray, pull: np.ndarray, tip: np.ndarray,
                   gain, sag_factor, buckle_factor) -> np.ndarray:
-    """Cable commands (..., 2N) with the gravity bend (see
-    :meth:`.posture.PostureReflex.reflex`) for the bars ``held`` (..., N+1) bool and the
-    shares ``pull`` / ``tip`` (..., N+1) of :func:`pull_and_tip`.
-
-    At a free end (a cantilever, convex on its ventral side) the ventral (bottom) cable
-    shortens and the dorsal one lengthens by ``gain`` x the end's share; in a span between
-    two held bars (which sags, concave ventrally) the reverse. An end reads the sensor of
+    """Cable commands (..., 2N) with the gravity bend (see :meth:`.posture.PostureReflex.reflex`)
+    for the bars ``held`` (..., N+1) bool and the shares ``pull`` / ``tip`` (..., N+1) of
+    :func:`pull_and_tip`. At a free end (a cantilever, convex on its ventral side) the ventral
+    (bottom) cable shortens and the dorsal one lengthens by ``gain`` x the end's share; in a span
+    between two held bars (which sags, concave ventrally) the reverse. An end reads the sensor of
     the bar it hangs from; a span the mean of its two bars: it sags when pulled off (x
-    ``sag_factor``) and buckles away from the surface when gravity along it compresses it
-    (a wall; x ``buckle_factor``, counted where the body is not pulled off). A pair that
-    would leave [0, 1] is shifted back, keeping its difference. Rows with no held bar are
-    returned unchanged. The gains are scalars or arrays broadcasting against (..., 1).
-    """
+    ``sag_factor``) and buckles away from the surface when gravity along it compresses it (a wall; x
+    ``buckle_factor``, counted where the body is not pulled off). A pair that would leave [0, 1] is
+    shifted back, keeping its difference. Rows with no held bar are returned unchanged. The gains
+    are scalars or arrays broadcasting against (..., 1)."""
     held = np.asarray(held, dtype=bool)
     n = held.shape[-1] - 1
     out = np.array(commands, dtype=float).reshape(held.shape[:-1] + (n, 2))
