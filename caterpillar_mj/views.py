@@ -232,8 +232,7 @@ def bar_axes(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
 
 def bar_axis_xz(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
     """(N+1, 2) x and z of :func:`bar_axes` (the planar body's fitting reads them)."""
-    adr = ix.bar_axis_adr
-    return np.stack([data.sensordata[adr], data.sensordata[adr + 2]], -1)
+    return bar_axes(ix, data)[:, ::2]
 
 
 def segment_areas_m2(ix: ModelIndex, data: mujoco.MjData) -> np.ndarray:
